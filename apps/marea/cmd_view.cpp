@@ -1,0 +1,18 @@
+// marea view -- placeholder until its issue lands; says so and fails.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "commands.hpp"
+
+namespace marea::app {
+
+void register_view(CLI::App& root, int& exit_code) {
+  CLI::App* cmd = root.add_subcommand("view", "(not built yet)");
+  cmd->callback([&exit_code] {
+    std::fprintf(stderr, "marea view: not implemented yet\n");
+    exit_code = 2;
+  });
+}
+
+}  // namespace marea::app

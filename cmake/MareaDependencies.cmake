@@ -1,0 +1,15 @@
+# All third-party packages, found once at the top level so the imported
+# targets are visible everywhere. Every one comes from Debian's archive
+# (scripts/install-deps.sh).
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MAREA_DEP_STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+find_package(tinyexr REQUIRED)
+if(MAREA_BUILD_GL)
+  pkg_check_modules(MAREA_DEP_EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
+  pkg_check_modules(MAREA_DEP_EGL REQUIRED IMPORTED_TARGET GLOBAL egl)
+  find_package(glfw3 REQUIRED)
+endif()
+if(MAREA_BUILD_APPS)
+  pkg_check_modules(MAREA_DEP_IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+endif()

@@ -1,0 +1,17 @@
+# One INTERFACE target carrying the project's warning flags (pbrt's
+# pbrt_warnings). Linked PRIVATE by every marea target, never exported.
+add_library(marea_warnings INTERFACE)
+if(MSVC)
+  target_compile_options(marea_warnings INTERFACE /W4)
+  if(MAREA_WARNINGS_AS_ERRORS)
+    target_compile_options(marea_warnings INTERFACE /WX)
+  endif()
+else()
+  target_compile_options(marea_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+    -Wformat=2 -Wimplicit-fallthrough)
+  if(MAREA_WARNINGS_AS_ERRORS)
+    target_compile_options(marea_warnings INTERFACE -Werror)
+  endif()
+endif()

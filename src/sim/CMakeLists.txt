@@ -1,0 +1,14 @@
+# marea::sim -- the GL-free core. It must never see a GL header: no GL
+# include path is given to this target, and nothing here links GL.
+file(GLOB MAREA_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(marea_sim STATIC ${MAREA_SIM_SOURCES})
+set_target_properties(marea_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
+add_library(marea::sim ALIAS marea_sim)
+target_include_directories(marea_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(marea_sim PUBLIC Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:marea_warnings> PkgConfig::MAREA_DEP_STB tinyexr::tinyexr)
+# Vectorised kernels pick their instruction set at run time; the portable
+# path is always compiled. See src/sim/fft*.cpp.

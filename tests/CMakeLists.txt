@@ -1,0 +1,60 @@
+# Tests. One executable per file, found by name:
+#   tests/sim/<concept>_test.cpp      GL-free, link marea::sim only
+#   tests/gl/<concept>_gl_test.cpp    need a GL context (headless EGL)
+#   tests/app/*.cmake                 smoke runs of the marea executable
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(MAREA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(MAREA_TEST_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
+file(MAKE_DIRECTORY ${MAREA_TEST_OUTPUT_DIR})
+
+function(marea_test_defaults target)
+  target_link_libraries(${target} PRIVATE marea_warnings GTest::gtest GTest::gmock)
+  target_compile_definitions(${target} PRIVATE
+    MAREA_TEST_DATA_DIR="${MAREA_TEST_DATA_DIR}"
+    MAREA_TEST_OUTPUT_DIR="${MAREA_TEST_OUTPUT_DIR}"
+    MAREA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+endfunction()
+
+file(GLOB MAREA_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
+foreach(src IN LISTS MAREA_SIM_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  marea_test_defaults(${name})
+  target_link_libraries(${name} PRIVATE marea_sim GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS sim)
+endforeach()
+
+if(MAREA_BUILD_GL)
+  add_library(marea_gl_test_support STATIC gl/gl_test_support.cpp gl/image_compare.cpp)
+  marea_test_defaults(marea_gl_test_support)
+  target_link_libraries(marea_gl_test_support PUBLIC marea_gl marea_platform GTest::gtest PkgConfig::MAREA_DEP_STB)
+  file(GLOB MAREA_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_gl_test.cpp)
+  foreach(src IN LISTS MAREA_GL_TESTS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    marea_test_defaults(${name})
+    target_link_libraries(${name} PRIVATE marea_gl_test_support)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+  endforeach()
+endif()
+
+if(TARGET marea)
+  file(GLOB MAREA_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cmake)
+  foreach(script IN LISTS MAREA_APP_TESTS)
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME app.${name}
+      COMMAND ${CMAKE_COMMAND} -DMAREA=$<TARGET_FILE:marea> -DOUT=${MAREA_TEST_OUTPUT_DIR}/app_${name}
+              -DDATA=${MAREA_TEST_DATA_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${script})
+    set_tests_properties(app.${name} PROPERTIES LABELS app)
+  endforeach()
+endif()
+
+if(MAREA_INSTALL)
+  add_test(NAME install.find_package_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOUT=${MAREA_TEST_OUTPUT_DIR}/consumer
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
+  set_tests_properties(install.find_package_consumer PROPERTIES LABELS install)
+endif()

@@ -1,0 +1,48 @@
+// marea/gl/gl_object.hpp -- move-only RAII ownership of one GL object name
+// (texture, buffer, framebuffer, ...), without including any GL header.
+//
+// What it does NOT do: no binding, no state tracking. The context that
+// created the object must be current when the owner is destroyed.
+//
+// Usage (inside marea::gl, where GL is available):
+//   GLuint id; glCreateTextures(GL_TEXTURE_2D, 1, &id);
+//   GlObject tex(id, GlObjectKind::texture);   // glDeleteTextures on destruction
+#pragma once
+
+#include <utility>
+
+namespace marea::gl {
+
+enum class GlObjectKind { texture, buffer, framebuffer, renderbuffer, vertex_array, program, shader, query, sampler };
+
+class GlObject {
+ public:
+  GlObject() = default;
+  GlObject(unsigned id, GlObjectKind kind) : id_(id), kind_(kind) {}
+  ~GlObject() { reset(); }
+  GlObject(GlObject&& o) noexcept : id_(std::exchange(o.id_, 0u)), kind_(o.kind_) {}
+  GlObject& operator=(GlObject&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = std::exchange(o.id_, 0u);
+      kind_ = o.kind_;
+    }
+    return *this;
+  }
+  GlObject(const GlObject&) = delete;
+  GlObject& operator=(const GlObject&) = delete;
+
+  unsigned id() const { return id_; }
+  GlObjectKind kind() const { return kind_; }
+  explicit operator bool() const { return id_ != 0; }
+  // Deletes the GL object (if any) and leaves this empty.
+  void reset();
+  // Gives up ownership without deleting.
+  unsigned release() { return std::exchange(id_, 0u); }
+
+ private:
+  unsigned id_ = 0;
+  GlObjectKind kind_ = GlObjectKind::texture;
+};
+
+}  // namespace marea::gl

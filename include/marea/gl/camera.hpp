@@ -1,0 +1,39 @@
+// marea/gl/camera.hpp -- a perspective camera in world units (metres), +Y up.
+//
+// What it is for: the renderer's view of the scene. The viewer drives it
+// (position, yaw, pitch, field of view); render and tests set it directly or
+// with look_at().
+//
+// What it does NOT do: no input handling, no animation, no orthographic mode.
+//
+// Usage:
+//   marea::gl::Camera cam = marea::gl::Camera::look_at({0, 3, 90}, {0, 0, 0});
+//   glm::mat4 vp = cam.projection(16.f / 9.f) * cam.view();
+//
+// Thread safety: a plain value type.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace marea::gl {
+
+struct Camera {
+  glm::vec3 position{0.0f, 3.0f, 95.0f};  // eye, m
+  float yaw_deg = 0.0f;                   // heading about +Y; 0 looks toward -Z, 90 toward -X
+  float pitch_deg = -6.0f;                // up positive, clamped to (-89, 89) by view()
+  float fov_y_deg = 55.0f;                // vertical field of view
+  float near_m = 0.1f;
+  float far_m = 3000.0f;
+
+  // Unit view direction from yaw and pitch.
+  glm::vec3 forward() const;
+  glm::vec3 right() const;
+  // World -> eye (right-handed, looking down -Z in eye space).
+  glm::mat4 view() const;
+  // OpenGL clip space (depth -1..1). aspect = width / height, > 0.
+  glm::mat4 projection(float aspect) const;
+  // A camera at `eye` looking at `target`.
+  static Camera look_at(const glm::vec3& eye, const glm::vec3& target, float fov_y_deg = 55.0f);
+};
+
+}  // namespace marea::gl

@@ -1,0 +1,47 @@
+// marea/gl/render_target.hpp -- an offscreen framebuffer: colour RGBA8 in
+// sRGB encoding plus a 24-bit depth buffer, for headless renders and tests.
+//
+// What it does NOT do: no multisampling, no float colour (the renderer keeps
+// its own float cube maps), no resizing (make a new one).
+//
+// Usage:
+//   auto rt = marea::gl::RenderTarget::create(960, 540, log);
+//   if (!rt) { report(rt.error()); return; }
+//   rt->bind();                 // draw framebuffer + viewport
+//   renderer.render(cam, settings, t, rt->width(), rt->height());
+//   std::vector<uint8_t> png_rows = rt->read_rgba8();   // top row first
+//
+// Errors: create() returns "render_target.bad_size" for sizes outside
+// 1..16384 and "render_target.incomplete" when the driver rejects the FBO.
+// Thread safety: GL thread only.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "marea/gl/gl_object.hpp"
+#include "marea/log.hpp"
+#include "marea/result.hpp"
+
+namespace marea::gl {
+
+class RenderTarget {
+ public:
+  static Result<RenderTarget> create(int width, int height, const Logger& log);
+  RenderTarget() = default;
+
+  // Binds the framebuffer for drawing and reading and sets the viewport.
+  void bind() const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  unsigned framebuffer() const { return fbo_.id(); }
+  unsigned colour_texture() const { return colour_.id(); }
+  // The colour buffer's bytes (sRGB-encoded RGBA8), rows top to bottom.
+  std::vector<uint8_t> read_rgba8() const;
+
+ private:
+  GlObject fbo_, colour_, depth_;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace marea::gl

@@ -1,0 +1,122 @@
+// marea/gl/renderer.hpp -- the lake scene renderer: procedural sky, terrain
+// basin, objects, and the reflecting/refracting lake (the thesis's "Crear
+// Lago"), drawn into whatever framebuffer is bound: the application's window
+// or an offscreen FBO (marea/gl/render_target.hpp). Same code for both.
+//
+// What it does NOT do: it never creates a window or a context, never reads
+// input, never prints; the ocean has its own renderer. It owns its GL
+// objects, so construct and destroy it with the context current.
+//
+// Usage (a viewer's frame loop):
+//   marea::gl::ShaderLibrary shaders(log);
+//   marea::gl::LakeRenderer lake(shaders, log);           // {} = default scene
+//   lake.set_environment(marea::gl::Texture::load_environment(path, log)); // optional
+//   marea::gl::LakeSettings s;                             // defaults documented below
+//   s.sun_elevation_deg = 12; s.fresnel = marea::gl::FresnelModel::exact;
+//   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+//   marea::gl::FrameStats st = lake.render(camera, s, time_s, width, height);
+//   lake.reload_shaders_if_changed();                      // hot reload, e.g. once a frame
+//
+// Errors: shader problems fall back to visible programs (see program.hpp)
+// and are logged; a fallback environment texture is rejected with
+// "lake.env_rejected" and the procedural sky stays. Settings out of range
+// (NaN, ior <= 0, ...) are clamped to the documented ranges and logged once
+// per field as "lake.setting_clamped".
+// Thread safety: GL thread only.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "marea/gl/camera.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/texture.hpp"
+#include "marea/log.hpp"
+
+namespace marea::gl {
+
+enum class FresnelModel { schlick, exact };
+enum class ReflectionMode {
+  dynamic_cubemap,     // the scene rendered into a cube map from the lake ("Generar mapa de reflexion")
+  static_environment,  // the sky (or the user's environment) only
+};
+const char* to_string(FresnelModel m);
+const char* to_string(ReflectionMode m);
+
+// Everything a viewer may change from frame to frame. Every field has a
+// default; ranges in the comments (values outside are clamped).
+struct LakeSettings {
+  // Sun and sky (Preetham et al. 1999).
+  float sun_elevation_deg = 18.0f;   // -10..90, above the horizon
+  float sun_azimuth_deg = 200.0f;    // 0..360, clockwise from north (-Z) seen from above: 90 = east (+X)
+  float turbidity = 3.0f;            // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
+  float exposure = 1.0f;             // 0.01..100, linear multiplier before tone mapping
+  // Water optics.
+  float ior = 1.333f;                // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)
+  FresnelModel fresnel = FresnelModel::schlick;
+  float ripple_strength = 1.0f;      // 0..4; 0 = a perfect mirror, 1 = light breeze capillary ripples
+  float water_clarity_m = 4.0f;      // 0.1..100, e-folding distance of light in the water (Beer-Lambert)
+  // Reflection.
+  ReflectionMode reflection = ReflectionMode::dynamic_cubemap;
+  int reflection_update_every = 1;   // 1..1000 frames between dynamic cube map updates
+  bool draw_sky = true;              // false: clear to black behind the scene (tests)
+};
+
+// Scene construction (fixed for the renderer's life).
+struct LakeSceneDesc {
+  uint32_t seed = 7;                 // terrain noise
+  int sky_face_size = 128;           // 16..1024, RGBA16F sky cube map
+  int reflection_face_size = 256;    // 16..2048, RGBA16F dynamic reflection cube map
+  int terrain_resolution = 192;      // 16..1024 vertices per side of the heightfield
+  float terrain_size_m = 900.0f;     // side of the square terrain
+  float lake_radius_m = 75.0f;       // shoreline radius of the basin
+  float lake_depth_m = 6.0f;         // deepest point
+  bool objects = true;               // posts, rock and buoy
+};
+
+struct FrameStats {
+  double cpu_ms = 0;                 // time spent in render() on the CPU (submission, not GPU time)
+  bool sky_updated = false;          // the sky cube map was re-rendered (sun or turbidity changed)
+  bool reflection_updated = false;   // the dynamic cube map was re-rendered this frame
+  uint64_t frame = 0;                // frames rendered so far, this one included
+};
+
+class LakeRenderer {
+ public:
+  // Builds programs, sky, terrain, objects and the lake. Never fails: bad
+  // shaders give visible fallbacks (logged).
+  LakeRenderer(const ShaderLibrary& shaders, const Logger& log, const LakeSceneDesc& desc = {});
+  ~LakeRenderer();
+  LakeRenderer(LakeRenderer&&) noexcept;
+  LakeRenderer& operator=(LakeRenderer&&) noexcept;
+
+  // Replaces the procedural sky with a user environment cube map (takes
+  // ownership). A texture with fallback() true, or not a cube map, is
+  // rejected: logged "lake.env_rejected" naming the reason, procedural sky
+  // kept, returns false.
+  bool set_environment(Texture environment);
+  void clear_environment();        // back to the procedural sky
+  bool has_user_environment() const;
+
+  // Draws one frame into the currently bound draw framebuffer, viewport
+  // (0, 0, width, height), which must have a depth buffer. Leaves the
+  // framebuffer binding as it found it. time_s drives the ripples.
+  FrameStats render(const Camera& camera, const LakeSettings& settings, double time_s, int width, int height);
+
+  // Forces the dynamic reflection to update on the next frame.
+  void invalidate_reflection();
+  // Hot reload of every program; true when at least one was rebuilt.
+  bool reload_shaders_if_changed();
+  // True when every program built without falling back.
+  bool shaders_ok() const;
+
+  // The sun direction (unit, toward the sun) for an elevation and azimuth.
+  static glm::vec3 sun_direction(float elevation_deg, float azimuth_deg);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

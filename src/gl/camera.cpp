@@ -1,0 +1,39 @@
+// Camera math: yaw/pitch to a view matrix, and the GL projection.
+#include "marea/gl/camera.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace marea::gl {
+
+glm::vec3 Camera::forward() const {
+  const float pitch = glm::radians(std::clamp(pitch_deg, -89.0f, 89.0f));
+  const float yaw = glm::radians(yaw_deg);
+  // yaw 0 looks down -Z; positive yaw turns left (toward -X), like a compass
+  // turned counter-clockwise seen from above.
+  return {-std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
+}
+
+glm::vec3 Camera::right() const { return glm::normalize(glm::cross(forward(), glm::vec3(0, 1, 0))); }
+
+glm::mat4 Camera::view() const { return glm::lookAt(position, position + forward(), glm::vec3(0, 1, 0)); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  assert(aspect > 0 && near_m > 0 && far_m > near_m && "Camera::projection: bad aspect or clip planes");
+  return glm::perspective(glm::radians(std::clamp(fov_y_deg, 1.0f, 170.0f)), aspect, near_m, far_m);
+}
+
+Camera Camera::look_at(const glm::vec3& eye, const glm::vec3& target, float fov_y_deg) {
+  Camera c;
+  c.position = eye;
+  c.fov_y_deg = fov_y_deg;
+  const glm::vec3 d = glm::normalize(target - eye);
+  c.pitch_deg = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+  c.yaw_deg = glm::degrees(std::atan2(-d.x, -d.z));
+  return c;
+}
+
+}  // namespace marea::gl

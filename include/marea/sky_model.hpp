@@ -1,0 +1,84 @@
+// marea/sky_model.hpp -- an analytic daylight sky: Preetham, Shirley & Smits
+// 1999, "A Practical Analytic Model for Daylight" (SIGGRAPH), driven by the
+// sun direction and the atmosphere's turbidity, plus the sun's colour after
+// the atmosphere and the ground below the horizon.
+//
+// What it is for: the procedural default environment. The GL sky
+// (marea/gl/sky.hpp) evaluates the same model per texel in
+// shaders/sky/preetham.glsl from the coefficients computed here, so this CPU
+// version is both the reference for tests and a GL-free query for tools.
+//
+// What it does NOT do: no night sky, no multiple scattering beyond what the
+// fit contains, no clouds. Below the horizon (sun elevation < 0) the model
+// is outside its domain: the sky is evaluated with the sun on the horizon
+// and dimmed by exp(elevation / 2 deg) -- a plausible dusk, not physics.
+//
+// Units: radiance in kcd/m^2 (the model's zenith luminance unit), split into
+// linear sRGB (Rec. 709 primaries, D65) by the CIE xy chromaticity of the
+// model; irradiance in klux (kcd sr / m^2), same split.
+//
+// Usage:
+//   marea::PreethamSky sky({.sun_elevation_deg = 20, .sun_azimuth_deg = 200, .turbidity = 3});
+//   glm::dvec3 zenith = sky.radiance({0, 1, 0});
+//
+// Thread safety: immutable after construction; const members are thread-safe.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace marea {
+
+struct SkyModelDesc {
+  double sun_elevation_deg = 18.0;  // -10..90 (clamped)
+  double sun_azimuth_deg = 200.0;   // clockwise from north (-Z) seen from above; 90 = east (+X)
+  double turbidity = 3.0;           // 1.7..10 (clamped; the model's fitted range)
+  double ground_albedo = 0.2;       // 0..1, of the ground seen below the horizon
+};
+
+// Sun direction (unit, toward the sun) in marea's frame: +Y up, north -Z, east +X.
+glm::dvec3 sun_direction(double elevation_deg, double azimuth_deg);
+
+class PreethamSky {
+ public:
+  explicit PreethamSky(const SkyModelDesc& desc = {});
+
+  const SkyModelDesc& desc() const { return desc_; }
+  glm::dvec3 sun_direction() const { return sun_; }
+
+  // Sky radiance seen along unit direction `dir`, linear sRGB, kcd/m^2.
+  // Directions below the horizon see the ground (Lambertian, lit by sun and sky).
+  glm::dvec3 radiance(const glm::dvec3& dir) const;
+  // Radiance of the sky alone (no ground), for dir.y >= 0.
+  glm::dvec3 sky_radiance(const glm::dvec3& dir) const;
+  // Direct solar irradiance on a surface facing the sun, after extinction by
+  // Rayleigh scattering and aerosols along the relative air mass (Kasten &
+  // Young 1989); linear sRGB, klux.
+  glm::dvec3 sun_irradiance() const { return sun_irradiance_; }
+  // Sky irradiance on a horizontal surface, integral of L cos(theta) d(omega)
+  // over the upper hemisphere (numerical, 64x16 cells); linear sRGB, klux.
+  glm::dvec3 sky_irradiance() const { return sky_irradiance_; }
+  // Radiance of the ground seen below the horizon.
+  glm::dvec3 ground_radiance() const { return ground_; }
+
+  // The terms of the model as the GLSL twin takes them: for each of the
+  // three channels Y, x, y of the model, the Perez coefficients A..E, the
+  // zenith value, and 1 / F(0, theta_s) (the normaliser of Eq. 3).
+  struct Coefficients {
+    glm::dvec3 A, B, C, D, E;  // .x for Y, .y for x, .z for y
+    glm::dvec3 zenith;         // Y_z (kcd/m^2), x_z, y_z
+    glm::dvec3 inv_norm;       // 1 / F(0, theta_s) per channel
+    double dim = 1;            // dusk dimming factor (1 for the sun above the horizon)
+  };
+  const Coefficients& coefficients() const { return k_; }
+
+ private:
+  SkyModelDesc desc_;
+  glm::dvec3 sun_{0, 1, 0};
+  Coefficients k_{};
+  glm::dvec3 sun_irradiance_{0}, sky_irradiance_{0}, ground_{0};
+};
+
+// CIE xyY (Y in any unit) to linear sRGB (IEC 61966-2-1 matrix, D65).
+glm::dvec3 xyY_to_linear_srgb(double x, double y, double Y);
+
+}  // namespace marea

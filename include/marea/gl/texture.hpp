@@ -2,24 +2,48 @@
 // thesis's CTextura): BMP, PNG, JPG, TGA, HDR; cubemaps from six faces or
 // from an equirectangular panorama; mipmaps and anisotropic filtering.
 //
-// What it does NOT do: no streaming, no compressed formats, no KTX/DDS.
+// What it does NOT do: no streaming, no compressed formats (KTX/DDS/BCn),
+// no GIF/PSD/EXR input, no sampler objects (filtering is set on the texture),
+// and it never changes global GL state (GL_TEXTURE_CUBE_MAP_SEAMLESS is the
+// renderer's to enable).
 //
-// Bad images -- missing, truncated, corrupt, zero-sized, unsupported format,
-// non-square or mismatched cube faces -- never crash: the load functions
-// return a visible fallback texture (a magenta/black checker, or a grey
-// cubemap) with fallback() true, and log "texture.*" naming file and reason.
+// Bad images -- missing, a directory, unreadable, empty, truncated, corrupt,
+// zero-sized, absurdly large, of an unsupported format, non-square or
+// mismatched cube faces, a folder missing a face -- never crash: the load
+// functions log one error ("texture.*", naming the file and the reason) and
+// return a visible fallback texture (a magenta/black checker for 2D, a
+// grey/magenta checker cubemap) with fallback() true and error() set. The
+// full list of ids is in docs/textures.md.
+//
+// Formats are recognised by content signature; the file extension is only a
+// hint (a .png that is really a JPEG loads, with a "texture.extension_mismatch"
+// warning; a text file named .png is "texture.unsupported_format").
+//
+// Orientation:
+//   * 2D: rows are uploaded bottom-up by default (TextureOptions::flip_y), so
+//     texture coordinate (0,0) is the image's bottom-left corner, as GL expects.
+//   * Cubemaps: face images are uploaded top row first, as the GL cube map
+//     convention (GL 4.5 spec, table 8.19) and every "px nx py ny pz nz" face
+//     set expect. A panorama converts so that sampling the cubemap with a
+//     world direction d returns the panorama's colour in direction d; the
+//     panorama's centre looks along -Z, its right quarter along +X, top is +Y.
 //
 // Usage:
 //   marea::gl::Texture rock = marea::gl::Texture::load_2d("rock.png", log);
 //   marea::gl::Texture sky  = marea::gl::Texture::load_environment("sky.hdr", log);
+//   if (sky.fallback()) { /* use the procedural sky; sky.error()->message says why */ }
 //   glBindTextureUnit(0, rock.id());
 //
-// Thread safety: GL thread only.
+// Thread safety: the Texture functions need the GL thread (a current
+// context). load_image(), detect_image_format() and the equirect functions
+// are GL-free and may run on any thread.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,44 +53,118 @@
 
 namespace marea::gl {
 
+// Image formats marea decodes (by content signature).
+enum class ImageFormat { unknown, bmp, png, jpeg, tga, hdr };
+const char* to_string(ImageFormat format);  // "BMP", "PNG", "JPEG", "TGA", "HDR", "unknown"
+
+// The format a file's bytes announce (signature, or a strictly checked TGA
+// header); unknown when none matches. GL-free.
+ImageFormat detect_image_format(std::span<const unsigned char> bytes);
+// The format a file name suggests (.bmp .png .jpg/.jpeg .tga .hdr, any case).
+ImageFormat format_from_extension(const std::filesystem::path& path);
+
+// Largest width or height accepted, in texels (also bounded by the driver's
+// GL_MAX_TEXTURE_SIZE when uploading).
+inline constexpr int kMaxImageSize = 16384;
+
 // A decoded image in memory, GL-free. Float RGBA for HDR sources, else
 // 8-bit RGBA; rows top to bottom.
 struct Image {
   int width = 0, height = 0;
   bool is_float = false;
-  std::vector<unsigned char> rgba8;  // width*height*4 when !is_float
-  std::vector<float> rgba32f;        // width*height*4 when is_float
+  std::vector<unsigned char> rgba8;           // width*height*4 when !is_float
+  std::vector<float> rgba32f;                 // width*height*4 when is_float (linear radiance)
+  ImageFormat format = ImageFormat::unknown;  // what the file contained
 };
-// Decodes an image file. Errors: "texture.file_missing",
-// "texture.unsupported_format", "texture.corrupt", "texture.zero_size".
+// Decodes an image file. Errors (Error::id):
+//   "texture.file_missing"       no such path
+//   "texture.not_a_file"         a directory (or device, socket...) was given
+//   "texture.read_failed"        exists but cannot be read
+//   "texture.zero_size"          empty file, or a header claiming 0 width/height
+//   "texture.too_large"          a side > kMaxImageSize
+//   "texture.unsupported_format" text, GIF, TIFF, ... or unknown bytes with no image extension
+//   "texture.truncated"          the file ends before the data its header promises
+//   "texture.corrupt"            a known format that does not decode, or
+//                                unknown bytes under an image extension
+// Each message names the file and the reason. Never logs (no Logger).
+// Thread safety: any thread.
 Result<Image> load_image(const std::filesystem::path& path);
 
 struct TextureOptions {
-  bool mipmaps = true;
-  bool srgb = true;           // 8-bit colour images are sRGB-encoded
-  float max_anisotropy = 8;   // clamped to what the driver offers; 1 = off
+  bool mipmaps = true;       // full chain, trilinear filtering
+  bool srgb = true;          // 8-bit colour images are sRGB-encoded (GL_SRGB8_ALPHA8); false: GL_RGBA8
+  bool hdr_float32 = false;  // HDR images as GL_RGBA32F instead of GL_RGBA16F
+  bool flip_y = true;        // 2D only: first uploaded row = image's bottom row
+  float max_anisotropy = 8;  // clamped to what the driver offers; 1 = off
 };
 
 // Cube faces in GL order: +X, -X, +Y, -Y, +Z, -Z (file names px nx py ny pz nz).
 inline constexpr std::array<const char*, 6> kCubeFaceNames = {"px", "nx", "py", "ny", "pz", "nz"};
+// Human names for messages: "+X", "-X", ...
+inline constexpr std::array<const char*, 6> kCubeFaceAxes = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+
+// --- Panorama to cube faces, on the CPU (GL-free, deterministic) ---------
+
+struct Direction {
+  double x = 0, y = 0, z = 0;
+};
+// Unit direction through face coordinates (s, t) in [0,1]^2 of cube face
+// `face` (0..5, kCubeFaceNames order), t = 0 at the face image's first
+// (top) row, per the GL cube map convention (GL 4.5 spec, table 8.19).
+Direction cube_face_direction(int face, double s, double t);
+// The inverse: which face a direction selects (largest |component|, ties
+// resolved in +X.. order) and its (s, t). `d` need not be normalised, must be nonzero.
+struct CubeFaceCoord {
+  int face = 0;
+  double s = 0, t = 0;
+};
+CubeFaceCoord cube_face_coord(const Direction& d);
+// Equirectangular coordinates (u right, v down, both in [0,1]) of a direction
+// and back: u = 0.5 looks along -Z, u = 0.75 along +X, v = 0 is +Y.
+void direction_to_equirect(const Direction& d, double& u, double& v);
+Direction equirect_to_direction(double u, double v);
+// Resamples a panorama (any size; 2:1 expected) into six face_size^2 faces,
+// kCubeFaceNames order, bilinear with horizontal wrap. Keeps is_float.
+// Precondition (asserted): panorama non-empty, 1 <= face_size <= kMaxImageSize.
+std::array<Image, 6> equirect_to_cube_faces(const Image& panorama, int face_size);
 
 class Texture {
  public:
   Texture() = default;
   Texture(GlObject object, unsigned target, int width, int height, bool fallback, std::optional<Error> error);
 
+  // A 2D texture (GL_TEXTURE_2D, immutable storage). Errors: those of
+  // load_image(), and "texture.too_large" past GL_MAX_TEXTURE_SIZE; on error
+  // the result is fallback_2d() with error() set, and the error is logged.
   static Texture load_2d(const std::filesystem::path& path, const Logger& log, const TextureOptions& options = {});
-  // Six face files, in kCubeFaceNames order. Faces must be square and of one size.
+  // An already decoded image (e.g. generated). `name` is used in messages.
+  static Texture from_image(const Image& image, const std::string& name, const Logger& log,
+                            const TextureOptions& options = {});
+  // Six face files, in kCubeFaceNames order. Faces must all load, be square,
+  // of one size and one kind (all 8-bit or all HDR). Errors: those of
+  // load_image() (message prefixed with the face), "texture.cube_face_not_square",
+  // "texture.cube_face_mismatch"; the message names the offending face file.
+  // On error: fallback_cubemap() with error() set, logged.
   static Texture load_cubemap(const std::array<std::filesystem::path, 6>& faces, const Logger& log,
                               const TextureOptions& options = {});
+  // Six decoded faces (kCubeFaceNames order); `names` for messages.
+  static Texture cubemap_from_images(const std::array<Image, 6>& faces, const std::array<std::string, 6>& names,
+                                     const Logger& log, const TextureOptions& options = {});
   // An equirectangular (2:1) panorama resampled to a cubemap of face_size.
+  // Not 2:1: warning "texture.equirect_aspect", still converted. face_size
+  // outside [1, kMaxImageSize]: "texture.invalid_parameter".
   static Texture load_equirect_cubemap(const std::filesystem::path& path, int face_size, const Logger& log,
                                        const TextureOptions& options = {});
   // A user environment: a panorama file (.hdr/.png/.jpg/...) or a folder of
-  // six faces named px nx py ny pz nz with any supported extension.
+  // six faces named px nx py ny pz nz with any supported extension (a face
+  // absent: "texture.cube_face_missing"; several candidates for one face:
+  // warning "texture.cube_face_ambiguous", the first of hdr png tga bmp jpg
+  // jpeg wins). A missing path: "texture.file_missing".
   static Texture load_environment(const std::filesystem::path& path, const Logger& log, int face_size = 512);
 
-  // Visible fallbacks, also used internally.
+  // Visible fallbacks, also used internally: a 64x64 magenta/black checker
+  // (8x8 texel cells), and a cubemap of 16x16 faces in a grey/magenta
+  // checker. fallback() is true, error() empty.
   static Texture fallback_2d();
   static Texture fallback_cubemap();
 
@@ -76,6 +174,7 @@ class Texture {
   int height() const { return height_; }
   bool fallback() const { return fallback_; }
   const std::optional<Error>& error() const { return error_; }
+  explicit operator bool() const { return object_.id() != 0; }
 
  private:
   GlObject object_;

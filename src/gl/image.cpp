@@ -1,0 +1,409 @@
+// Image decoding, GL-free: the file checks, the format signature, a header
+// probe that finds zero-sized, absurd and truncated files before stb_image
+// sees them, then stb_image for the pixels (BMP, PNG, JPEG, TGA, HDR).
+//
+// Why probe the headers ourselves: stb_image reads zeros past the end of a
+// buffer, so a truncated JPEG or RLE TGA "decodes" into a half-black image,
+// and its error strings do not say which file or what is wrong. The probe
+// also lets the extension be a hint only: the content decides the format.
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include "marea/gl/texture.hpp"
+
+namespace marea::gl {
+namespace {
+
+using Bytes = std::span<const unsigned char>;
+
+constexpr const char* kSupported = "supported formats are BMP, PNG, JPEG, TGA and HDR (Radiance)";
+
+Error make_error(const char* id, const std::filesystem::path& path, const std::string& reason) {
+  return Error{id, "image '" + path.string() + "': " + reason};
+}
+
+bool starts_with(Bytes b, const char* sig, size_t n) { return b.size() >= n && std::memcmp(b.data(), sig, n) == 0; }
+
+uint32_t be32(Bytes b, size_t at) {
+  return (uint32_t{b[at]} << 24) | (uint32_t{b[at + 1]} << 16) | (uint32_t{b[at + 2]} << 8) | uint32_t{b[at + 3]};
+}
+uint32_t be16(Bytes b, size_t at) { return (uint32_t{b[at]} << 8) | uint32_t{b[at + 1]}; }
+uint32_t le16(Bytes b, size_t at) { return uint32_t{b[at]} | (uint32_t{b[at + 1]} << 8); }
+uint32_t le32(Bytes b, size_t at) { return le16(b, at) | (le16(b, at + 2) << 16); }
+
+bool plausible_tga(Bytes b) {
+  // TGA has no magic number: accept only a header whose every field is one
+  // of the values the format defines (Truevision TGA 2.0 spec, "Header").
+  if (b.size() < 18) return false;
+  const unsigned cmap_type = b[1], type = b[2], cmap_entry = b[7], bpp = b[16], desc = b[17];
+  if (cmap_type > 1) return false;
+  if (type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) return false;
+  if ((type == 1 || type == 9) && cmap_type != 1) return false;
+  if (cmap_type == 1 && cmap_entry != 15 && cmap_entry != 16 && cmap_entry != 24 && cmap_entry != 32) return false;
+  if (bpp != 8 && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) return false;
+  if ((desc & 0xC0) != 0) return false;  // interleaving: obsolete, never written
+  return true;
+}
+
+// A name for formats we recognise but do not decode; nullptr when unknown.
+const char* unsupported_signature(Bytes b) {
+  if (starts_with(b, "GIF87a", 6) || starts_with(b, "GIF89a", 6)) return "a GIF image";
+  if (starts_with(b, "II*\0", 4) || starts_with(b, "MM\0*", 4)) return "a TIFF image";
+  if (b.size() >= 12 && starts_with(b, "RIFF", 4) && std::memcmp(b.data() + 8, "WEBP", 4) == 0) return "a WebP image";
+  if (starts_with(b, "8BPS", 4)) return "a Photoshop (PSD) image";
+  if (starts_with(b, "\x76\x2f\x31\x01", 4)) return "an OpenEXR image";
+  if (starts_with(b, "\xabKTX", 4)) return "a KTX texture";
+  if (starts_with(b, "DDS ", 4)) return "a DDS texture";
+  if (starts_with(b, "qoif", 4)) return "a QOI image";
+  if (starts_with(b, "\0\0\0\x0cjP  ", 8)) return "a JPEG 2000 image";
+  if (b.size() >= 12 && std::memcmp(b.data() + 4, "ftyp", 4) == 0) return "an ISO media file (HEIF/AVIF/MP4)";
+  if (starts_with(b, "\0\0\1\0", 4)) return "a Windows icon (ICO)";
+  if (starts_with(b, "PK\3\4", 4)) return "a ZIP archive";
+  if (starts_with(b, "%PDF", 4)) return "a PDF document";
+  if (b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && (b[2] == '\n' || b[2] == ' ' || b[2] == '\r'))
+    return "a PNM/PAM image";
+  return nullptr;
+}
+
+bool looks_like_text(Bytes b) {
+  const size_t n = std::min<size_t>(b.size(), 512);
+  for (size_t i = 0; i < n; ++i) {
+    const unsigned c = b[i];
+    const bool control = c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v';
+    if (control || c == 0x7f) return false;
+  }
+  return n > 0;
+}
+
+std::string hex_prefix(Bytes b) {
+  std::string s;
+  char buf[4];
+  for (size_t i = 0; i < std::min<size_t>(b.size(), 8); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%02X", i ? " " : "", b[i]);
+    s += buf;
+  }
+  return s;
+}
+
+std::string dims(uint64_t w, uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+struct Probe {
+  uint64_t width = 0, height = 0;
+};
+
+// Header probes: the size the header claims, or the reason the file is
+// truncated ("texture.truncated") or malformed ("texture.corrupt").
+Result<Probe> probe_png(Bytes b, const std::filesystem::path& path) {
+  // PNG spec 5.3: 8-byte signature, then chunks (length, type, data, CRC);
+  // IHDR first, IEND last.
+  if (b.size() < 33)
+    return make_error("texture.truncated", path, "PNG ends inside its header (" + std::to_string(b.size()) + " bytes)");
+  if (be32(b, 8) != 13 || std::memcmp(b.data() + 12, "IHDR", 4) != 0)
+    return make_error("texture.corrupt", path, "PNG does not start with an IHDR chunk");
+  Probe p{be32(b, 16), be32(b, 20)};
+  size_t at = 8;
+  while (true) {
+    if (at + 8 > b.size())
+      return make_error("texture.truncated", path,
+                        "PNG ends at byte " + std::to_string(b.size()) + " before its IEND chunk");
+    const uint64_t length = be32(b, at);
+    const std::string type(reinterpret_cast<const char*>(b.data() + at + 4), 4);
+    if (length > 0x7fffffffu) return make_error("texture.corrupt", path, "PNG chunk '" + type + "' has a bad length");
+    if (at + 12 + length > b.size())
+      return make_error("texture.truncated", path,
+                        "PNG chunk '" + type + "' at byte " + std::to_string(at) + " needs " +
+                            std::to_string(12 + length) + " bytes, the file ends " + std::to_string(b.size() - at) +
+                            " bytes after it starts");
+    if (type == "IEND") break;
+    at += 12 + length;
+  }
+  return p;
+}
+
+Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
+  // JPEG (ITU T.81, B.1): markers FF xx; segments carry a 16-bit length;
+  // the frame header SOFn holds height then width; the file ends with EOI
+  // (FF D9). Inside entropy-coded data FF is stuffed as FF 00, so an FF D9
+  // after the first scan can only be the real EOI.
+  size_t at = 2;
+  std::optional<Probe> frame;
+  while (true) {
+    while (at < b.size() && b[at] != 0xFF) ++at;  // tolerate junk between segments
+    while (at < b.size() && b[at] == 0xFF) ++at;  // fill bytes
+    if (at >= b.size())
+      return make_error("texture.truncated", path,
+                        "JPEG ends at byte " + std::to_string(b.size()) +
+                            (frame ? " before its first scan" : " before its frame header"));
+    const unsigned marker = b[at++];
+    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
+    if (marker == 0xD9) return make_error("texture.corrupt", path, "JPEG ends (EOI) before any scan");
+    if (at + 2 > b.size()) return make_error("texture.truncated", path, "JPEG ends inside a segment header");
+    const size_t length = be16(b, at);
+    if (length < 2) return make_error("texture.corrupt", path, "JPEG segment with a bad length");
+    if (at + length > b.size())
+      return make_error("texture.truncated", path,
+                        "JPEG segment at byte " + std::to_string(at - 2) + " needs " + std::to_string(length) +
+                            " bytes, the file ends " + std::to_string(b.size() - at) + " bytes later");
+    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (sof) {
+      if (length < 8) return make_error("texture.corrupt", path, "JPEG frame header too short");
+      frame = Probe{be16(b, at + 5), be16(b, at + 3)};
+    }
+    at += length;
+    if (marker == 0xDA) break;  // start of scan: entropy-coded data follows
+  }
+  if (!frame) return make_error("texture.corrupt", path, "JPEG has a scan but no frame header");
+  for (size_t i = at; i + 1 < b.size(); ++i)
+    if (b[i] == 0xFF && b[i + 1] == 0xD9) return *frame;
+  return make_error("texture.truncated", path,
+                    "JPEG has no end-of-image marker (FF D9): the file stops inside its image data at byte " +
+                        std::to_string(b.size()));
+}
+
+Result<Probe> probe_bmp(Bytes b, const std::filesystem::path& path) {
+  // BMP: 14-byte file header (pixel offset at 10), then a DIB header whose
+  // size tells its kind: 12 = OS/2 core (16-bit sizes), >= 40 = Windows.
+  if (b.size() < 26)
+    return make_error("texture.truncated", path, "BMP ends inside its header (" + std::to_string(b.size()) + " bytes)");
+  const uint32_t offset = le32(b, 10), dib = le32(b, 14);
+  Probe p;
+  uint32_t bpp = 0, compression = 0;
+  if (dib == 12) {
+    p = Probe{le16(b, 18), le16(b, 20)};
+    bpp = le16(b, 24);
+  } else {
+    if (b.size() < 34) return make_error("texture.truncated", path, "BMP ends inside its header");
+    const auto w = static_cast<int32_t>(le32(b, 18)), h = static_cast<int32_t>(le32(b, 22));
+    if (w < 0) return make_error("texture.corrupt", path, "BMP header gives a negative width " + std::to_string(w));
+    p = Probe{static_cast<uint64_t>(w), h < 0 ? uint64_t(-int64_t{h}) : uint64_t(h)};  // h < 0: top-down rows
+    bpp = le16(b, 28);
+    compression = le32(b, 30);
+  }
+  if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24 && bpp != 32)
+    return make_error("texture.corrupt", path, "BMP header gives " + std::to_string(bpp) + " bits per pixel");
+  if (compression == 0 || compression == 3) {  // BI_RGB, BI_BITFIELDS: rows padded to 4 bytes
+    const uint64_t row = (uint64_t{bpp} * p.width + 31) / 32 * 4;
+    const uint64_t need = uint64_t{offset} + row * p.height;
+    if (p.width != 0 && p.height != 0 && p.width <= kMaxImageSize && p.height <= kMaxImageSize && need > b.size())
+      return make_error("texture.truncated", path,
+                        "BMP of " + dims(p.width, p.height) + " needs " + std::to_string(need) +
+                            " bytes, the file has " + std::to_string(b.size()));
+  }
+  return p;
+}
+
+Result<Probe> probe_tga(Bytes b, const std::filesystem::path& path) {
+  const Probe p{le16(b, 12), le16(b, 14)};
+  const unsigned type = b[2], bpp = b[16];
+  const uint64_t pixel_bytes = (bpp + 7) / 8;
+  uint64_t at = 18 + uint64_t{b[0]} + (b[1] ? uint64_t{le16(b, 5)} * ((b[7] + 7u) / 8u) : 0);
+  const uint64_t count = p.width * p.height;
+  if (count == 0) return p;
+  if (type < 9) {  // uncompressed
+    const uint64_t need = at + count * pixel_bytes;
+    if (need > b.size())
+      return make_error("texture.truncated", path,
+                        "TGA of " + dims(p.width, p.height) + " needs " + std::to_string(need) +
+                            " bytes, the file has " + std::to_string(b.size()));
+    return p;
+  }
+  // Run-length packets (TGA 2.0 spec): header byte, then one pixel (run) or
+  // n pixels (raw); walk them to see the data covers width*height pixels.
+  uint64_t pixels = 0;
+  while (pixels < count) {
+    if (at >= b.size()) break;
+    const unsigned h = b[at++];
+    const uint64_t n = (h & 0x7Fu) + 1u;
+    at += (h & 0x80u) ? pixel_bytes : n * pixel_bytes;
+    pixels += n;
+  }
+  if (pixels < count || at > b.size())
+    return make_error("texture.truncated", path,
+                      "run-length TGA of " + dims(p.width, p.height) + " ends after " +
+                          std::to_string(std::min(pixels, count)) + " of its " + std::to_string(count) + " pixels");
+  return p;
+}
+
+Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
+  // Radiance RGBE (Ward, Graphics Gems II): text header lines, an empty
+  // line, then the resolution string "-Y <height> +X <width>".
+  size_t at = 0;
+  bool blank = false;
+  while (at < b.size() && at < 65536) {
+    size_t end = at;
+    while (end < b.size() && b[end] != '\n') ++end;
+    if (end >= b.size()) break;
+    const std::string line(reinterpret_cast<const char*>(b.data() + at), end - at);
+    at = end + 1;
+    if (!blank) {
+      if (line.empty())
+        blank = true;
+      else if (line.rfind("FORMAT=", 0) == 0 && line != "FORMAT=32-bit_rle_rgbe")
+        return make_error("texture.unsupported_format", path, "Radiance HDR with " + line + " (only 32-bit_rle_rgbe)");
+      continue;
+    }
+    long long h = -1, w = -1;
+    char ys = 0, xs = 0;
+    if (std::sscanf(line.c_str(), "%cY %lld %cX %lld", &ys, &h, &xs, &w) != 4 || ys != '-' || xs != '+')
+      return make_error("texture.corrupt", path, "Radiance HDR resolution line '" + line + "' is not '-Y <h> +X <w>'");
+    if (w < 0 || h < 0) return make_error("texture.corrupt", path, "Radiance HDR has a negative size");
+    if (at >= b.size() && w > 0 && h > 0)
+      return make_error("texture.truncated", path, "Radiance HDR has a header but no pixel data");
+    return Probe{static_cast<uint64_t>(w), static_cast<uint64_t>(h)};
+  }
+  return make_error("texture.truncated", path, "Radiance HDR ends inside its header");
+}
+
+}  // namespace
+
+const char* to_string(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::bmp:
+      return "BMP";
+    case ImageFormat::png:
+      return "PNG";
+    case ImageFormat::jpeg:
+      return "JPEG";
+    case ImageFormat::tga:
+      return "TGA";
+    case ImageFormat::hdr:
+      return "HDR";
+    case ImageFormat::unknown:
+      break;
+  }
+  return "unknown";
+}
+
+ImageFormat detect_image_format(std::span<const unsigned char> b) {
+  if (starts_with(b, "\x89PNG\r\n\x1a\n", 8)) return ImageFormat::png;
+  if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return ImageFormat::jpeg;
+  if (starts_with(b, "#?RADIANCE", 10) || starts_with(b, "#?RGBE", 6)) return ImageFormat::hdr;
+  if (starts_with(b, "BM", 2) && b.size() >= 18) {
+    // "BM" alone is weak: require a known DIB header size (12, 40, 52, 56, 64, 108, 124).
+    const uint32_t dib = le32(b, 14);
+    if (dib == 12 || dib == 40 || dib == 52 || dib == 56 || dib == 64 || dib == 108 || dib == 124)
+      return ImageFormat::bmp;
+  }
+  if (plausible_tga(b)) return ImageFormat::tga;
+  return ImageFormat::unknown;
+}
+
+ImageFormat format_from_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".bmp" || ext == ".dib") return ImageFormat::bmp;
+  if (ext == ".png") return ImageFormat::png;
+  if (ext == ".jpg" || ext == ".jpeg" || ext == ".jpe" || ext == ".jfif") return ImageFormat::jpeg;
+  if (ext == ".tga" || ext == ".targa") return ImageFormat::tga;
+  if (ext == ".hdr" || ext == ".rgbe" || ext == ".pic") return ImageFormat::hdr;
+  return ImageFormat::unknown;
+}
+
+Result<Image> load_image(const std::filesystem::path& path) {
+  // Check the path: exists, a regular file, not empty, not absurd.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return make_error("texture.file_missing", path, "no such file");
+  if (std::filesystem::is_directory(status))
+    return make_error("texture.not_a_file", path, "is a directory, an image file was expected");
+  if (!std::filesystem::is_regular_file(status))
+    return make_error("texture.not_a_file", path, "is not a regular file (device, socket or pipe)");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return make_error("texture.read_failed", path, "cannot read its size: " + ec.message());
+  if (size == 0) return make_error("texture.zero_size", path, "file is empty (0 bytes)");
+  if (size > static_cast<uintmax_t>(INT_MAX))
+    return make_error("texture.too_large", path, "file of " + std::to_string(size) + " bytes is over the 2 GiB limit");
+
+  // Read it whole.
+  std::vector<unsigned char> data(static_cast<size_t>(size));
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return make_error("texture.read_failed", path, "cannot open for reading (permissions?)");
+    in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+    if (in.gcount() != static_cast<std::streamsize>(data.size()))
+      return make_error("texture.read_failed", path,
+                        "read " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
+  }
+  const Bytes bytes(data);
+
+  // Identify the format by content; the extension only words the error.
+  const ImageFormat format = detect_image_format(bytes);
+  const ImageFormat named = format_from_extension(path);
+  if (format == ImageFormat::unknown) {
+    if (const char* what = unsupported_signature(bytes))
+      return make_error("texture.unsupported_format", path, std::string("is ") + what + "; " + kSupported);
+    if (looks_like_text(bytes))
+      return make_error("texture.unsupported_format", path, std::string("is a text file, not an image; ") + kSupported);
+    if (named != ImageFormat::unknown)
+      return make_error("texture.corrupt", path,
+                        std::string("named as ") + to_string(named) +
+                            " but its content is no known image (first bytes " + hex_prefix(bytes) + ")");
+    return make_error("texture.unsupported_format", path,
+                      "unknown binary content (first bytes " + hex_prefix(bytes) + "); " + kSupported);
+  }
+
+  // Probe the header: size claims and truncation, before decoding.
+  Result<Probe> probe = [&]() -> Result<Probe> {
+    switch (format) {
+      case ImageFormat::png:
+        return probe_png(bytes, path);
+      case ImageFormat::jpeg:
+        return probe_jpeg(bytes, path);
+      case ImageFormat::bmp:
+        return probe_bmp(bytes, path);
+      case ImageFormat::tga:
+        return probe_tga(bytes, path);
+      case ImageFormat::hdr:
+        return probe_hdr(bytes, path);
+      case ImageFormat::unknown:
+        break;
+    }
+    return make_error("texture.corrupt", path, "unknown format");
+  }();
+  if (!probe) return probe.error();
+  const std::string kind = to_string(format);
+  if (probe->width == 0 || probe->height == 0)
+    return make_error("texture.zero_size", path,
+                      kind + " header claims a size of " + dims(probe->width, probe->height));
+  if (probe->width > kMaxImageSize || probe->height > kMaxImageSize)
+    return make_error("texture.too_large", path,
+                      kind + " header claims " + dims(probe->width, probe->height) + ", over the limit of " +
+                          std::to_string(kMaxImageSize) + " per side");
+
+  // Decode to RGBA (stb_image: float for Radiance, 8-bit for the rest; 16-bit PNGs are reduced to 8).
+  Image image;
+  image.format = format;
+  int w = 0, h = 0, channels = 0;
+  const int length = static_cast<int>(data.size());
+  if (format == ImageFormat::hdr) {
+    float* pixels = stbi_loadf_from_memory(data.data(), length, &w, &h, &channels, 4);
+    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    image.is_float = true;
+    image.rgba32f.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+    stbi_image_free(pixels);
+  } else {
+    unsigned char* pixels = stbi_load_from_memory(data.data(), length, &w, &h, &channels, 4);
+    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    image.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
+    stbi_image_free(pixels);
+  }
+  if (uint64_t(w) != probe->width || uint64_t(h) != probe->height)
+    return make_error("texture.corrupt", path,
+                      kind + " header says " + dims(probe->width, probe->height) + " but decodes to " + dims(w, h));
+  image.width = w;
+  image.height = h;
+  return image;
+}
+
+}  // namespace marea::gl

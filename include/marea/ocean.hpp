@@ -1,0 +1,177 @@
+// marea/ocean.hpp -- the FFT ocean of the thesis (ch. 2.6, 3.1) after
+// Tessendorf (2001), "Simulating Ocean Water": several cascades of random
+// Gaussian wave amplitudes drawn from a measured spectrum (marea/spectrum.hpp),
+// evolved in time with the dispersion relation and synthesised by inverse
+// FFTs into height, choppy displacement, slopes and the Jacobian of the
+// displaced surface; plus camera-independent height/normal/velocity queries
+// of that displaced surface for buoyancy and gameplay.
+//
+// What it does NOT do: no GPU, no rendering, no meshes, no foam
+// accumulation over time, no interaction with objects (the 2D fluid does
+// that). Queries answer at the time of the last update(); to ask about
+// another time, update() to it first.
+//
+// Model (docs/ocean.md has the details and the measured numbers):
+//   * cascade c has a square periodic patch of side L_c metres sampled by
+//     n x n texels; texel (i, j) lies at rest position (i, j) * L_c / n;
+//   * it keeps only the wavenumbers |k| in its band [k_lo_c, k_hi_c); the
+//     bands of consecutive cascades meet exactly, so energy is neither
+//     double counted nor missing;
+//   * amplitudes a(k) = (xi_r + i xi_i)/2 * sqrt(F(k) dk^2) with
+//     F = directional_spectrum_k and dk = 2 pi / L_c, so Var(h) = m0 of the
+//     band (the 1/2 inside the root is what the Hermitian evolution needs:
+//     each bin's energy appears at k and at -k);
+//   * evolution (the brief's corrected Eq. 12, Hermitian by construction):
+//     h~(k,t) = a(k) e^{-i w t} + conj(a(-k)) e^{+i w t}, w = w(|k|, depth);
+//     with the inverse FFT's e^{+i k.x} this makes the energy F(k) travel
+//     toward +k, i.e. the direction the spectrum says (the brief writes the
+//     same formula with t -> -t, whose waves run against the wind);
+//   * displacement D = sum -i k/|k| h~ e^{ik.x}, slopes sum i k h~ e^{ik.x};
+//     the surface point above rest position x0 is
+//     P(x0) = (x0 + lambda Dx, h, z0 + lambda Dz).
+//
+// Usage:
+//   marea::OceanDesc desc{.spectrum = {.type = marea::SpectrumType::jonswap,
+//                                      .wind_speed_mps = 12, .fetch_km = 100},
+//                         .resolution = 256, .seed = 7};
+//   auto ocean = marea::Ocean::create(desc, log);     // Result<Ocean>
+//   if (!ocean) return;
+//   ocean->update(t_s);                                // all cascades at t
+//   const marea::CascadeFields& f = ocean->fields(0);  // n*n floats each
+//   marea::SurfaceSample s = ocean->query(x_m, z_m);   // height, normal, velocity
+//
+// Thread safety: an Ocean is not safe to update() from two threads; after
+// update() returns, const member functions (fields, query) may be called
+// from several threads at once.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "marea/log.hpp"
+#include "marea/result.hpp"
+#include "marea/spectrum.hpp"
+
+namespace marea {
+
+inline constexpr int kMaxCascades = 8;
+
+// Default patch sizes: 1000 m divided by successive powers of e^(5/3)
+// (about 5.29), a transcendental ratio, so no two cascades ever tile with a
+// common short period: 1000, 188.9, 35.7, 6.74, 1.27, 0.24, 0.045, 0.0085 m.
+std::array<double, kMaxCascades> default_patch_sizes_m();
+
+struct OceanDesc {
+  SpectrumDesc spectrum;  // the sea (wind, fetch, depth, spreading, swell)
+  int resolution = 256;   // n, texels per cascade side: power of two, 16..2048
+  int cascade_count = 4;  // 1..kMaxCascades
+  // Patch side of each cascade in metres, largest first, strictly
+  // decreasing. Empty = default_patch_sizes_m() (the first cascade_count).
+  std::vector<double> patch_sizes_m;
+  double choppiness = 1.0;  // lambda of x + lambda D; 0 = no horizontal motion, >= 0
+  uint64_t seed = 1;        // random amplitudes; same seed -> same sea
+  unsigned threads = 1;     // worker threads for the update (counting the caller); 0 = all cores
+  bool velocity = true;     // also synthesise dP/dt (2 more FFTs) for velocity queries
+};
+
+// Ok, or "ocean.bad_parameter" naming the field, its value and the valid
+// range; spectrum problems are reported as "spectrum.bad_parameter".
+// @thread_safety any thread.
+Result<void> validate(const OceanDesc& desc);
+
+// The band of wavenumbers one cascade keeps.
+struct CascadeBand {
+  double patch_size_m = 0;     // L
+  double dk_rad_per_m = 0;     // bin spacing 2 pi / L
+  double k_min_rad_per_m = 0;  // kept: k_min <= |k| < k_max (and k != 0)
+  double k_max_rad_per_m = 0;
+  int bins = 0;  // number of bins inside the band
+};
+
+// The bands of `desc` (without building an Ocean). Boundary between
+// cascades c and c+1: the geometric mean of c's Nyquist wavenumber
+// pi n / L_c and c+1's bin spacing 2 pi / L_{c+1}; the last band ends at its
+// own Nyquist wavenumber (the circle inscribed in the square of bins).
+// Requires validate(desc) to succeed.
+std::vector<CascadeBand> cascade_bands(const OceanDesc& desc);
+
+// The synthesised fields of one cascade at the time of the last update.
+// Each vector holds n*n floats, row-major, texel (i, j) at [j * n + i],
+// rest position (i, j) * L / n, periodic. Lengths in metres; lambda applied.
+struct CascadeFields {
+  std::vector<float> height;          // h
+  std::vector<float> displacement_x;  // lambda Dx, horizontal offset of the surface point
+  std::vector<float> displacement_z;  // lambda Dz
+  std::vector<float> slope_x;         // dh/dx0 (rest coordinates)
+  std::vector<float> slope_z;         // dh/dz0
+  std::vector<float> ddx_dx;          // lambda dDx/dx0
+  std::vector<float> ddz_dz;          // lambda dDz/dz0
+  std::vector<float> ddx_dz;          // lambda dDx/dz0 (= lambda dDz/dx0)
+  std::vector<float> jacobian;        // (1 + ddx_dx)(1 + ddz_dz) - ddx_dz^2; < 0 where crests fold
+  // Only with OceanDesc::velocity, else empty: dP/dt of the surface point, m/s.
+  std::vector<float> velocity_x;
+  std::vector<float> velocity_y;
+  std::vector<float> velocity_z;
+};
+
+// One answer of a surface query.
+struct SurfaceSample {
+  double height_m = 0;                    // surface elevation above world (x, z)
+  std::array<double, 3> normal{0, 1, 0};  // unit normal of the displaced surface, y up
+  std::array<double, 3> velocity_mps{};   // velocity of the water particle at the surface (dP/dt)
+  double height_rate_mps = 0;             // d height / dt at the fixed world (x, z)
+  double rest_x_m = 0, rest_z_m = 0;      // x0: the rest position displaced onto (x, z)
+  double residual_m = 0;                  // |x0 + lambda D(x0) - x| left by the inversion
+  int iterations = 0;                     // Newton steps taken
+  double jacobian = 1;                    // of the summed displacement at x0
+};
+
+struct QueryPoint {
+  double x_m = 0, z_m = 0;
+};
+
+class Ocean {
+ public:
+  // Validates `desc`, draws the amplitudes and synthesises t = 0.
+  // @errors "ocean.bad_parameter", "spectrum.bad_parameter", "fft.bad_size".
+  // @thread_safety any thread; the Ocean it returns is the caller's.
+  static Result<Ocean> create(const OceanDesc& desc, const Logger& log = {});
+  Ocean(Ocean&&) noexcept;
+  Ocean& operator=(Ocean&&) noexcept;
+  ~Ocean();
+
+  const OceanDesc& desc() const;  // with patch_sizes_m filled in
+  int resolution() const;
+  int cascade_count() const;
+  const CascadeBand& band(int cascade) const;
+
+  // Synthesises every cascade at time t (s, double precision; phases are
+  // reduced modulo 2 pi in double, so t = 1e6 s is as exact as t = 1 s).
+  // Deterministic: the same desc gives bit-identical fields for any number
+  // of threads. @thread_safety not concurrent with any other call.
+  void update(double time_s);
+  double time_s() const;
+
+  const CascadeFields& fields(int cascade) const;
+
+  // The displaced surface above world (x, z) at time_s(): inverts
+  // x0 + lambda D(x0) = x by Newton's method on the summed cascades
+  // (Catmull-Rom bicubic sampling of the periodic fields), then samples
+  // height, normal and velocity at x0. Accuracy: docs/ocean.md.
+  // @thread_safety concurrent calls are fine (const).
+  SurfaceSample query(double x_m, double z_m) const;
+  // Batch form: out.size() must equal points.size(); uses the Ocean's
+  // worker threads. @thread_safety not concurrent with update().
+  void query(std::span<const QueryPoint> points, std::span<SurfaceSample> out) const;
+
+  struct Impl;  // opaque; public only so the library's own files can name it
+
+ private:
+  explicit Ocean(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea

@@ -1,0 +1,73 @@
+// cascade.hpp (internal) -- one cascade of the FFT ocean: its random
+// amplitudes, its band of wavenumbers, and the per-frame synthesis
+// (evolve + packed inverse FFTs + unpacking). marea::Ocean owns several.
+//
+// Sizes: n = resolution. Per bin (n*n): a(k) and conj(a(-k)) as
+// complex<float> (16 B), the wave frequency w/(2 pi) as double (8 B). Per
+// frame: 4 (or 5 with velocity) packed n*n complex<float> spectra plus one
+// (n/2+1)*n half spectrum for the last velocity field, transformed in place.
+#pragma once
+
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+#include "marea/fft.hpp"
+#include "marea/ocean.hpp"
+#include "marea/worker_pool.hpp"
+
+namespace marea::detail {
+
+struct CascadeSetup {
+  SpectrumDesc spectrum;
+  int n = 256;
+  double patch_m = 1000;
+  double k_lo = 0;  // rad/m, kept: k_lo <= |k| < k_hi
+  double k_hi = 0;
+  double lambda = 1;
+  uint64_t key = 0;  // random stream key of this cascade
+  bool velocity = true;
+};
+
+class Cascade {
+ public:
+  static Result<Cascade> create(const CascadeSetup& setup, const Logger& log);
+
+  // Synthesises all fields at time t (s).
+  void update(double time_s, WorkerPool* pool);
+
+  // The evolved height spectrum h~(k, t) (n*n, FFT order), for tests that
+  // measure how real the synthesis is.
+  void height_spectrum(double time_s, std::complex<float>* out) const;
+
+  const CascadeFields& fields() const { return fields_; }
+  const CascadeBand& band() const { return band_; }
+  int size() const { return n_; }
+  double patch_m() const { return setup_.patch_m; }
+
+ private:
+  Cascade(const CascadeSetup& setup, Fft2d fft);
+  void init_amplitudes();
+  void evolve_rows(double time_s, size_t row_begin, size_t row_end);
+  void unpack_rows(size_t row_begin, size_t row_end);
+
+  CascadeSetup setup_;
+  int n_ = 0;
+  Fft2d fft_;
+  CascadeBand band_;
+  std::vector<std::complex<float>> a_;  // a(k)
+  std::vector<std::complex<float>> b_;  // conj(a(-k))
+  std::vector<double> cycles_per_s_;    // w(|k|) / (2 pi), Hz
+  std::vector<std::complex<float>> packed_[5];
+  std::vector<std::complex<float>> half_vz_;  // (n/2+1) * n
+  CascadeFields fields_;
+};
+
+// Phase of e^{-i w t} for w = 2 pi f: returns (cos, sin) of 2 pi * frac(f t),
+// the fraction taken in double so that t = 1e6 s keeps ~1e-9 rad.
+struct Phasor {
+  float c = 1, s = 0;
+};
+Phasor phasor_cycles(double cycles_per_s, double time_s);
+
+}  // namespace marea::detail

@@ -1,0 +1,22 @@
+// ocean_impl.hpp (internal) -- the state behind marea::Ocean, shared by
+// ocean.cpp (creation, update) and query.cpp (surface queries).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "cascade.hpp"
+#include "marea/ocean.hpp"
+#include "marea/worker_pool.hpp"
+
+namespace marea {
+
+struct Ocean::Impl {
+  OceanDesc desc;
+  Logger log;
+  std::vector<detail::Cascade> cascades;
+  std::unique_ptr<WorkerPool> pool;  // null when threads == 1
+  double time_s = 0;
+};
+
+}  // namespace marea

@@ -5,20 +5,40 @@
 //
 // What it does NOT do: no random amplitudes, no FFT, no time evolution
 // (that is marea/ocean.hpp). Everything here is a deterministic function of
-// a SpectrumDesc.
+// a SpectrumDesc. It never logs: validate() returns the Error and the caller
+// reports it.
 //
 // Conventions: SI units throughout (m, s, rad, m/s). Horizontal plane is
 // (x, z), y is up. Wind/wave directions are the direction the wind blows
 // TOWARD, measured from +x toward +z, in degrees. g = 9.81 m/s^2.
 //
+// Variance convention (the one thing a synthesis must get right):
+// directional_spectrum_k(desc, kx, kz) is a variance DENSITY in the k-plane,
+// m^2 of surface-height variance per (rad/m)^2, i.e. m^4, so that
+//   m0 = integral over the k-plane of F(kx, kz) dkx dkz   [m^2].
+// An FFT patch of side L_patch has one mode per dk^2 = (2 pi / L_patch)^2, so
+// the variance of the mode k is F(k) dk^2 and Tessendorf's amplitude is
+//   h0(k) = (xi_r + i xi_i) / sqrt(2) * sqrt(F(k) dk^2).
+// Phillips follows the same convention with a DIMENSIONLESS A:
+//   F(k) = A exp(-1/(kL)^2) / k^4 |k.w|^2 exp(-k^2 l^2)    [m^4],
+// whose integral is m0 = A L^2 (pi/4) (1 + against_wind_factor) without the
+// small-wave cut (see docs/spectra.md). Tessendorf's per-mode P_h(k) equals
+// our F(k) dk^2, i.e. A_tessendorf = A (2 pi / L_patch)^2.
+//
+// Calm sea: wind_speed_mps == 0 gives a wind sea of zero energy (every
+// spectrum returns exactly 0, never NaN); a swell, if enabled, remains.
+//
 // Usage:
 //   marea::SpectrumDesc sea{.type = marea::SpectrumType::jonswap,
 //                           .wind_speed_mps = 12, .fetch_km = 100};
 //   if (auto ok = marea::validate(sea); !ok) { report(ok.error()); }
-//   double S = marea::directional_spectrum_k(sea, kx, kz);  // m^4
-//   marea::SeaState st = marea::sea_state(sea);              // Hs, Tp, mss
+//   double F = marea::directional_spectrum_k(sea, kx, kz);   // m^4
+//   marea::SeaState st = marea::sea_state(sea);               // Hs, Tp, mss
 //
-// Thread safety: all functions are pure and thread-safe.
+// Preconditions: every function but validate() expects a desc that passed
+// validate(); an invalid one trips an assertion in debug builds.
+// Thread safety: all functions are pure and thread-safe (the swell's
+// normalisation table is built once, thread-safely, on first use).
 #pragma once
 
 #include <string>
@@ -27,76 +47,144 @@
 
 namespace marea {
 
-inline constexpr double kGravity = 9.81;               // m/s^2
-inline constexpr double kWaterDensity = 1025.0;        // kg/m^3 (sea water)
-inline constexpr double kSurfaceTension = 0.074;       // N/m (water-air)
+inline constexpr double kGravity = 9.81;          // m/s^2
+inline constexpr double kWaterDensity = 1025.0;   // kg/m^3 (sea water)
+inline constexpr double kSurfaceTension = 0.074;  // N/m (water-air)
 
 enum class SpectrumType { phillips, pierson_moskowitz, jonswap, tma };
 enum class Spreading { cos2s, donelan_banner, hasselmann };
+// "phillips", "pierson-moskowitz", "jonswap", "tma"; "cos2s",
+// "donelan-banner", "hasselmann".
 const char* to_string(SpectrumType t);
 const char* to_string(Spreading s);
 
-// A narrow-band swell from a distant storm, added to the wind sea.
+// A narrow-band swell from a distant storm, added to the wind sea: a JONSWAP
+// shape with a high peak enhancement, scaled so that its own variance is
+// (height_m / 4)^2, spread by cos-2s around its own direction.
 struct SwellDesc {
   bool enabled = false;
-  double height_m = 1.0;          // significant wave height of the swell alone
-  double period_s = 12.0;         // peak period
-  double direction_deg = 30.0;    // direction of travel
-  double spreading_s = 40.0;      // cos-2s exponent: large = narrow
+  double height_m = 1.0;        // significant wave height of the swell alone, [0, 30] m
+  double period_s = 12.0;       // peak period, [2, 40] s
+  double direction_deg = 30.0;  // direction of travel (toward), any finite value
+  double spreading_s = 40.0;    // cos-2s exponent: large = narrow, (0, 1000]
+  double peak_gamma = 7.0;      // JONSWAP peak enhancement of the swell, [1, 20]
 };
 
+// Defaults are those of a moderate, fetch-limited North Sea wind sea.
+// Valid ranges are checked by validate() and listed in docs/spectra.md.
 struct SpectrumDesc {
   SpectrumType type = SpectrumType::jonswap;
-  double wind_speed_mps = 10.0;   // U10, wind speed 10 m above the sea
-  double wind_direction_deg = 0.0;
-  double fetch_km = 100.0;        // JONSWAP/TMA: distance over which the wind blows
-  double depth_m = 1000.0;        // water depth (TMA spectrum and dispersion)
-  Spreading spreading = Spreading::donelan_banner;
-  double spreading_s = 10.0;      // cos-2s exponent when spreading == cos2s
-  double jonswap_gamma = 3.3;     // peak enhancement (Hasselmann et al. 1973)
+  double wind_speed_mps = 10.0;                     // U10, wind speed 10 m above the sea, [0, 75] m/s
+  double wind_direction_deg = 0.0;                  // toward, from +x toward +z; any finite value
+  double fetch_km = 100.0;                          // JONSWAP/TMA: distance the wind blows over, (0, 10000] km
+  double depth_m = 1000.0;                          // water depth (TMA spectrum and dispersion), (0, 11000] m
+  Spreading spreading = Spreading::donelan_banner;  // wind sea (not Phillips)
+  double spreading_s = 10.0;                        // cos-2s exponent when spreading == cos2s, (0, 1000]
+  double jonswap_gamma = 3.3;                       // peak enhancement (Hasselmann et al. 1973), [1, 20]
   // Phillips only (thesis Eq. 7-10; Tessendorf 2001 Eq. 40-42):
-  double phillips_amplitude = 1e-3;    // A, dimensionless scale (not physical)
-  double small_wave_cutoff_m = 0.0;    // l in exp(-k^2 l^2); 0 = 1e-3 * L
-  double against_wind_factor = 0.07;   // energy kept for waves against the wind (0..1)
-  bool capillary = false;              // add surface tension to the dispersion
+  double phillips_amplitude = 1e-3;   // A, dimensionless (see the variance convention), [0, 1]
+  double small_wave_cutoff_m = 0.0;   // l in exp(-k^2 l^2), [0, 100] m; 0 = 1e-3 * L
+  double against_wind_factor = 0.07;  // energy kept for waves against the wind, [0, 1]
+  bool capillary = false;             // add surface tension to the dispersion
   SwellDesc swell;
 };
 
-// Ok, or "spectrum.bad_parameter" naming the field, its value and the valid
-// range (NaN, negative, zero or absurd values).
+// Ok, or Error{"spectrum.bad_parameter", "<field> = <value>: <why>; valid
+// range <range>"} for the first bad field: NaN/inf, negative, zero or absurd
+// values (wind > 75 m/s, fetch > 10000 km, depth > 11000 m, gamma < 1, ...).
+// Swell fields are checked only when swell.enabled.
 Result<void> validate(const SpectrumDesc& desc);
 
-// Dispersion relation: omega(k) = sqrt((g k + sigma/rho k^3) tanh(k d)),
-// the capillary term only when `capillary`. k in rad/m, returns rad/s.
+// --- Dispersion -----------------------------------------------------------
+// omega(k) = sqrt((g k + sigma/rho k^3) tanh(k d)) (Lamb 1932, sec. 228 and
+// 267), the capillary term only when `capillary`. k in rad/m, returns rad/s.
+// Safe for any k >= 0 and depth > 0: tanh saturates for huge k d, k = 0
+// gives 0.
 double dispersion_omega(double k, double depth_m, bool capillary = false);
-// d omega / d k (group velocity), m/s.
+// d omega / d k (group velocity), m/s, analytic. At k = 0 returns the
+// shallow-water limit sqrt(g d).
 double dispersion_group_velocity(double k, double depth_m, bool capillary = false);
+// Phase speed omega / k, m/s; sqrt(g d) at k = 0.
+double dispersion_phase_speed(double k, double depth_m, bool capillary = false);
+// Inverse of dispersion_omega: the k >= 0 with omega(k) = omega (omega(k) is
+// strictly increasing), to ~1e-12 relative. omega <= 0 gives 0.
+double dispersion_k(double omega, double depth_m, bool capillary = false);
 
+// --- Spectra ---------------------------------------------------------------
 // Omnidirectional frequency spectrum S(omega) in m^2 s (variance per rad/s),
 // wind sea plus swell. Phillips has no frequency form and is converted from
-// its wavenumber form.
+// its wavenumber form through the dispersion relation (desc.depth_m,
+// desc.capillary).
 double frequency_spectrum(const SpectrumDesc& desc, double omega);
+// The two parts of frequency_spectrum().
+double wind_sea_frequency_spectrum(const SpectrumDesc& desc, double omega);
+double swell_frequency_spectrum(const SpectrumDesc& desc, double omega);
 
-// Directional spreading D(theta; omega), normalised: integral over
-// theta in (-pi, pi] of D = 1. theta is relative to the wind direction.
+// Peak angular frequency of the wind sea model, rad/s: PM 0.877 g/U19.5
+// (= 0.855 g/U10), JONSWAP/TMA 22 (g^2/(U10 F))^(1/3) capped at the PM
+// value; Phillips: the peak of its omnidirectional k-spectrum, k = 1/(sqrt(1.5) L)
+// (without the small-wave cut), mapped through the dispersion. 0 when calm.
+double wind_sea_peak_omega(const SpectrumDesc& desc);
+
+// Kitaigorodskii depth function Phi(omega, d) of the TMA spectrum (Bouws et
+// al. 1985), exact from the finite-depth dispersion (gravity only), in [0, 1],
+// -> 1 in deep water. The Thompson & Vincent (1983) piecewise approximation is
+// given for comparison.
+double tma_depth_factor(double omega, double depth_m);
+double tma_depth_factor_thompson_vincent(double omega, double depth_m);
+
+// Directional spreading D(theta; omega) of the WIND SEA, normalised: the
+// integral over theta in (-pi, pi] of D = 1. theta is relative to the wind
+// direction. Phillips: its built-in |k.w|^2 with the against-wind factor,
+// normalised; other spectra: desc.spreading. The swell's spreading is
+// swell_spreading().
 double directional_spreading(const SpectrumDesc& desc, double omega, double theta);
+// cos-2s spreading of the swell; theta relative to swell.direction_deg.
+double swell_spreading(const SpectrumDesc& desc, double theta);
+
+// The spreading functions themselves, each normalised over (-pi, pi]:
+// Longuet-Higgins et al. (1963): N(s) cos^{2s}(theta/2),
+//   N(s) = Gamma(s+1) / (2 sqrt(pi) Gamma(s+1/2)).
+double spreading_cos2s(double s, double theta);
+// Donelan, Hamilton & Hui (1985) with Banner's (1990) extension above
+// 1.6 omega_p: beta/(2 tanh(beta pi)) sech^2(beta theta).
+double spreading_donelan_banner(double omega_over_omega_p, double theta);
+// Hasselmann et al. (1980): cos-2s with s(omega / omega_p, U10 / c_p).
+double spreading_hasselmann(double omega_over_omega_p, double wind_over_peak_phase_speed, double theta);
+// The exponents they use, exposed for tests and docs.
+double donelan_banner_beta(double omega_over_omega_p);
+double hasselmann_s(double omega_over_omega_p, double wind_over_peak_phase_speed);
 
 // Directional wavenumber variance spectrum F(kx, kz) in m^4 such that the
 // integral over the whole k-plane is the variance of the surface height, m0.
-// For measured spectra: F(k) = S(omega) D(theta) (d omega/d k) / k.
+// For measured spectra: F(k) = S(omega) D(theta) (d omega/d k) / k, with the
+// swell added with its own spreading. F(0, 0) = 0.
 double directional_spectrum_k(const SpectrumDesc& desc, double kx, double kz);
 
-// Derived sea state, integrated numerically from the spectrum.
+// --- Sea state ----------------------------------------------------------------
+// Derived sea state, integrated numerically from the spectrum (composite
+// Simpson in ln omega over 1e-3..omega(2 pi / 1 mm) rad/s; for the slope
+// components, a periodic trapezoid over theta as well).
 struct SeaState {
-  double hs_m = 0;                 // significant wave height, 4 sqrt(m0)
-  double peak_period_s = 0;        // Tp = 2 pi / omega_peak
-  double peak_wavelength_m = 0;    // from the dispersion relation at omega_peak
-  double mean_period_s = 0;        // Tm01 = m0 / m1 * 2 pi
-  double mean_square_slope = 0;    // integral of k^2 F(k) over k up to k_max
-  double m0_m2 = 0;                // variance of the surface height
+  double hs_m = 0;               // significant wave height, 4 sqrt(m0)
+  double peak_period_s = 0;      // Tp = 2 pi / omega_peak (global peak of S, swell included)
+  double peak_wavelength_m = 0;  // from the dispersion relation at omega_peak
+  double mean_period_s = 0;      // Tm01 = 2 pi m0 / m1
+  double mean_square_slope = 0;  // integral of k^2 F(k) over k up to k_max
+  double mss_upwind = 0;         // the part along the wind, integral of kx'^2 F
+  double mss_crosswind = 0;      // the part across the wind, integral of kz'^2 F
+  double m0_m2 = 0;              // variance of the surface height
+  double k_max_rad_per_m = 0;    // the k_max the slopes were integrated to
 };
 // `k_max` bounds the slope integral (the resolved band of a simulation);
-// 0 uses 2 pi / 0.01 m.
+// 0 uses 2 pi / 0.01 m. All zeros (but k_max) for a calm sea with no swell.
 SeaState sea_state(const SpectrumDesc& desc, double k_max_rad_per_m = 0);
+
+// --- Reference relations (observations the spectra are compared with) -------
+// Wind speed at height z from U10 by a neutral log profile, scaled so that
+// U19.5 = 1.026 U10 (Stewart, Introduction to Physical Oceanography, 16.3).
+double wind_speed_at_height(double u10_mps, double height_m);
+// Cox & Munk (1954), clean surface: mss = 0.003 + 5.12e-3 U12.5 (+-0.004).
+double cox_munk_mean_square_slope(double u10_mps);
 
 }  // namespace marea

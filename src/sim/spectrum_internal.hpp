@@ -1,0 +1,30 @@
+// Internal helpers shared by the spectrum sources (not installed).
+#pragma once
+
+#include <numbers>
+
+namespace marea::detail {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kDegToRad = kPi / 180.0;
+
+// PM 1964 constants and the U10 -> U19.5 conversion (Stewart, 16.3).
+inline constexpr double kPmAlpha = 8.1e-3;
+inline constexpr double kPmBeta = 0.74;
+inline constexpr double kU195OverU10 = 1.026;
+
+// JONSWAP peak enhancement widths (Hasselmann et al. 1973).
+inline constexpr double kJonswapSigmaBelow = 0.07;
+inline constexpr double kJonswapSigmaAbove = 0.09;
+
+// Dimensionless fetch g F / U10^2 at which the JONSWAP peak frequency
+// 22 (g^2/(U10 F))^(1/3) falls to the fully developed PM peak 0.855 g/U10.
+inline constexpr double kJonswapFullyDevelopedFetch = (22.0 / 0.855) * (22.0 / 0.855) * (22.0 / 0.855);
+
+// The JONSWAP shape with alpha = 1, in the dimensionless frequency
+// x = omega / omega_p: x^-5 exp(-5/4 x^-4) gamma^r(x).
+double jonswap_shape(double x, double gamma);
+// Its integral over x in (0, inf), I(gamma); I(1) = 1/5. Tabulated once.
+double jonswap_shape_integral(double gamma);
+
+}  // namespace marea::detail

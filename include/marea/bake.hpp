@@ -56,11 +56,11 @@ Result<void> write_exr(const std::string& path, int width, int height, std::span
                        const Logger& log = {});
 
 struct BakeDesc {
-  OceanDesc ocean;       // the sea; one cascade per patch size
-  int frames = 60;       // 1..100000
-  double dt_s = 0.1;     // time between frames, > 0
-  double start_s = 0.0;  // time of frame 0
-  std::string out_dir;   // created if missing; must be writable
+  OceanDesc ocean = {};      // the sea; one cascade per patch size
+  int frames = 60;           // 1..100000
+  double dt_s = 0.1;         // time between frames, > 0
+  double start_s = 0.0;      // time of frame 0
+  std::string out_dir = {};  // created if missing; must be writable
   bool write_exr = true;
   bool write_npy = true;
 };

@@ -65,12 +65,12 @@ inline constexpr int kMaxCascades = 8;
 std::array<double, kMaxCascades> default_patch_sizes_m();
 
 struct OceanDesc {
-  SpectrumDesc spectrum;  // the sea (wind, fetch, depth, spreading, swell)
-  int resolution = 256;   // n, texels per cascade side: power of two, 16..2048
-  int cascade_count = 4;  // 1..kMaxCascades
+  SpectrumDesc spectrum = {};  // the sea (wind, fetch, depth, spreading, swell)
+  int resolution = 256;        // n, texels per cascade side: power of two, 16..2048
+  int cascade_count = 4;       // 1..kMaxCascades
   // Patch side of each cascade in metres, largest first, strictly
   // decreasing. Empty = default_patch_sizes_m() (the first cascade_count).
-  std::vector<double> patch_sizes_m;
+  std::vector<double> patch_sizes_m = {};
   double choppiness = 1.0;  // lambda of x + lambda D; 0 = no horizontal motion, >= 0
   uint64_t seed = 1;        // random amplitudes; same seed -> same sea
   unsigned threads = 1;     // worker threads for the update (counting the caller); 0 = all cores

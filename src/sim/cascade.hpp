@@ -19,7 +19,7 @@
 namespace marea::detail {
 
 struct CascadeSetup {
-  SpectrumDesc spectrum;
+  SpectrumDesc spectrum = {};
   int n = 256;
   double patch_m = 1000;
   double k_lo = 0;  // rad/m, kept: k_lo <= |k| < k_hi

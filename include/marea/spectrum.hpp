@@ -86,7 +86,7 @@ struct SpectrumDesc {
   double small_wave_cutoff_m = 0.0;   // l in exp(-k^2 l^2), [0, 100] m; 0 = 1e-3 * L
   double against_wind_factor = 0.07;  // energy kept for waves against the wind, [0, 1]
   bool capillary = false;             // add surface tension to the dispersion
-  SwellDesc swell;
+  SwellDesc swell{};
 };
 
 // Ok, or Error{"spectrum.bad_parameter", "<field> = <value>: <why>; valid

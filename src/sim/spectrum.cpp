@@ -47,8 +47,10 @@ double jonswap_shape(double x, double gamma) {
   //   x^-5 exp(-5/4 x^-4) gamma^{exp(-(x-1)^2 / (2 sigma^2))}.
   const double sigma = x <= 1.0 ? kJonswapSigmaBelow : kJonswapSigmaAbove;
   const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));
+  // In log form so that x^4 underflowing (a vanishing wind pushes omega_p
+  // to ~1e300) gives exp(-inf) = 0, not 0/0.
   const double x4 = x * x * x * x;
-  return std::exp(-1.25 / x4) / (x4 * x) * std::pow(gamma, r);
+  return std::exp(-1.25 / x4 - 5.0 * std::log(x)) * std::pow(gamma, r);
 }
 
 namespace {

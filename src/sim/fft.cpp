@@ -1,9 +1,10 @@
 // 2D FFT driver: plans (Stockham stages and their twiddles), the choice of
 // instruction set, and the two passes of every 2D transform -- rows, then
-// columns -- each split into 16-lane blocks that the worker pool shares out.
+// columns -- each split into lane blocks (L rows or columns, L = 16, 8 or 4
+// by instruction set) that the worker pool shares out.
 //
 // A 2D transform is separable: F = (1D DFT along x) then (1D DFT along y).
-// Both passes copy 16 rows (transposed) or 16 columns into a small lane
+// Both passes copy L rows (transposed) or L columns into a small lane
 // block, transform it there with the kernels of fft_kernels.hpp and copy it
 // back. A block's result depends on nothing but its own input, so any
 // thread count gives the same bits.
@@ -38,8 +39,6 @@ namespace {
 
 constexpr int kMinSize = 16;
 constexpr int kMaxSize = 2048;
-constexpr int kL = fd::kLanes;
-constexpr int kBS = fd::kBlockStride;
 
 bool cpu_has(FftIsa isa) {
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -122,7 +121,7 @@ struct Scratch {
 };
 Scratch thread_scratch(int len) {
   thread_local std::vector<float> storage;
-  const size_t block = static_cast<size_t>(len) * kBS;
+  const size_t block = static_cast<size_t>(len) * 2 * fd::kMaxLanes;
   const size_t need = 2 * block + 16;
   if (storage.size() < need) storage.assign(need, 0.0f);
   const auto addr = reinterpret_cast<std::uintptr_t>(storage.data());
@@ -146,25 +145,26 @@ struct Fft2d::Impl {
   // Complex 2D transform in place; inverse = swap(forward(swap(x))).
   void complex2d(float* data, bool inverse, WorkerPool* pool) const {
     const size_t un = static_cast<size_t>(n);
-    const size_t blocks = un / kL;
-    // Rows: 16 rows per block, transposed into the lanes.
+    const size_t lanes = static_cast<size_t>(k->lanes);
+    const size_t blocks = un / lanes;
+    // Rows: L rows per block, transposed into the lanes.
     parallel_for(pool, blocks, [&](size_t begin, size_t end) {
       const Scratch s = thread_scratch(n);
       for (size_t b = begin; b < end; ++b) {
-        float* rows = data + 2 * b * kL * un;
+        float* rows = data + 2 * b * lanes * un;
         k->load_rows(rows, un, n, s.a, inverse);
         const float* r = k->transform(full.plan, s.a, s.b);
         k->store_rows(r, rows, un, n, inverse);
       }
     });
-    // Columns: 16 adjacent columns per block.
+    // Columns: L adjacent columns per block.
     parallel_for(pool, blocks, [&](size_t begin, size_t end) {
       const Scratch s = thread_scratch(n);
       for (size_t b = begin; b < end; ++b) {
-        float* cols = data + 2 * b * kL;
-        k->load_cols(cols, un, n, kL, s.a, inverse);
+        float* cols = data + 2 * b * lanes;
+        k->load_cols(cols, un, n, k->lanes, s.a, inverse);
         const float* r = k->transform(full.plan, s.a, s.b);
-        k->store_cols(r, cols, un, n, kL, inverse);
+        k->store_cols(r, cols, un, n, k->lanes, inverse);
       }
     });
   }
@@ -223,7 +223,8 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
   const Impl& m = *impl_;
   const int n = m.n;
   const size_t un = static_cast<size_t>(n);
-  const size_t blocks = un / kL;
+  const size_t lanes = static_cast<size_t>(m.k->lanes);
+  const size_t blocks = un / lanes;
   const float* fa = as_floats(A);
   const float* fb = as_floats(B);
   // Rows of z = A + iB, inverse (swapped) 1D transforms; the intermediate
@@ -232,7 +233,7 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
   parallel_for(pool, blocks, [&](size_t begin, size_t end) {
     const Scratch s = thread_scratch(n);
     for (size_t blk = begin; blk < end; ++blk) {
-      const size_t row0 = blk * kL * un;
+      const size_t row0 = blk * lanes * un;
       m.k->load_rows_pack2(fa + 2 * row0, fb + 2 * row0, un, n, s.a);
       const float* r = m.k->transform(m.full.plan, s.a, s.b);
       m.k->store_rows_planes(r, a + row0, b + row0, un, n, true);
@@ -243,7 +244,7 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
   parallel_for(pool, blocks, [&](size_t begin, size_t end) {
     const Scratch s = thread_scratch(n);
     for (size_t blk = begin; blk < end; ++blk) {
-      const size_t col0 = blk * kL;
+      const size_t col0 = blk * lanes;
       m.k->load_cols_planes(a + col0, b + col0, un, n, s.a, true);
       const float* r = m.k->transform(m.full.plan, s.a, s.b);
       m.k->store_cols_planes(r, a + col0, b + col0, un, n, true);
@@ -257,6 +258,7 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
   const int h = n / 2;
   const size_t un = static_cast<size_t>(n);
   const size_t uh = static_cast<size_t>(h);
+  const size_t lanes = static_cast<size_t>(m.k->lanes);
   const float* src = as_floats(half);
   // out, seen as n rows of h complex, holds G(kx, y) for kx < h after the
   // column pass; the Nyquist column kx = h has no room there and goes to
@@ -266,12 +268,12 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
 
   // Columns kx in 0..h of the half spectrum (h + 1 of them, the last block
   // partly filled): inverse 1D transforms along y.
-  const size_t col_blocks = (uh + 1 + kL - 1) / kL;
+  const size_t col_blocks = (uh + 1 + lanes - 1) / lanes;
   parallel_for(pool, col_blocks, [&](size_t begin, size_t end) {
     const Scratch s = thread_scratch(n);
     for (size_t blk = begin; blk < end; ++blk) {
-      const size_t x0 = blk * kL;
-      const int valid = static_cast<int>(std::min<size_t>(kL, uh + 1 - x0));
+      const size_t x0 = blk * lanes;
+      const int valid = static_cast<int>(std::min(lanes, uh + 1 - x0));
       m.k->load_cols(src + 2 * x0, uh + 1, n, valid, s.a, true);
       const float* r = m.k->transform(m.full.plan, s.a, s.b);
       const int in_g = static_cast<int>(std::min<size_t>(static_cast<size_t>(valid), uh - std::min(uh, x0)));
@@ -279,8 +281,8 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
       if (x0 + static_cast<size_t>(valid) == uh + 1) {  // this block holds the Nyquist column
         const size_t lane = uh - x0;
         for (size_t y = 0; y < un; ++y) {  // swapped back: the real part sits in the imaginary half
-          nyquist[2 * y] = r[y * kBS + kL + lane];
-          nyquist[2 * y + 1] = r[y * kBS + lane];
+          nyquist[2 * y] = r[y * 2 * lanes + lanes + lane];
+          nyquist[2 * y + 1] = r[y * 2 * lanes + lane];
         }
       }
     }
@@ -288,10 +290,10 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
 
   // Rows: each row y of G is the half spectrum of a real row; the
   // half-length trick turns it into one h-point inverse transform.
-  parallel_for(pool, un / kL, [&](size_t begin, size_t end) {
+  parallel_for(pool, un / lanes, [&](size_t begin, size_t end) {
     const Scratch s = thread_scratch(h);
     for (size_t blk = begin; blk < end; ++blk) {
-      const size_t y0 = blk * kL;
+      const size_t y0 = blk * lanes;
       float* rows = g + 2 * y0 * uh;
       m.k->load_rows_c2r(rows, nyquist.data() + 2 * y0, uh, h, m.c2r_twiddles.data(), s.a);
       const float* r = m.k->transform(m.half.plan, s.a, s.b);

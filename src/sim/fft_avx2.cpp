@@ -1,4 +1,4 @@
-// FFT kernels compiled for AVX2 + FMA (each 16-float vector is two ymm registers).
+// FFT kernels compiled for AVX2 + FMA: 8 lanes, one ymm register per vector.
 // The code is fft_kernel_impl.hpp; this file only sets the target.
 // Selected at run time by fft.cpp only where __builtin_cpu_supports says
 // the CPU has it, so the library still runs on a CPU without it.
@@ -19,7 +19,9 @@
 
 namespace marea::fft_detail {
 namespace {
+#define MAREA_FFT_LANES 8
 #include "fft_kernel_impl.hpp"
+#undef MAREA_FFT_LANES
 }  // namespace
 }  // namespace marea::fft_detail
 

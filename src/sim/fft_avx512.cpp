@@ -1,4 +1,4 @@
-// FFT kernels compiled for AVX-512F (each 16-float vector is one zmm register).
+// FFT kernels compiled for AVX-512F: 16 lanes, one zmm register per vector.
 // The code is fft_kernel_impl.hpp; this file only sets the target.
 // Selected at run time by fft.cpp only where __builtin_cpu_supports says
 // the CPU has it, so the library still runs on a CPU without it.
@@ -19,7 +19,9 @@
 
 namespace marea::fft_detail {
 namespace {
+#define MAREA_FFT_LANES 16
 #include "fft_kernel_impl.hpp"
+#undef MAREA_FFT_LANES
 }  // namespace
 }  // namespace marea::fft_detail
 

@@ -1,7 +1,10 @@
-// The FFT kernels, written once over a 16-float vector type and compiled
-// three times: fft_portable.cpp (baseline x86-64/SSE2 or any GCC/Clang
-// target), fft_avx2.cpp and fft_avx512.cpp, each of which sets its target
-// with a pragma and includes this file inside its own anonymous namespace.
+// The FFT kernels, written once over a vector of MAREA_FFT_LANES floats
+// (the lane count, one native register: 16 for AVX-512, 8 for AVX2, 4 for
+// SSE2) and compiled three times: fft_portable.cpp (baseline target),
+// fft_avx2.cpp and fft_avx512.cpp, each of which defines the lane count,
+// sets its target with a pragma and includes this file inside its own
+// anonymous namespace. (A vector wider than the target's registers is not
+// kept in registers by GCC: 16-float vectors made the AVX2 path 5x slower.)
 //
 // Rules for this file, because it is compiled under different target
 // flags: no standard-library templates or inline functions (the linker
@@ -14,57 +17,86 @@
 //
 // Not a header to include anywhere else (no include guard on purpose).
 
-typedef float V __attribute__((vector_size(64), aligned(4)));  // 16 floats, unaligned loads allowed
+typedef float V __attribute__((vector_size(MAREA_FFT_LANES * sizeof(float)), aligned(4)));  // unaligned loads ok
 
-constexpr int L = marea::fft_detail::kLanes;
-constexpr int BS = marea::fft_detail::kBlockStride;
+constexpr int L = MAREA_FFT_LANES;
+constexpr int BS = 2 * L;  // floats per element of a lane block
 static_assert(sizeof(V) == L * sizeof(float), "one vector holds the lanes of one element");
+
+// Shuffle masks for this lane count (generated; see the names below).
+#if MAREA_FFT_LANES == 16
+#define MAREA_M_EVEN 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30
+#define MAREA_M_ODD 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31
+#define MAREA_M_ILO 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23
+#define MAREA_M_IHI 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31
+#define MAREA_M_REV 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0
+#define MAREA_M_T8_LO 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23
+#define MAREA_M_T8_HI 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31
+#define MAREA_M_T4_LO 0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27
+#define MAREA_M_T4_HI 4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31
+#define MAREA_M_T2_LO 0, 1, 16, 17, 4, 5, 20, 21, 8, 9, 24, 25, 12, 13, 28, 29
+#define MAREA_M_T2_HI 2, 3, 18, 19, 6, 7, 22, 23, 10, 11, 26, 27, 14, 15, 30, 31
+#define MAREA_M_T1_LO 0, 16, 2, 18, 4, 20, 6, 22, 8, 24, 10, 26, 12, 28, 14, 30
+#define MAREA_M_T1_HI 1, 17, 3, 19, 5, 21, 7, 23, 9, 25, 11, 27, 13, 29, 15, 31
+#elif MAREA_FFT_LANES == 8
+#define MAREA_M_EVEN 0, 2, 4, 6, 8, 10, 12, 14
+#define MAREA_M_ODD 1, 3, 5, 7, 9, 11, 13, 15
+#define MAREA_M_ILO 0, 8, 1, 9, 2, 10, 3, 11
+#define MAREA_M_IHI 4, 12, 5, 13, 6, 14, 7, 15
+#define MAREA_M_REV 7, 6, 5, 4, 3, 2, 1, 0
+#define MAREA_M_T4_LO 0, 1, 2, 3, 8, 9, 10, 11
+#define MAREA_M_T4_HI 4, 5, 6, 7, 12, 13, 14, 15
+#define MAREA_M_T2_LO 0, 1, 8, 9, 4, 5, 12, 13
+#define MAREA_M_T2_HI 2, 3, 10, 11, 6, 7, 14, 15
+#define MAREA_M_T1_LO 0, 8, 2, 10, 4, 12, 6, 14
+#define MAREA_M_T1_HI 1, 9, 3, 11, 5, 13, 7, 15
+#elif MAREA_FFT_LANES == 4
+#define MAREA_M_EVEN 0, 2, 4, 6
+#define MAREA_M_ODD 1, 3, 5, 7
+#define MAREA_M_ILO 0, 4, 1, 5
+#define MAREA_M_IHI 2, 6, 3, 7
+#define MAREA_M_REV 3, 2, 1, 0
+#define MAREA_M_T2_LO 0, 1, 4, 5
+#define MAREA_M_T2_HI 2, 3, 6, 7
+#define MAREA_M_T1_LO 0, 4, 2, 6
+#define MAREA_M_T1_HI 1, 5, 3, 7
+#else
+#error "MAREA_FFT_LANES must be 4, 8 or 16"
+#endif
 
 // Helpers are macros, not functions: a function taking or returning a
 // 64-byte vector by value draws GCC's -Wpsabi note, which no pragma silences.
 #define MAREA_LD(p) (*reinterpret_cast<const V*>(p))
 inline void st(float* p, const V& v) { *reinterpret_cast<V*>(p) = v; }
 
-// Even and odd floats of the 32 in (x, y): real and imaginary parts of 16
+// Even and odd floats of the 2L in (x, y): real and imaginary parts of L
 // interleaved complex numbers, and the inverse interleave.
-#define MAREA_EVEN(x, y) __builtin_shufflevector(x, y, 0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30)
-#define MAREA_ODD(x, y) __builtin_shufflevector(x, y, 1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31)
-#define MAREA_ILO(re, im) __builtin_shufflevector(re, im, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23)
-#define MAREA_IHI(re, im) __builtin_shufflevector(re, im, 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31)
-// Reverses the order of 16 floats.
-#define MAREA_REV(x) __builtin_shufflevector(x, x, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
+#define MAREA_EVEN(x, y) __builtin_shufflevector(x, y, MAREA_M_EVEN)
+#define MAREA_ODD(x, y) __builtin_shufflevector(x, y, MAREA_M_ODD)
+#define MAREA_ILO(re, im) __builtin_shufflevector(re, im, MAREA_M_ILO)
+#define MAREA_IHI(re, im) __builtin_shufflevector(re, im, MAREA_M_IHI)
+// Reverses the order of L floats.
+#define MAREA_REV(x) __builtin_shufflevector(x, x, MAREA_M_REV)
 
-// In-place transpose of a 16x16 float tile m[row][col] held as 16 vectors:
-// swap the off-diagonal b x b blocks of every 2b x 2b block, b = 8, 4, 2, 1.
-inline void transpose16(V* m) {
+// In-place transpose of an L x L float tile m[row][col] held as L vectors:
+// swap the off-diagonal b x b blocks of every 2b x 2b block, b = L/2 .. 1.
+inline void transpose_tile(V* m) {
 #define MAREA_T_STAGE(b, LO, HI)                    \
-  for (int i = 0; i < 16; ++i) {                    \
+  for (int i = 0; i < L; ++i) {                     \
     if (i & (b)) continue;                          \
     const V x = m[i], y = m[i + (b)];               \
     m[i] = __builtin_shufflevector(x, y, LO);       \
     m[i + (b)] = __builtin_shufflevector(x, y, HI); \
   }
-#define MAREA_L8 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23
-#define MAREA_H8 8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31
-#define MAREA_L4 0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27
-#define MAREA_H4 4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31
-#define MAREA_L2 0, 1, 16, 17, 4, 5, 20, 21, 8, 9, 24, 25, 12, 13, 28, 29
-#define MAREA_H2 2, 3, 18, 19, 6, 7, 22, 23, 10, 11, 26, 27, 14, 15, 30, 31
-#define MAREA_L1 0, 16, 2, 18, 4, 20, 6, 22, 8, 24, 10, 26, 12, 28, 14, 30
-#define MAREA_H1 1, 17, 3, 19, 5, 21, 7, 23, 9, 25, 11, 27, 13, 29, 15, 31
-  MAREA_T_STAGE(8, MAREA_L8, MAREA_H8)
-  MAREA_T_STAGE(4, MAREA_L4, MAREA_H4)
-  MAREA_T_STAGE(2, MAREA_L2, MAREA_H2)
-  MAREA_T_STAGE(1, MAREA_L1, MAREA_H1)
+#if MAREA_FFT_LANES >= 16
+  MAREA_T_STAGE(8, MAREA_M_T8_LO, MAREA_M_T8_HI)
+#endif
+#if MAREA_FFT_LANES >= 8
+  MAREA_T_STAGE(4, MAREA_M_T4_LO, MAREA_M_T4_HI)
+#endif
+  MAREA_T_STAGE(2, MAREA_M_T2_LO, MAREA_M_T2_HI)
+  MAREA_T_STAGE(1, MAREA_M_T1_LO, MAREA_M_T1_HI)
 #undef MAREA_T_STAGE
-#undef MAREA_L8
-#undef MAREA_H8
-#undef MAREA_L4
-#undef MAREA_H4
-#undef MAREA_L2
-#undef MAREA_H2
-#undef MAREA_L1
-#undef MAREA_H1
 }
 
 // (re, im) *= (wr + i wi), the twiddle broadcast to every lane.
@@ -249,8 +281,9 @@ void store_cols_planes(const float* block, float* re, float* im, size_t stride, 
 
 // ---------------------------------------------------------------------------
 // Row loads and stores (transposed): element j of lane r is row r's column
-// j. Full 16x16 tiles go through transpose16; a tail narrower than 16
-// columns (only the 8-point rows of a 16x16 c2r) takes the scalar path.
+// j. Full L x L tiles go through transpose_tile; a tail narrower than L
+// columns (only the 8-point rows of a 16x16 c2r with L = 16) takes the
+// scalar path.
 
 void load_rows(const float* src, size_t stride, int len, float* block, bool swap) {
   const int ro = swap ? L : 0, io = swap ? 0 : L;
@@ -264,7 +297,7 @@ void load_rows(const float* src, size_t stride, int len, float* block, bool swap
         const V x = MAREA_LD(p), y = MAREA_LD(p + L);
         m[r] = part ? MAREA_ODD(x, y) : MAREA_EVEN(x, y);
       }
-      transpose16(m);
+      transpose_tile(m);
       const int off = part ? io : ro;
       for (int j = 0; j < L; ++j) st(block + static_cast<size_t>(j0 + j) * BS + off, m[j]);
     }
@@ -287,8 +320,8 @@ void store_rows(const float* block, float* dst, size_t stride, int len, bool swa
       re[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + ro);
       im[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + io);
     }
-    transpose16(re);
-    transpose16(im);
+    transpose_tile(re);
+    transpose_tile(im);
     for (int r = 0; r < L; ++r) {
       float* p = dst + r * rs + 2 * j0;
       st(p, MAREA_ILO(re[r], im[r]));
@@ -312,7 +345,7 @@ void store_rows_planes(const float* block, float* re, float* im, size_t stride, 
       const int off = part ? io : ro;
       float* plane = part ? im : re;
       for (int j = 0; j < L; ++j) m[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + off);
-      transpose16(m);
+      transpose_tile(m);
       for (int r = 0; r < L; ++r) st(plane + r * stride + j0, m[r]);
     }
   }
@@ -338,7 +371,7 @@ void load_rows_pack2(const float* a, const float* b, size_t stride, int len, flo
         const V ax = MAREA_LD(pa), ay = MAREA_LD(pa + L), bx = MAREA_LD(pb), by = MAREA_LD(pb + L);
         m[r] = part ? MAREA_ODD(ax, ay) + MAREA_EVEN(bx, by) : MAREA_EVEN(ax, ay) - MAREA_ODD(bx, by);
       }
-      transpose16(m);
+      transpose_tile(m);
       const int off = part ? 0 : L;  // swapped
       for (int j = 0; j < L; ++j) st(block + static_cast<size_t>(j0 + j) * BS + off, m[j]);
     }
@@ -353,9 +386,9 @@ void load_rows_pack2(const float* a, const float* b, size_t stride, int len, flo
   }
 }
 
-// Z[k] for k in k0..k0+15 of one row, from the 16 complex G[k0..k0+15]
-// (gf, gb: interleaved halves) and the 16 complex G[h-k0-15..h-k0]
-// (rf, rb), which reversed are G[h-k] for the same k.
+// Z[k] for k in k0..k0+L-1 of one row, from the L complex G[k0..k0+L-1]
+// (gx, gy: interleaved halves) and the L complex G[h-k0-L+1..h-k0]
+// (rx, ry), which reversed are G[h-k] for the same k.
 inline void c2r_z(const V& gx, const V& gy, const V& rx, const V& ry, const float* tw, V& zr, V& zi) {
   const V gr = MAREA_EVEN(gx, gy), gi = MAREA_ODD(gx, gy);
   const V cr = MAREA_REV(MAREA_EVEN(rx, ry)), ci = -MAREA_REV(MAREA_ODD(rx, ry));  // conj G[h-k]
@@ -380,11 +413,11 @@ void load_rows_c2r(const float* g, const float* nyquist, size_t stride, int h, c
         const V gx = MAREA_LD(row + 2 * k0), gy = MAREA_LD(row + 2 * k0 + L);
         V rx, ry;
         if (k0 > 0) {
-          rx = MAREA_LD(row + 2 * (h - k0 - 15));
-          ry = MAREA_LD(row + 2 * (h - k0 - 15) + L);
-        } else {  // G[h-15..h]: the last one is the Nyquist bin, kept apart
+          rx = MAREA_LD(row + 2 * (h - k0 - L + 1));
+          ry = MAREA_LD(row + 2 * (h - k0 - L + 1) + L);
+        } else {  // G[h-L+1..h]: the last one is the Nyquist bin, kept apart
           float tmp[2 * L];
-          __builtin_memcpy(tmp, row + 2 * (h - 15), sizeof(float) * 2 * (L - 1));
+          __builtin_memcpy(tmp, row + 2 * (h - L + 1), sizeof(float) * 2 * (L - 1));
           tmp[2 * L - 2] = nyquist[2 * r];
           tmp[2 * L - 1] = nyquist[2 * r + 1];
           rx = MAREA_LD(tmp);
@@ -392,8 +425,8 @@ void load_rows_c2r(const float* g, const float* nyquist, size_t stride, int h, c
         }
         c2r_z(gx, gy, rx, ry, twiddles + 2 * k0, zr[r], zi[r]);
       }
-      transpose16(zr);
-      transpose16(zi);
+      transpose_tile(zr);
+      transpose_tile(zi);
       for (int j = 0; j < L; ++j) {  // swapped
         st(block + static_cast<size_t>(k0 + j) * BS + L, zr[j]);
         st(block + static_cast<size_t>(k0 + j) * BS, zi[j]);
@@ -416,8 +449,8 @@ void load_rows_c2r(const float* g, const float* nyquist, size_t stride, int h, c
 }
 
 const marea::fft_detail::FftKernels kKernels = {
-    transform, load_cols,  store_cols,        load_cols_planes, store_cols_planes,
-    load_rows, store_rows, store_rows_planes, load_rows_pack2,  load_rows_c2r,
+    L,         transform,  load_cols,         store_cols,      load_cols_planes, store_cols_planes,
+    load_rows, store_rows, store_rows_planes, load_rows_pack2, load_rows_c2r,
 };
 
 #undef MAREA_LD
@@ -426,3 +459,8 @@ const marea::fft_detail::FftKernels kKernels = {
 #undef MAREA_ILO
 #undef MAREA_IHI
 #undef MAREA_REV
+#undef MAREA_M_EVEN
+#undef MAREA_M_ODD
+#undef MAREA_M_ILO
+#undef MAREA_M_IHI
+#undef MAREA_M_REV

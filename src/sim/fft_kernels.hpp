@@ -2,14 +2,16 @@
 // per-instruction-set kernels (fft_portable.cpp, fft_avx2.cpp,
 // fft_avx512.cpp). Not installed.
 //
-// Every kernel works on a "lane block": kLanes independent 1D transforms
-// of the same length, stored split and interleaved by element,
-//   block[j * kBlockStride + l]          real part of element j, lane l
-//   block[j * kBlockStride + kLanes + l] imaginary part
-// so that one butterfly applies the same (broadcast) twiddle to kLanes
-// transforms with plain vector arithmetic: the lanes are kLanes rows or
-// kLanes columns of the 2D array, copied in and out by the load/store
-// kernels below (rows are transposed on the way, columns are not).
+// Every kernel works on a "lane block": L = lanes independent 1D
+// transforms of the same length (L = 16 for AVX-512, 8 for AVX2, 4 for the
+// portable SSE2 path: one register of floats), stored split and
+// interleaved by element,
+//   block[j * 2L + l]       real part of element j, lane l
+//   block[j * 2L + L + l]   imaginary part
+// so that one butterfly applies the same (broadcast) twiddle to L
+// transforms with plain vector arithmetic: the lanes are L rows or L
+// columns of the 2D array, copied in and out by the load/store kernels
+// below (rows are transposed on the way, columns are not).
 //
 // Only the forward transform exists: the inverse is swap(FFT(swap(x))),
 // swap(a + ib) = b + ia, and in the split layout a swap is free (the load
@@ -23,8 +25,7 @@
 
 namespace marea::fft_detail {
 
-inline constexpr int kLanes = 16;
-inline constexpr int kBlockStride = 2 * kLanes;  // floats per element
+inline constexpr int kMaxLanes = 16;
 inline constexpr int kMaxStages = 12;
 
 // One Stockham stage (Govindaraju et al. 2008, "High performance discrete
@@ -47,6 +48,7 @@ struct FftPlan1d {
 };
 
 struct FftKernels {
+  int lanes;  // L: transforms per lane block; n is always a multiple of it
   // Forward transform of one lane block of length plan.n held in `a`;
   // `b` is scratch of the same size. Returns whichever holds the result.
   float* (*transform)(const FftPlan1d& plan, float* a, float* b);
@@ -60,7 +62,7 @@ struct FftKernels {
   void (*store_cols_planes)(const float* block, float* re, float* im, size_t stride, int len, bool swap);
 
   // Rows (transposed): lane r <- row r, element j <- column j, rows
-  // `stride` complex elements apart, kLanes rows.
+  // `stride` complex elements apart, L rows.
   void (*load_rows)(const float* src, size_t stride, int len, float* block, bool swap);
   void (*store_rows)(const float* block, float* dst, size_t stride, int len, bool swap);
   void (*store_rows_planes)(const float* block, float* re, float* im, size_t stride, int len, bool swap);

@@ -1,5 +1,6 @@
-// FFT kernels compiled for the baseline target (SSE2 on x86-64, or whatever the compiler targets): the 16-float vectors
-// are split into the widest registers it has. The code is fft_kernel_impl.hpp; this file only sets the target.
+// FFT kernels compiled for the baseline target (SSE2 on x86-64): 4 lanes,
+// one xmm register per vector; any GCC/Clang target builds it.
+// The code is fft_kernel_impl.hpp; this file only sets the lane count.
 #include <cstddef>
 
 #include "fft_kernels.hpp"
@@ -13,7 +14,9 @@
 
 namespace marea::fft_detail {
 namespace {
+#define MAREA_FFT_LANES 4
 #include "fft_kernel_impl.hpp"
+#undef MAREA_FFT_LANES
 }  // namespace
 }  // namespace marea::fft_detail
 

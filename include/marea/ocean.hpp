@@ -92,10 +92,11 @@ struct CascadeBand {
 };
 
 // The bands of `desc` (without building an Ocean). Boundary between
-// cascades c and c+1: the geometric mean of c's Nyquist wavenumber
-// pi n / L_c and c+1's bin spacing 2 pi / L_{c+1}; the last band ends at its
-// own Nyquist wavenumber (the circle inscribed in the square of bins).
-// Requires validate(desc) to succeed.
+// cascades c and c+1: k = k_nyq_c^(3/4) dk_{c+1}^(1/4), three quarters of the
+// way in log k from c+1's bin spacing 2 pi / L_{c+1} to c's Nyquist
+// wavenumber pi n / L_c (the spectral peak stays in the finely sampled large
+// patch); the last band ends at its own Nyquist wavenumber (the circle
+// inscribed in the square of bins). Requires validate(desc) to succeed.
 std::vector<CascadeBand> cascade_bands(const OceanDesc& desc);
 
 // The synthesised fields of one cascade at the time of the last update.

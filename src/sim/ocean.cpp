@@ -87,11 +87,13 @@ std::vector<CascadeBand> cascade_bands(const OceanDesc& desc) {
     const double k_nyquist = std::numbers::pi * n / patches[c];
     b.k_min_rad_per_m = c == 0 ? 0.0 : bands[c - 1].k_max_rad_per_m;
     if (c + 1 < patches.size()) {
-      // Geometric mean of this cascade's Nyquist wavenumber and the next
-      // one's bin spacing: both resolve the boundary with the same margin
-      // (in log k), sqrt(n L_{c+1} / (2 L_c)) bins of the coarser grid.
+      // Three quarters of the way, in log k, from the next cascade's bin
+      // spacing to this cascade's Nyquist wavenumber. The energetic
+      // low-k part (the spectral peak) thus stays in the larger patch, whose
+      // bins sample it finely, while the boundary still sits
+      // (n L_{c+1} / (2 L_c))^(3/4) bins into the next grid.
       const double dk_next = 2.0 * std::numbers::pi / patches[c + 1];
-      b.k_max_rad_per_m = std::sqrt(k_nyquist * dk_next);
+      b.k_max_rad_per_m = std::pow(k_nyquist, 0.75) * std::pow(dk_next, 0.25);
     } else {
       b.k_max_rad_per_m = k_nyquist;
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -177,7 +178,9 @@ TEST(OceanSynthesis, OutputIsRealByConstruction) {
     const double ratio = std::sqrt(im2 / re2);
     EXPECT_GT(re2, 0.0);
     EXPECT_LT(ratio, 1e-6) << "imaginary RMS / real RMS at t = " << t;
-    RecordProperty("imag_over_real_rms_t" + std::to_string(static_cast<long long>(t)), std::to_string(ratio));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", ratio);
+    RecordProperty("imag_over_real_rms_t" + std::to_string(static_cast<long long>(t)), buf);
   }
 }
 

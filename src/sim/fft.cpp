@@ -113,20 +113,21 @@ void make_plan(int n, Plan* out) {
   }
 }
 
-// Two lane blocks of `len` elements per thread, reused across calls: the
-// Fft2d is const and shared, so scratch cannot live in it. 64-byte aligned.
+// Per-thread scratch, reused across calls (the Fft2d is const and shared,
+// so scratch cannot live in it): two sets of `blocks` lane blocks of `len`
+// elements, the Stockham ping-pong pair; 64-byte aligned.
 struct Scratch {
   float* a;
   float* b;
 };
-Scratch thread_scratch(int len) {
+Scratch thread_scratch(int len, int blocks) {
   thread_local std::vector<float> storage;
-  const size_t block = static_cast<size_t>(len) * 2 * fd::kMaxLanes;
-  const size_t need = 2 * block + 16;
+  const size_t set = static_cast<size_t>(len) * 2 * fd::kMaxLanes * static_cast<size_t>(blocks);
+  const size_t need = 2 * set + 16;
   if (storage.size() < need) storage.assign(need, 0.0f);
   const auto addr = reinterpret_cast<std::uintptr_t>(storage.data());
   float* base = storage.data() + ((64 - addr % 64) % 64) / sizeof(float);
-  return Scratch{base, base + block};
+  return Scratch{base, base + set};
 }
 
 float* as_floats(std::complex<float>* p) { return reinterpret_cast<float*>(p); }
@@ -142,31 +143,71 @@ struct Fft2d::Impl {
   Plan half;                        // length n/2: rows of the c2r trick
   std::vector<float> c2r_twiddles;  // e^{+2 pi i k/n}, k in 0..n/2-1, (re, im)
 
+  // Lane blocks per column panel: up to 4 (64 columns of 8 bytes = 512
+  // bytes per row with AVX-512), so that each row of the panel is a long
+  // run of whole cache lines, but few enough that the panel's scratch
+  // (16 * blocks * n * L bytes) stays around 512 KiB, within L2.
+  int panel_blocks() const {
+    const int fit = 32768 / (n * k->lanes);
+    return std::max(1, std::min({4, fit, n / k->lanes}));
+  }
+
+  // Row pass: L rows per lane block, transposed in and out by load/store.
+  template <class Load, class Store>
+  void row_pass(size_t rows, const Plan& plan, WorkerPool* pool, Load load, Store store) const {
+    const size_t lanes = static_cast<size_t>(k->lanes);
+    parallel_for(pool, rows / lanes, [&](size_t begin, size_t end) {
+      const Scratch s = thread_scratch(plan.plan.n, 1);
+      for (size_t b = begin; b < end; ++b) {
+        load(b * lanes, s.a);
+        store(b * lanes, k->transform(plan.plan, s.a, s.b));
+      }
+    });
+  }
+
+  // Column pass over `columns` columns of length n, in panels of
+  // panel_blocks() lane blocks; load(x0, valid, blocks, dst) and
+  // store(x0, valid, blocks, src) move one panel.
+  template <class Load, class Store>
+  void column_pass(size_t columns, WorkerPool* pool, Load load, Store store) const {
+    const int per_panel = panel_blocks();
+    const size_t panel_cols = static_cast<size_t>(per_panel * k->lanes);
+    const size_t panels = (columns + panel_cols - 1) / panel_cols;
+    const size_t bstep = static_cast<size_t>(n) * 2 * static_cast<size_t>(k->lanes);
+    parallel_for(pool, panels, [&](size_t begin, size_t end) {
+      const Scratch s = thread_scratch(n, per_panel);
+      for (size_t p = begin; p < end; ++p) {
+        const size_t x0 = p * panel_cols;
+        const int valid = static_cast<int>(std::min(panel_cols, columns - x0));
+        const int blocks = (valid + k->lanes - 1) / k->lanes;
+        load(x0, valid, blocks, s.a);
+        // Same plan, same stage count: every block's result lands in the
+        // same set (a or b).
+        const float* result = s.a;
+        for (int b = 0; b < blocks; ++b) {
+          const float* r =
+              k->transform(full.plan, s.a + static_cast<size_t>(b) * bstep, s.b + static_cast<size_t>(b) * bstep);
+          if (b == 0) result = r;
+        }
+        store(x0, valid, blocks, result);
+      }
+    });
+  }
+
   // Complex 2D transform in place; inverse = swap(forward(swap(x))).
   void complex2d(float* data, bool inverse, WorkerPool* pool) const {
     const size_t un = static_cast<size_t>(n);
-    const size_t lanes = static_cast<size_t>(k->lanes);
-    const size_t blocks = un / lanes;
-    // Rows: L rows per block, transposed into the lanes.
-    parallel_for(pool, blocks, [&](size_t begin, size_t end) {
-      const Scratch s = thread_scratch(n);
-      for (size_t b = begin; b < end; ++b) {
-        float* rows = data + 2 * b * lanes * un;
-        k->load_rows(rows, un, n, s.a, inverse);
-        const float* r = k->transform(full.plan, s.a, s.b);
-        k->store_rows(r, rows, un, n, inverse);
-      }
-    });
-    // Columns: L adjacent columns per block.
-    parallel_for(pool, blocks, [&](size_t begin, size_t end) {
-      const Scratch s = thread_scratch(n);
-      for (size_t b = begin; b < end; ++b) {
-        float* cols = data + 2 * b * lanes;
-        k->load_cols(cols, un, n, k->lanes, s.a, inverse);
-        const float* r = k->transform(full.plan, s.a, s.b);
-        k->store_cols(r, cols, un, n, k->lanes, inverse);
-      }
-    });
+    row_pass(
+        un, full, pool, [&](size_t y0, float* dst) { k->load_rows(data + 2 * y0 * un, un, n, dst, inverse); },
+        [&](size_t y0, const float* src) { k->store_rows(src, data + 2 * y0 * un, un, n, inverse); });
+    column_pass(
+        un, pool,
+        [&](size_t x0, int valid, int blocks, float* dst) {
+          k->load_cols(data + 2 * x0, un, n, valid, blocks, dst, inverse);
+        },
+        [&](size_t x0, int valid, int blocks, const float* src) {
+          k->store_cols(src, data + 2 * x0, un, n, valid, blocks, inverse);
+        });
   }
 };
 
@@ -223,33 +264,23 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
   const Impl& m = *impl_;
   const int n = m.n;
   const size_t un = static_cast<size_t>(n);
-  const size_t lanes = static_cast<size_t>(m.k->lanes);
-  const size_t blocks = un / lanes;
   const float* fa = as_floats(A);
   const float* fb = as_floats(B);
   // Rows of z = A + iB, inverse (swapped) 1D transforms; the intermediate
   // complex rows are parked in the output planes: real part in a, imaginary
   // part in b.
-  parallel_for(pool, blocks, [&](size_t begin, size_t end) {
-    const Scratch s = thread_scratch(n);
-    for (size_t blk = begin; blk < end; ++blk) {
-      const size_t row0 = blk * lanes * un;
-      m.k->load_rows_pack2(fa + 2 * row0, fb + 2 * row0, un, n, s.a);
-      const float* r = m.k->transform(m.full.plan, s.a, s.b);
-      m.k->store_rows_planes(r, a + row0, b + row0, un, n, true);
-    }
-  });
+  m.row_pass(
+      un, m.full, pool,
+      [&](size_t y0, float* dst) { m.k->load_rows_pack2(fa + 2 * y0 * un, fb + 2 * y0 * un, un, n, dst); },
+      [&](size_t y0, const float* src) { m.k->store_rows_planes(src, a + y0 * un, b + y0 * un, un, n, true); });
   // Columns, in place in the planes: afterwards a = Re z = IFFT(A) and
   // b = Im z = IFFT(B), both real because A and B are Hermitian.
-  parallel_for(pool, blocks, [&](size_t begin, size_t end) {
-    const Scratch s = thread_scratch(n);
-    for (size_t blk = begin; blk < end; ++blk) {
-      const size_t col0 = blk * lanes;
-      m.k->load_cols_planes(a + col0, b + col0, un, n, s.a, true);
-      const float* r = m.k->transform(m.full.plan, s.a, s.b);
-      m.k->store_cols_planes(r, a + col0, b + col0, un, n, true);
-    }
-  });
+  m.column_pass(
+      un, pool,
+      [&](size_t x0, int, int blocks, float* dst) { m.k->load_cols_planes(a + x0, b + x0, un, n, blocks, dst, true); },
+      [&](size_t x0, int, int blocks, const float* src) {
+        m.k->store_cols_planes(src, a + x0, b + x0, un, n, blocks, true);
+      });
 }
 
 void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool* pool) const {
@@ -266,40 +297,37 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
   std::vector<float> nyquist(2 * un);
   float* g = out;
 
-  // Columns kx in 0..h of the half spectrum (h + 1 of them, the last block
-  // partly filled): inverse 1D transforms along y.
-  const size_t col_blocks = (uh + 1 + lanes - 1) / lanes;
-  parallel_for(pool, col_blocks, [&](size_t begin, size_t end) {
-    const Scratch s = thread_scratch(n);
-    for (size_t blk = begin; blk < end; ++blk) {
-      const size_t x0 = blk * lanes;
-      const int valid = static_cast<int>(std::min(lanes, uh + 1 - x0));
-      m.k->load_cols(src + 2 * x0, uh + 1, n, valid, s.a, true);
-      const float* r = m.k->transform(m.full.plan, s.a, s.b);
-      const int in_g = static_cast<int>(std::min<size_t>(static_cast<size_t>(valid), uh - std::min(uh, x0)));
-      if (in_g > 0) m.k->store_cols(r, g + 2 * x0, uh, n, in_g, true);
-      if (x0 + static_cast<size_t>(valid) == uh + 1) {  // this block holds the Nyquist column
-        const size_t lane = uh - x0;
-        for (size_t y = 0; y < un; ++y) {  // swapped back: the real part sits in the imaginary half
-          nyquist[2 * y] = r[y * 2 * lanes + lanes + lane];
-          nyquist[2 * y + 1] = r[y * 2 * lanes + lane];
+  // Columns kx in 0..h of the half spectrum (h + 1 of them, the last
+  // panel partly filled): inverse 1D transforms along y.
+  const size_t bstep = un * 2 * lanes;
+  m.column_pass(
+      uh + 1, pool,
+      [&](size_t x0, int valid, int blocks, float* dst) {
+        m.k->load_cols(src + 2 * x0, uh + 1, n, valid, blocks, dst, true);
+      },
+      [&](size_t x0, int valid, int blocks, const float* r) {
+        const int in_g = static_cast<int>(std::min(static_cast<size_t>(valid), uh - std::min(uh, x0)));
+        if (in_g > 0) m.k->store_cols(r, g + 2 * x0, uh, n, in_g, blocks, true);
+        if (x0 + static_cast<size_t>(valid) == uh + 1) {  // this panel holds the Nyquist column
+          const size_t col = uh - x0;
+          const float* blk = r + (col / lanes) * bstep;
+          const size_t lane = col % lanes;
+          for (size_t y = 0; y < un; ++y) {  // swapped back: the real part sits in the imaginary half
+            nyquist[2 * y] = blk[y * 2 * lanes + lanes + lane];
+            nyquist[2 * y + 1] = blk[y * 2 * lanes + lane];
+          }
         }
-      }
-    }
-  });
+      });
 
   // Rows: each row y of G is the half spectrum of a real row; the
-  // half-length trick turns it into one h-point inverse transform.
-  parallel_for(pool, un / lanes, [&](size_t begin, size_t end) {
-    const Scratch s = thread_scratch(h);
-    for (size_t blk = begin; blk < end; ++blk) {
-      const size_t y0 = blk * lanes;
-      float* rows = g + 2 * y0 * uh;
-      m.k->load_rows_c2r(rows, nyquist.data() + 2 * y0, uh, h, m.c2r_twiddles.data(), s.a);
-      const float* r = m.k->transform(m.half.plan, s.a, s.b);
-      m.k->store_rows(r, rows, uh, h, true);  // z[m] = (f[2m], f[2m+1])
-    }
-  });
+  // half-length trick turns it into one h-point inverse transform, whose
+  // complex output z[m] = (f[2m], f[2m+1]) is the real row.
+  m.row_pass(
+      un, m.half, pool,
+      [&](size_t y0, float* dst) {
+        m.k->load_rows_c2r(g + 2 * y0 * uh, nyquist.data() + 2 * y0, uh, h, m.c2r_twiddles.data(), dst);
+      },
+      [&](size_t y0, const float* r) { m.k->store_rows(r, g + 2 * y0 * uh, uh, h, true); });
 }
 
 }  // namespace marea

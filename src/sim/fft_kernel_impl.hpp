@@ -229,53 +229,70 @@ float* transform(const marea::fft_detail::FftPlan1d& plan, float* a, float* b) {
 // ---------------------------------------------------------------------------
 // Column loads and stores: element j of lane l is src[(j * stride + l)].
 
-void load_cols(const float* src, size_t stride, int len, int valid, float* block, bool swap) {
+void load_cols(const float* src, size_t stride, int len, int valid, int blocks, float* block, bool swap) {
   const int ro = swap ? L : 0, io = swap ? 0 : L;
+  const size_t bstep = static_cast<size_t>(len) * BS;
   for (int j = 0; j < len; ++j) {
     const float* row = src + 2 * stride * static_cast<size_t>(j);
-    float* e = block + static_cast<size_t>(j) * BS;
-    if (valid == L) {
-      const V x = MAREA_LD(row), y = MAREA_LD(row + L);
-      st(e + ro, MAREA_EVEN(x, y));
-      st(e + io, MAREA_ODD(x, y));
-    } else {
-      for (int l = 0; l < L; ++l) {
-        e[ro + l] = l < valid ? row[2 * l] : 0.0f;
-        e[io + l] = l < valid ? row[2 * l + 1] : 0.0f;
+    for (int b = 0; b < blocks; ++b, row += 2 * L) {
+      float* e = block + b * bstep + static_cast<size_t>(j) * BS;
+      const int v = valid - b * L;
+      if (v >= L) {
+        const V x = MAREA_LD(row), y = MAREA_LD(row + L);
+        st(e + ro, MAREA_EVEN(x, y));
+        st(e + io, MAREA_ODD(x, y));
+      } else {
+        for (int l = 0; l < L; ++l) {
+          e[ro + l] = l < v ? row[2 * l] : 0.0f;
+          e[io + l] = l < v ? row[2 * l + 1] : 0.0f;
+        }
       }
     }
   }
 }
 
-void store_cols(const float* block, float* dst, size_t stride, int len, int valid, bool swap) {
+void store_cols(const float* block, float* dst, size_t stride, int len, int valid, int blocks, bool swap) {
   const int ro = swap ? L : 0, io = swap ? 0 : L;
+  const size_t bstep = static_cast<size_t>(len) * BS;
   for (int j = 0; j < len; ++j) {
     float* row = dst + 2 * stride * static_cast<size_t>(j);
-    const float* e = block + static_cast<size_t>(j) * BS;
-    if (valid == L) {
-      const V re = MAREA_LD(e + ro), im = MAREA_LD(e + io);
-      st(row, MAREA_ILO(re, im));
-      st(row + L, MAREA_IHI(re, im));
-    } else {
-      for (int l = 0; l < valid; ++l) row[2 * l] = e[ro + l], row[2 * l + 1] = e[io + l];
+    for (int b = 0; b < blocks; ++b, row += 2 * L) {
+      const float* e = block + b * bstep + static_cast<size_t>(j) * BS;
+      const int v = valid - b * L;
+      if (v >= L) {
+        const V re = MAREA_LD(e + ro), im = MAREA_LD(e + io);
+        st(row, MAREA_ILO(re, im));
+        st(row + L, MAREA_IHI(re, im));
+      } else {
+        for (int l = 0; l < v; ++l) row[2 * l] = e[ro + l], row[2 * l + 1] = e[io + l];
+      }
     }
   }
 }
 
-void load_cols_planes(const float* re, const float* im, size_t stride, int len, float* block, bool swap) {
+void load_cols_planes(const float* re, const float* im, size_t stride, int len, int blocks, float* block, bool swap) {
+  const size_t bstep = static_cast<size_t>(len) * BS;
   for (int j = 0; j < len; ++j) {
-    float* e = block + static_cast<size_t>(j) * BS;
-    const V r = MAREA_LD(re + stride * static_cast<size_t>(j)), i = MAREA_LD(im + stride * static_cast<size_t>(j));
-    st(e + (swap ? L : 0), r);
-    st(e + (swap ? 0 : L), i);
+    const float* pr = re + stride * static_cast<size_t>(j);
+    const float* pi = im + stride * static_cast<size_t>(j);
+    for (int b = 0; b < blocks; ++b) {
+      float* e = block + b * bstep + static_cast<size_t>(j) * BS;
+      st(e + (swap ? L : 0), MAREA_LD(pr + b * L));
+      st(e + (swap ? 0 : L), MAREA_LD(pi + b * L));
+    }
   }
 }
 
-void store_cols_planes(const float* block, float* re, float* im, size_t stride, int len, bool swap) {
+void store_cols_planes(const float* block, float* re, float* im, size_t stride, int len, int blocks, bool swap) {
+  const size_t bstep = static_cast<size_t>(len) * BS;
   for (int j = 0; j < len; ++j) {
-    const float* e = block + static_cast<size_t>(j) * BS;
-    st(re + stride * static_cast<size_t>(j), MAREA_LD(e + (swap ? L : 0)));
-    st(im + stride * static_cast<size_t>(j), MAREA_LD(e + (swap ? 0 : L)));
+    float* pr = re + stride * static_cast<size_t>(j);
+    float* pi = im + stride * static_cast<size_t>(j);
+    for (int b = 0; b < blocks; ++b) {
+      const float* e = block + b * bstep + static_cast<size_t>(j) * BS;
+      st(pr + b * L, MAREA_LD(e + (swap ? L : 0)));
+      st(pi + b * L, MAREA_LD(e + (swap ? 0 : L)));
+    }
   }
 }
 

@@ -53,13 +53,17 @@ struct FftKernels {
   // `b` is scratch of the same size. Returns whichever holds the result.
   float* (*transform)(const FftPlan1d& plan, float* a, float* b);
 
-  // Columns: lane l <- element (x0 + l) of rows 0..len-1, `stride` complex
-  // elements apart; only lanes < valid are read (the rest are zeroed).
-  void (*load_cols)(const float* src, size_t stride, int len, int valid, float* block, bool swap);
-  void (*store_cols)(const float* block, float* dst, size_t stride, int len, int valid, bool swap);
+  // Columns, `blocks` lane blocks side by side (a panel of blocks * L
+  // columns; block b at block + b * len * 2L): lane l of block b <- column
+  // b * L + l of rows 0..len-1, rows `stride` complex elements apart. Only
+  // the first `valid` columns are read (the other lanes are zeroed) or
+  // written. Wide panels keep whole cache lines and long runs per row.
+  void (*load_cols)(const float* src, size_t stride, int len, int valid, int blocks, float* block, bool swap);
+  void (*store_cols)(const float* block, float* dst, size_t stride, int len, int valid, int blocks, bool swap);
   // Columns whose real and imaginary parts live in two float planes.
-  void (*load_cols_planes)(const float* re, const float* im, size_t stride, int len, float* block, bool swap);
-  void (*store_cols_planes)(const float* block, float* re, float* im, size_t stride, int len, bool swap);
+  void (*load_cols_planes)(const float* re, const float* im, size_t stride, int len, int blocks, float* block,
+                           bool swap);
+  void (*store_cols_planes)(const float* block, float* re, float* im, size_t stride, int len, int blocks, bool swap);
 
   // Rows (transposed): lane r <- row r, element j <- column j, rows
   // `stride` complex elements apart, L rows.

@@ -307,16 +307,18 @@ void load_rows(const float* src, size_t stride, int len, float* block, bool swap
   const size_t rs = 2 * stride;  // floats between rows
   int j0 = 0;
   for (; j0 + L <= len; j0 += L) {
-    V m[L];
-    for (int part = 0; part < 2; ++part) {  // 0: real parts, 1: imaginary
-      for (int r = 0; r < L; ++r) {
-        const float* p = src + r * rs + 2 * j0;
-        const V x = MAREA_LD(p), y = MAREA_LD(p + L);
-        m[r] = part ? MAREA_ODD(x, y) : MAREA_EVEN(x, y);
-      }
-      transpose_tile(m);
-      const int off = part ? io : ro;
-      for (int j = 0; j < L; ++j) st(block + static_cast<size_t>(j0 + j) * BS + off, m[j]);
+    V re[L], im[L];  // one read per row, as in load_rows_pack2
+    for (int r = 0; r < L; ++r) {
+      const float* p = src + r * rs + 2 * j0;
+      const V x = MAREA_LD(p), y = MAREA_LD(p + L);
+      re[r] = MAREA_EVEN(x, y);
+      im[r] = MAREA_ODD(x, y);
+    }
+    transpose_tile(re);
+    transpose_tile(im);
+    for (int j = 0; j < L; ++j) {
+      st(block + static_cast<size_t>(j0 + j) * BS + ro, re[j]);
+      st(block + static_cast<size_t>(j0 + j) * BS + io, im[j]);
     }
   }
   for (; j0 < len; ++j0) {
@@ -357,13 +359,16 @@ void store_rows_planes(const float* block, float* re, float* im, size_t stride, 
   const int ro = swap ? L : 0, io = swap ? 0 : L;
   int j0 = 0;
   for (; j0 + L <= len; j0 += L) {
-    for (int part = 0; part < 2; ++part) {
-      V m[L];
-      const int off = part ? io : ro;
-      float* plane = part ? im : re;
-      for (int j = 0; j < L; ++j) m[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + off);
-      transpose_tile(m);
-      for (int r = 0; r < L; ++r) st(plane + r * stride + j0, m[r]);
+    V mr[L], mi[L];  // both planes' rows written together, once each
+    for (int j = 0; j < L; ++j) {
+      mr[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + ro);
+      mi[j] = MAREA_LD(block + static_cast<size_t>(j0 + j) * BS + io);
+    }
+    transpose_tile(mr);
+    transpose_tile(mi);
+    for (int r = 0; r < L; ++r) {
+      st(re + r * stride + j0, mr[r]);
+      st(im + r * stride + j0, mi[r]);
     }
   }
   for (; j0 < len; ++j0) {
@@ -380,17 +385,21 @@ void load_rows_pack2(const float* a, const float* b, size_t stride, int len, flo
   const size_t rs = 2 * stride;
   int j0 = 0;
   for (; j0 + L <= len; j0 += L) {
-    for (int part = 0; part < 2; ++part) {  // 0: re(z), 1: im(z)
-      V m[L];
-      for (int r = 0; r < L; ++r) {
-        const float* pa = a + r * rs + 2 * j0;
-        const float* pb = b + r * rs + 2 * j0;
-        const V ax = MAREA_LD(pa), ay = MAREA_LD(pa + L), bx = MAREA_LD(pb), by = MAREA_LD(pb + L);
-        m[r] = part ? MAREA_ODD(ax, ay) + MAREA_EVEN(bx, by) : MAREA_EVEN(ax, ay) - MAREA_ODD(bx, by);
-      }
-      transpose_tile(m);
-      const int off = part ? 0 : L;  // swapped
-      for (int j = 0; j < L; ++j) st(block + static_cast<size_t>(j0 + j) * BS + off, m[j]);
+    // One read of each row (rows 2^k apart share cache sets, so a second
+    // read would miss): both parts first, then both transposes.
+    V zr[L], zi[L];
+    for (int r = 0; r < L; ++r) {
+      const float* pa = a + r * rs + 2 * j0;
+      const float* pb = b + r * rs + 2 * j0;
+      const V ax = MAREA_LD(pa), ay = MAREA_LD(pa + L), bx = MAREA_LD(pb), by = MAREA_LD(pb + L);
+      zr[r] = MAREA_EVEN(ax, ay) - MAREA_ODD(bx, by);
+      zi[r] = MAREA_ODD(ax, ay) + MAREA_EVEN(bx, by);
+    }
+    transpose_tile(zr);
+    transpose_tile(zi);
+    for (int j = 0; j < L; ++j) {  // swapped
+      st(block + static_cast<size_t>(j0 + j) * BS, zi[j]);
+      st(block + static_cast<size_t>(j0 + j) * BS + L, zr[j]);
     }
   }
   for (; j0 < len; ++j0) {

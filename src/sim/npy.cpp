@@ -37,7 +37,7 @@ Result<void> write_npy(const std::string& path, const float* data, std::span<con
     dict += std::to_string(d) + ", ";
     count *= d;
   }
-  if (shape.size() > 1) dict.erase(dict.size() - 1);  // "(64, 64)" but "(64,)"
+  dict.erase(dict.size() - (shape.size() > 1 ? 2 : 1));  // "(64, 64)" but "(64,)"
   dict += "), }";
   // Pad: 6 magic + 2 version + 2 length + dict + '\n' = multiple of 64.
   const size_t preamble = 10;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "window.hpp"
+#include "platform/window.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{"marea: real-time lake and ocean surfaces (OpenGL 4.5)"};

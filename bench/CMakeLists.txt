@@ -15,3 +15,16 @@ foreach(src IN LISTS MAREA_BENCHES)
     target_compile_definitions(${name} PRIVATE MAREA_HAVE_FFTW=1)
   endif()
 endforeach()
+
+# GL benchmarks: bench/<name>_gl_bench.cpp, linked with marea::gl and the
+# app-side platform helpers (a headless EGL context is made by the bench).
+if(MAREA_BUILD_GL)
+  file(GLOB MAREA_GL_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_gl_bench.cpp)
+  foreach(src IN LISTS MAREA_GL_BENCHES)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} PRIVATE marea_gl marea_platform marea_warnings benchmark::benchmark
+                                          benchmark::benchmark_main PkgConfig::MAREA_DEP_EPOXY)
+  endforeach()
+endif()

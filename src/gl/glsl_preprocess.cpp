@@ -1,0 +1,343 @@
+#include "glsl_preprocess.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <set>
+
+namespace marea::gl::detail {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool is_identifier(std::string_view s) {
+  if (s.empty()) return false;
+  const auto ok_first = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (!ok_first(s.front())) return false;
+  return std::all_of(s.begin(), s.end(), [&](char c) { return ok_first(c) || (c >= '0' && c <= '9'); });
+}
+
+// Blanks out the comments of `line` (same length, so columns still match the
+// raw line), carrying the open /* ... */ state across lines in `in_block`.
+std::string code_part(std::string_view line, bool& in_block) {
+  std::string out(line);
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (in_block) {
+      if (out[i] == '*' && i + 1 < out.size() && out[i + 1] == '/') {
+        out[i] = out[i + 1] = ' ';
+        ++i;
+        in_block = false;
+      } else {
+        out[i] = ' ';
+      }
+    } else if (out[i] == '/' && i + 1 < out.size() && out[i + 1] == '/') {
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(i), out.end(), ' ');
+      break;
+    } else if (out[i] == '/' && i + 1 < out.size() && out[i + 1] == '*') {
+      out[i] = out[i + 1] = ' ';
+      ++i;
+      in_block = true;
+    }
+  }
+  return out;
+}
+
+// "450" or "450 core", any blanks between.
+bool is_version_450_core(std::string_view rest) {
+  if (!rest.starts_with("450")) return false;
+  rest = trim(rest.substr(3));
+  return rest.empty() || rest == "core";
+}
+
+// Built with append: GCC 12 warns falsely (-Wrestrict, PR 105651) on "'" + std::string.
+std::string single_quoted(std::string_view s) {
+  std::string out;
+  out.reserve(s.size() + 2);
+  out.append("'").append(s).append("'");
+  return out;
+}
+
+std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
+
+class Assembler {
+ public:
+  Assembler(const SourceReader& reader, std::vector<std::string>* touched) : reader_(reader), touched_(touched) {}
+
+  Result<AssembledSource> run(const std::string& stage_path, const std::vector<std::string>& defines) {
+    // The prelude: #version, then one #define per entry, as generated lines.
+    emit("#version 450 core", -1, 1);
+    int generated_line = 2;
+    for (const std::string& d : defines) {
+      const std::string_view def = trim(d);
+      const size_t split = def.find_first_of(" \t");
+      const std::string_view name = def.substr(0, split);
+      const std::string_view value = split == std::string_view::npos ? std::string_view{} : trim(def.substr(split));
+      if (!is_identifier(name) || def.find_first_of("\r\n") != std::string_view::npos || name.starts_with("GL_"))
+        return Error{"shader.bad_define", "define " + single_quoted(d) +
+                                              " is not \"NAME\" or \"NAME VALUE\" (NAME an identifier not starting "
+                                              "with GL_, all on one line)"};
+      std::string line = "#define ";
+      line.append(name);
+      if (!value.empty()) line.append(" ").append(value);
+      emit(line, -1, generated_line++);
+    }
+    auto normalized = normalize_shader_path(stage_path);
+    if (!normalized) return normalized.error();
+    if (touched_) touched_->push_back(*normalized);
+    if (auto r = expand(*normalized, true); !r) return r.error();
+    return std::move(out_);
+  }
+
+ private:
+  void emit(std::string_view line, int file, int line_number) {
+    out_.text.append(line);
+    out_.text.push_back('\n');
+    out_.lines.push_back({file, line_number});
+  }
+
+  Result<void> expand(const std::string& path, bool is_stage) {
+    auto text = reader_.read(path);
+    if (!text) return text.error();
+    std::string_view src = *text;
+    if (src.starts_with("\xEF\xBB\xBF")) src.remove_prefix(3);  // UTF-8 byte order mark
+
+    const int file = static_cast<int>(out_.files.size());
+    out_.files.push_back(path);
+    stack_.push_back(path);
+    expanded_.insert(path);
+
+    bool in_block = false;
+    bool seen_code = false;  // anything but comments and blank lines so far (for the #version rule)
+    int line_number = 0;
+    size_t pos = 0;
+    while (pos < src.size()) {
+      size_t end = src.find('\n', pos);
+      if (end == std::string_view::npos) end = src.size();
+      std::string_view raw = src.substr(pos, end - pos);
+      pos = end + 1;
+      ++line_number;
+      if (raw.ends_with('\r')) raw.remove_suffix(1);
+
+      const std::string code = code_part(raw, in_block);
+      const std::string_view body = trim(code);
+      if (!body.starts_with('#')) {
+        emit(raw, file, line_number);
+        seen_code |= !body.empty();
+        continue;
+      }
+      // A directive: "#", optional blanks, a name.
+      std::string_view rest = trim(body.substr(1));
+      const size_t name_end = std::min(rest.find_first_of(" \t"), rest.size());
+      const std::string_view directive = rest.substr(0, name_end);
+      rest = trim(rest.substr(name_end));
+      const std::string here = at(path, line_number);
+
+      if (directive == "include") {
+        // The path is taken from the raw line (a "//" inside it is not a comment).
+        const size_t hash = code.find('#');
+        const size_t open = raw.find('"', hash);
+        const size_t close = open == std::string_view::npos ? open : raw.find('"', open + 1);
+        if (open == std::string_view::npos || close == std::string_view::npos || close == open + 1 ||
+            !trim(std::string_view(code).substr(close + 1)).empty())
+          return Error{"shader.include_malformed",
+                       here + ": malformed #include (expected #include \"relative/path.glsl\"): " + std::string(raw)};
+        const std::string_view target = raw.substr(open + 1, close - open - 1);
+        auto included = include(path, target, here);
+        if (!included) return included.error();
+        seen_code = true;
+        continue;
+      }
+      if (directive == "version") {
+        const bool accepted = is_version_450_core(rest);
+        if (!is_stage || seen_code || !accepted)
+          return Error{"shader.version_directive",
+                       here + ": '#" + std::string(body.substr(1)) +
+                           "': the library prepends '#version 450 core'; a stage file may only start with "
+                           "'#version 450 [core]' (before any other code), an include may not have one"};
+        emit("", file, line_number);  // dropped: the prelude has it
+        seen_code = true;
+        continue;
+      }
+      if (directive == "pragma" && rest == "once") {
+        emit("", file, line_number);  // every file is included once anyway
+        continue;
+      }
+      emit(raw, file, line_number);
+      seen_code = true;
+    }
+    stack_.pop_back();
+    return {};
+  }
+
+  Result<void> include(const std::string& from, std::string_view target, const std::string& here) {
+    // Candidates: beside the including file, then from the shaders root.
+    std::vector<std::string> candidates;
+    const std::string folder = std::filesystem::path(from).parent_path().generic_string();
+    for (const std::string& raw :
+         {folder.empty() ? std::string() : folder + "/" + std::string(target), std::string(target)}) {
+      if (raw.empty()) continue;
+      auto n = normalize_shader_path(raw);
+      if (!n) {
+        if (candidates.empty() && raw != std::string(target)) continue;  // ../ beyond the root from the folder
+        return Error{"shader.bad_path", here + ": #include \"" + std::string(target) + "\": " + n.error().message};
+      }
+      if (std::find(candidates.begin(), candidates.end(), *n) == candidates.end()) candidates.push_back(*n);
+    }
+    std::string found;
+    for (const std::string& c : candidates) {
+      if (touched_) touched_->push_back(c);
+      if (reader_.exists(c)) {
+        found = c;
+        break;
+      }
+    }
+    if (found.empty()) {
+      std::string looked;
+      for (const std::string& c : candidates) looked += (looked.empty() ? "" : ", ") + c;
+      return Error{"shader.include_missing",
+                   here + ": #include \"" + std::string(target) + "\": no such file (looked for " + looked + ")"};
+    }
+    if (std::find(stack_.begin(), stack_.end(), found) != stack_.end()) {
+      std::string chain;
+      for (const std::string& s : stack_) chain += s + " -> ";
+      return Error{"shader.include_cycle", here + ": #include cycle: " + chain + found};
+    }
+    if (expanded_.count(found)) return {};  // already included once in this stage
+    auto r = expand(found, false);
+    if (!r) {
+      Error e = r.error();
+      // Name where the failing include came from, unless the message already does.
+      if (e.message.find(here) == std::string::npos) e.message += " (included from " + here + ")";
+      return e;
+    }
+    return {};
+  }
+
+  const SourceReader& reader_;
+  std::vector<std::string>* touched_;
+  AssembledSource out_;
+  std::vector<std::string> stack_;
+  std::set<std::string> expanded_;
+};
+
+}  // namespace
+
+Result<std::string> normalize_shader_path(std::string_view path) {
+  if (trim(path).empty()) return Error{"shader.bad_path", "empty shader path"};
+  if (path.find('\\') != std::string_view::npos)
+    return Error{"shader.bad_path", single_quoted(path) + ": use '/' as the separator in shader paths"};
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || path.front() == '/')
+    return Error{"shader.bad_path", single_quoted(path) + ": shader paths are relative to the shaders root"};
+  const std::string n = p.lexically_normal().generic_string();
+  if (n == ".." || n.starts_with("../") || n == "." || n.empty() || n.back() == '/')
+    return Error{"shader.bad_path", single_quoted(path) + ": the path leaves the shaders root or names no file"};
+  return n;
+}
+
+Result<AssembledSource> assemble_glsl(const std::string& stage_path, const std::vector<std::string>& defines,
+                                      const SourceReader& reader, std::vector<std::string>* touched) {
+  return Assembler(reader, touched).run(stage_path, defines);
+}
+
+std::string describe_line(const AssembledSource& source, int line) {
+  if (source.lines.empty()) return source.files.empty() ? "<shader>" : source.files[0];
+  if (line < 1) return source.files.empty() ? "<shader>" : source.files[0];
+  // Drivers sometimes point one past the end ("unexpected end of file").
+  const size_t index = std::min(static_cast<size_t>(line - 1), source.lines.size() - 1);
+  const LineOrigin& o = source.lines[index];
+  const int past_end = line - 1 - static_cast<int>(index);
+  if (o.file < 0) return "<generated>:" + std::to_string(o.line + past_end);
+  return at(source.files[static_cast<size_t>(o.file)], o.line + past_end);
+}
+
+std::string map_info_log(std::string_view log, const AssembledSource& source) {
+  // Mesa:   "0:12(3): error: ..."        NVIDIA: "0(12) : error C1008: ..."
+  // AMD:    "ERROR: 0:12: ..."
+  static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(.*)$)");
+  static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(.*)$)");
+  static const std::regex amd(R"(^\s*(ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$)");
+  std::string out;
+  size_t pos = 0;
+  while (pos < log.size()) {
+    size_t end = log.find('\n', pos);
+    if (end == std::string_view::npos) end = log.size();
+    std::string line(log.substr(pos, end - pos));
+    pos = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trim(line).empty()) continue;
+    std::smatch m;
+    if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia)) {
+      out += describe_line(source, std::stoi(m[1].str())) + ": " + m[2].str();
+    } else if (std::regex_match(line, m, amd)) {
+      out += describe_line(source, std::stoi(m[2].str())) + ": " + (m[1].str() == "ERROR" ? "error: " : "warning: ") +
+             m[3].str();
+    } else {
+      out += line;
+    }
+    out += '\n';
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+Result<void> validate_shader_text(std::string_view bytes, std::string_view name) {
+  if (bytes.empty()) return Error{"shader.file_empty", single_quoted(name) + " is empty (0 bytes)"};
+  std::string_view s = bytes;
+  if (s.starts_with("\xEF\xBB\xBF")) s.remove_prefix(3);
+  int line = 1;
+  const auto where = [&](size_t i) {
+    return " at line " + std::to_string(line) + ", byte offset " + std::to_string(i + (bytes.size() - s.size()));
+  };
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '\n') {
+      ++line;
+      continue;
+    }
+    if (c == 0) return Error{"shader.file_not_text", single_quoted(name) + " is not text: NUL byte" + where(i)};
+    if (c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      return Error{"shader.file_not_text", single_quoted(name) + " is not text: control byte " + hex + where(i)};
+    }
+    if (c < 0x80) continue;
+    // UTF-8 (RFC 3629): lead byte, continuation count, no overlongs, no
+    // surrogates, nothing above U+10FFFF.
+    int extra = 0;
+    unsigned cp = 0;
+    if (c >= 0xC2 && c <= 0xDF)
+      extra = 1, cp = c & 0x1Fu;
+    else if (c >= 0xE0 && c <= 0xEF)
+      extra = 2, cp = c & 0x0Fu;
+    else if (c >= 0xF0 && c <= 0xF4)
+      extra = 3, cp = c & 0x07u;
+    else
+      return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: invalid byte" + where(i)};
+    if (i + static_cast<size_t>(extra) >= s.size())
+      return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: truncated sequence" + where(i)};
+    for (int k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + static_cast<size_t>(k)]);
+      if ((cc & 0xC0u) != 0x80u)
+        return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: invalid sequence" + where(i)};
+      cp = (cp << 6) | (cc & 0x3Fu);
+    }
+    const bool overlong = (extra == 2 && cp < 0x800) || (extra == 3 && cp < 0x10000);
+    if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+      return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: invalid code point" + where(i)};
+    i += static_cast<size_t>(extra);
+  }
+  if (trim(s).empty())
+    return Error{"shader.file_empty",
+                 single_quoted(name) + " contains only whitespace (" + std::to_string(bytes.size()) + " bytes)"};
+  return {};
+}
+
+}  // namespace marea::gl::detail

@@ -1,0 +1,2 @@
+#include "diamond_shared.glsl"
+float left() { return shared_value() * 0.0; }

@@ -1,0 +1,2 @@
+#include "diamond_shared.glsl"
+float right() { return shared_value(); }

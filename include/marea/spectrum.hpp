@@ -161,6 +161,51 @@ double hasselmann_s(double omega_over_omega_p, double wind_over_peak_phase_speed
 // swell added with its own spreading. F(0, 0) = 0.
 double directional_spectrum_k(const SpectrumDesc& desc, double kx, double kz);
 
+// --- Many evaluations of one sea --------------------------------------------
+// The free functions above recompute alpha, omega_p and the normalisations
+// of the spreading and the swell on every call. A SpectrumEvaluator computes
+// them once, for filling an FFT grid of 512^2 modes or a quadrature; its
+// values are those of the free functions (which are built on it).
+//
+// Usage:
+//   const marea::SpectrumEvaluator sea(desc);          // desc passed validate()
+//   for (...) F[i] = sea.directional_spectrum_k(kx, kz);
+//
+// Thread safety: const methods may be called from several threads at once.
+class SpectrumEvaluator {
+ public:
+  explicit SpectrumEvaluator(const SpectrumDesc& desc);
+
+  double directional_spectrum_k(double kx, double kz) const;  // m^4
+  double frequency_spectrum(double omega) const;              // m^2 s
+  double wind_sea_frequency_spectrum(double omega) const;
+  double swell_frequency_spectrum(double omega) const;
+  double directional_spreading(double omega, double theta) const;  // theta from the wind
+  double swell_spreading(double theta) const;                      // theta from the swell
+  double wind_sea_peak_omega() const { return wind_peak_omega_; }
+  const SpectrumDesc& desc() const { return desc_; }
+
+ private:
+  // Wind-sea S(omega); for TMA, `gravity_k` > 0 is k(omega) of the gravity
+  // dispersion when the caller knows it (saves a root solve).
+  double wind_sea(double omega, double gravity_k, double gravity_cg) const;
+
+  SpectrumDesc desc_;
+  bool wind_ = false;  // U10 > 0
+  double wind_dir_rad_ = 0;
+  double wind_peak_omega_ = 0;  // rad/s, 0 when calm
+  // Phillips: L = U^2/g, l, and 1 / ((pi/2)(1 + f)) for its spreading.
+  double phillips_L_ = 0, phillips_l_ = 0, phillips_norm_ = 0;
+  double pm_omega0_ = 0;          // g / U19.5
+  double jonswap_prefactor_ = 0;  // alpha g^2 / omega_p^5
+  double log_gamma_ = 0;          // ln gamma (JONSWAP / TMA)
+  double cos2s_log_norm_ = 0;     // ln N(spreading_s)
+  double u_over_cp_ = 0;          // U10 / (g / omega_p), Hasselmann
+  // Swell.
+  bool swell_ = false;
+  double swell_omega_ = 0, swell_prefactor_ = 0, swell_log_gamma_ = 0, swell_log_norm_ = 0, swell_dir_rad_ = 0;
+};
+
 // --- Sea state ----------------------------------------------------------------
 // Derived sea state, integrated numerically from the spectrum (composite
 // Simpson in ln omega over 1e-3..omega(2 pi / 1 mm) rad/s; for the slope

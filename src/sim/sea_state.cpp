@@ -59,7 +59,8 @@ SeaState sea_state(const SpectrumDesc& d, double k_max) {
   if (!(k_max > 0)) k_max = 2.0 * kPi / 0.01;
   st.k_max_rad_per_m = k_max;
   const double omega_high = dispersion_omega(2.0 * kPi / kShortestWave, d.depth_m, d.capillary);
-  const auto S = [&](double w) { return frequency_spectrum(d, w); };
+  const SpectrumEvaluator ev(d);
+  const auto S = [&](double w) { return ev.frequency_spectrum(w); };
 
   // Spectral moments m0 = int S domega, m1 = int omega S domega.
   st.m0_m2 = integrate_log_omega(kOmegaLow, omega_high, S);
@@ -99,10 +100,10 @@ SeaState sea_state(const SpectrumDesc& d, double k_max) {
   const double omega_kmax = std::min(omega_high, dispersion_omega(k_max, d.depth_m, d.capillary));
   const double swell_offset = (d.swell.direction_deg - d.wind_direction_deg) * detail::kDegToRad;
   const double swell_up =
-      d.swell.enabled ? upwind_fraction([&](double t) { return swell_spreading(d, t); }, swell_offset) : 0.0;
+      d.swell.enabled ? upwind_fraction([&](double t) { return ev.swell_spreading(t); }, swell_offset) : 0.0;
   const bool wind_d_depends_on_omega = d.type != SpectrumType::phillips && d.spreading != Spreading::cos2s;
   const double wind_up_const =
-      wind_d_depends_on_omega ? 0.0 : upwind_fraction([&](double t) { return directional_spreading(d, 1.0, t); }, 0.0);
+      wind_d_depends_on_omega ? 0.0 : upwind_fraction([&](double t) { return ev.directional_spreading(1.0, t); }, 0.0);
   double mss = 0.0, mss_up = 0.0;
   {
     const double a = std::log(kOmegaLow);
@@ -114,15 +115,15 @@ SeaState sea_state(const SpectrumDesc& d, double k_max) {
     for (int i = 0; i <= n; ++i) {
       const double w = std::exp(a + i * h);
       const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-      const double sw = wind_sea_frequency_spectrum(d, w);
-      const double ss = swell_frequency_spectrum(d, w);
+      const double sw = ev.wind_sea_frequency_spectrum(w);
+      const double ss = ev.swell_frequency_spectrum(w);
       if (!(sw > 0) && !(ss > 0)) continue;
       const double k = dispersion_k(w, d.depth_m, d.capillary);
       const double k2w = k * k * w * weight;  // k^2 domega in ln omega
       mss += k2w * (sw + ss);
       double up_w = wind_up_const;
       if (wind_d_depends_on_omega && sw > 0)
-        up_w = upwind_fraction([&](double t) { return directional_spreading(d, w, t); }, 0.0);
+        up_w = upwind_fraction([&](double t) { return ev.directional_spreading(w, t); }, 0.0);
       mss_up += k2w * (sw * up_w + ss * swell_up);
     }
     mss *= h / 3.0;

@@ -65,36 +65,11 @@ double spreading_hasselmann(double r, double u_over_cp, double theta) {
 }
 
 double directional_spreading(const SpectrumDesc& desc, double omega, double theta) {
-  const double t = wrap_angle(theta);
-  if (desc.type == SpectrumType::phillips) {
-    // Phillips (Tessendorf 2001, Eq. 40): |k.w|^2 = cos^2(theta), energy of
-    // waves against the wind scaled by against_wind_factor f. Normalised by
-    // int cos^2 = pi/2 on each half plane: (pi/2)(1 + f).
-    const double c = std::cos(t);
-    const double f = desc.against_wind_factor;
-    const double w = c < 0.0 ? f : 1.0;
-    return c * c * w / (0.5 * kPi * (1.0 + f));
-  }
-  const double omega_p = wind_sea_peak_omega(desc);
-  // Calm: no wind sea; any normalised D will do and it must not be NaN.
-  if (!(omega_p > 0) || !std::isfinite(omega_p)) return 1.0 / (2.0 * kPi);
-  const double r = omega / omega_p;
-  switch (desc.spreading) {
-    case Spreading::cos2s:
-      return spreading_cos2s(desc.spreading_s, t);
-    case Spreading::donelan_banner:
-      return spreading_donelan_banner(r, t);
-    case Spreading::hasselmann: {
-      // c_p: deep-water phase speed at the peak, g / omega_p.
-      const double u_over_cp = desc.wind_speed_mps * omega_p / kGravity;
-      return spreading_hasselmann(r, u_over_cp, t);
-    }
-  }
-  return 1.0 / (2.0 * kPi);
+  return SpectrumEvaluator(desc).directional_spreading(omega, theta);
 }
 
 double swell_spreading(const SpectrumDesc& desc, double theta) {
-  return spreading_cos2s(desc.swell.spreading_s, theta);
+  return SpectrumEvaluator(desc).swell_spreading(theta);
 }
 
 }  // namespace marea

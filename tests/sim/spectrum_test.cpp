@@ -155,6 +155,33 @@ TEST(DirectionalSpectrum, KPlaneIntegralEqualsOmegaIntegral) {
   }
 }
 
+TEST(DirectionalSpectrum, PointwiseIsSTimesDTimesJacobian) {
+  // F(k, theta) = S(omega) D(theta) (d omega/d k) / k, checked at single k
+  // for every measured spectrum and spreading, at finite depth (TMA takes a
+  // shortcut through the known gravity k there), with and without capillarity.
+  for (SpectrumType t : {SpectrumType::pierson_moskowitz, SpectrumType::jonswap, SpectrumType::tma})
+    for (Spreading sp : {Spreading::cos2s, Spreading::donelan_banner, Spreading::hasselmann})
+      for (bool cap : {false, true}) {
+        const SpectrumDesc d{.type = t,
+                             .wind_speed_mps = 11,
+                             .wind_direction_deg = 20,
+                             .fetch_km = 40,
+                             .depth_m = 6,
+                             .spreading = sp,
+                             .capillary = cap};
+        const SpectrumEvaluator ev(d);
+        for (double k : {0.05, 0.2, 1.0, 30.0}) {
+          const double theta = 0.7;
+          const double w = dispersion_omega(k, 6, cap);
+          const double expected = frequency_spectrum(d, w) * directional_spreading(d, w, theta - 20 * kPi / 180) *
+                                  dispersion_group_velocity(k, 6, cap) / k;
+          const double got = ev.directional_spectrum_k(k * std::cos(theta), k * std::sin(theta));
+          EXPECT_NEAR(got / expected, 1.0, 1e-9) << to_string(t) << " " << to_string(sp) << " k = " << k;
+          EXPECT_EQ(got, directional_spectrum_k(d, k * std::cos(theta), k * std::sin(theta)));
+        }
+      }
+}
+
 TEST(Jonswap, PeakEnhancementIsGamma) {
   // At omega_p, gamma^r = gamma: S / S(gamma = 1) = gamma.
   SpectrumDesc d{.type = SpectrumType::jonswap, .wind_speed_mps = 12, .fetch_km = 50, .jonswap_gamma = 3.3};

@@ -1,0 +1,181 @@
+// marea/gl/ocean_simulation.hpp -- the FFT ocean (marea/ocean.hpp) brought
+// to the GPU: per frame, the textures an ocean renderer samples, made by
+// compute shaders, or by the CPU core with an upload, or flat.
+//
+// What it does NOT do: no drawing, no mesh, no shading, no queries (use
+// ocean() for buoyancy: the CPU core holds the same sea). It never owns the
+// context; every call needs the context it was created in to be current.
+//
+// Capability ladder (chosen by create(), overridable with OceanSimDesc::path;
+// the choice and the reason are logged as "ocean.sim_path" and kept in
+// path() / path_reason()):
+//   1. gpu_compute  GL 4.3+ compute shaders: spectrum evolution, inverse
+//                   FFTs (Stockham radix-2, one dispatch per stage,
+//                   horizontal then vertical), packing, foam, mipmaps.
+//   2. cpu_upload   the CPU marea::Ocean updates the fields and they are
+//                   uploaded (glTextureSubImage3D); foam is integrated on the
+//                   CPU. Used without compute shaders (macOS's GL 4.1), when
+//                   a compute program fails to build, and by default on
+//                   software renderers (GL_RENDERER naming llvmpipe,
+//                   softpipe or SWR), where it is the faster of the two
+//                   (measured figures: docs/ocean_gpu.md).
+//   3. flat         a still, flat sea: displacement 0, slopes 0, Jacobian 1,
+//                   foam 0. Used when the OceanDesc is invalid (logged as the
+//                   Ocean's "ocean.bad_parameter") or the CPU core cannot be
+//                   built. Requesting a path the GL cannot run falls down the
+//                   ladder with a warning.
+//
+// Textures (all GL_TEXTURE_2D_ARRAY, layer c = cascade c, n x n texels, full
+// mip chain, GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT in s and t):
+//   displacement()  RGBA32F (RGBA16F with displacement_float32 = false):
+//                   r = lambda Dx, g = h, b = lambda Dz (metres), a = 0.
+//                   The surface point over rest position x0 = (x, z) is
+//                   (x + r, g, z + b).
+//   slope_foam()    RGBA16F (RGBA32F with slope_foam_float32 = true):
+//                   r = dh/dx0, g = dh/dz0 (slopes in rest coordinates),
+//                   b = Jacobian J of x0 -> x0 + lambda D (< 1 where crests
+//                   crowd, < 0 where they fold), a = accumulated foam [0, 1].
+//   Texel (i, j) holds the field at rest position (i, j) * L_c / n, so a
+//   world rest position (x, z) samples at uv = (x, z) / L_c + 0.5 / n.
+//   Layers beyond what a renderer uses may simply be ignored.
+//
+// Foam (per texel, in rest coordinates; FoamDesc):
+//   coverage c = saturate((J_threshold - J) / softness)
+//   foam(t) = min(1, foam(t - dt) * exp(-dt / tau) + rate * c * dt),
+//   dt = clamp(t - t_prev, 0, max_step_s): an explicit step of
+//   dfoam/dt = -foam / tau + rate c, so it persists on breaking crests,
+//   decays where they stop, and does not depend on the frame rate.
+//
+// Time: update() takes seconds in double. On the GPU path each bin's phase
+// is 2 pi fract(phi_ref + f (t - t_ref)), with phi_ref = fract(f t_ref)
+// computed in double on the CPU and re-uploaded whenever t leaves
+// [t_ref, t_ref + 16 s); the float product f (t - t_ref) stays small, so
+// t = 1e6 s is as exact as t = 1 s (the GL test checks both against the CPU).
+//
+// Usage:
+//   marea::gl::OceanSimulation sim = marea::gl::OceanSimulation::create(
+//       {.ocean = {.spectrum = {.wind_speed_mps = 12}, .resolution = 256}},
+//       shaders, log);
+//   log("path: %s (%s)", to_string(sim.path()), sim.path_reason().c_str());
+//   each frame:
+//     sim.update(t_s);
+//     glBindTextureUnit(0, sim.displacement().id());
+//     glBindTextureUnit(1, sim.slope_foam().id());
+//     ocean_program.set("u_patch_m[0]", float(sim.patch_size_m(0)));
+//   viewer: sim.timings().fft_ms, ...
+//
+// Thread safety: GL thread only (the thread whose context is current).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "marea/gl/gl_object.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/log.hpp"
+#include "marea/ocean.hpp"
+
+namespace marea::gl {
+
+enum class OceanSimPath { automatic, gpu_compute, cpu_upload, flat };
+// "automatic", "gpu_compute", "cpu_upload", "flat".
+const char* to_string(OceanSimPath path);
+
+struct FoamDesc {
+  double decay_s = 2.5;             // tau, e-folding time of foam left alone (s), > 0
+  double jacobian_threshold = 0.5;  // J below which crests make foam
+  double softness = 0.3;            // coverage ramps 0 -> 1 as J falls this far below the threshold, > 0
+  double rate_per_s = 4.0;          // foam added per second at full coverage (1/s), >= 0
+  double max_step_s = 0.25;         // longer gaps between update()s count as this (s), > 0
+};
+
+struct OceanSimDesc {
+  OceanDesc ocean = {};                         // the sea; velocity is not needed here
+  OceanSimPath path = OceanSimPath::automatic;  // force a rung of the ladder
+  FoamDesc foam = {};
+  bool displacement_float32 = true;  // RGBA32F displacement; false: RGBA16F (half the bandwidth)
+  bool slope_foam_float32 = false;   // RGBA32F slope_foam; false: RGBA16F
+  bool timers = true;                // GL_TIME_ELAPSED queries per stage
+};
+
+// Cost of the most recent update()s, milliseconds; -1 = not measured (yet,
+// or not on this path). GPU times come from timer queries read a few frames
+// late (never waiting), so they describe a frame shortly before the last.
+struct OceanSimTimings {
+  // gpu_compute path (GPU time):
+  double evolve_ms = -1;   // spectrum evolution and packing of the 4 complex spectra
+  double fft_ms = -1;      // all 2 log2(n) inverse FFT stages, all cascades
+  double pack_ms = -1;     // FFT results -> displacement / slope_foam level 0
+  double foam_ms = -1;     // foam accumulation
+  double mipmaps_ms = -1;  // glGenerateTextureMipmap of both arrays
+  // cpu_upload path:
+  double cpu_update_ms = -1;  // CPU wall time: Ocean::update + foam + interleaving
+  double upload_ms = -1;      // GPU time of the glTextureSubImage3D uploads (mipmaps in mipmaps_ms)
+  // any path: CPU wall time spent inside update() (submission on the GPU path).
+  double update_call_ms = -1;
+};
+
+class OceanSimulation {
+ public:
+  // Never fails: always returns a simulation whose textures can be bound
+  // (at worst the flat path). Errors are logged:
+  //   "ocean.bad_parameter" / "spectrum.bad_parameter"  invalid OceanDesc (-> flat)
+  //   "ocean.bad_foam"        a FoamDesc field out of range (-> defaults for it)
+  //   "ocean.sim_fallback"    the requested path is unavailable (warning) or a
+  //                           compute program failed to build (-> cpu_upload)
+  //   "ocean.sim_path"        info: the path chosen and why
+  //   "ocean.sim_gl_error"    a GL error while creating textures (-> flat)
+  // An invalid OceanDesc gives a flat sea of cascade_count clamped to
+  // [1, kMaxCascades] and, if resolution is not a valid size, 16 texels.
+  // @thread_safety GL thread only.
+  static OceanSimulation create(const OceanSimDesc& desc, const ShaderLibrary& shaders, const Logger& log);
+  OceanSimulation();  // empty: flat, no textures
+  OceanSimulation(OceanSimulation&&) noexcept;
+  OceanSimulation& operator=(OceanSimulation&&) noexcept;
+  ~OceanSimulation();
+
+  // Synthesises every cascade at time t (s) into the textures, mipmaps
+  // included, and advances the foam by t - t_prev (first call: no foam
+  // step). Non-finite t is ignored with a "ocean.bad_time" warning.
+  // @thread_safety GL thread only.
+  void update(double time_s);
+  double time_s() const;
+
+  OceanSimPath path() const;
+  const std::string& path_reason() const;  // why this path, for the viewer
+
+  int resolution() const;     // n
+  int cascade_count() const;  // layers of both textures
+  double patch_size_m(int cascade) const;
+  // Mean-square slope of the cascade's band, sum over its bins of
+  // k^2 F(k) dk^2 (0 on the flat path): what a renderer adds to the
+  // specular lobe's roughness for detail finer than it resolves.
+  double slope_variance(int cascade) const;
+  // Height variance m0 of the cascade's band (m^2).
+  double height_variance_m2(int cascade) const;
+
+  const GlObject& displacement() const;  // GL_TEXTURE_2D_ARRAY, layout above
+  const GlObject& slope_foam() const;    // GL_TEXTURE_2D_ARRAY, layout above
+
+  const OceanSimTimings& timings() const;
+
+  // Foam parameters may change at any time (validated as in create()).
+  void set_foam(const FoamDesc& foam);
+  const FoamDesc& foam() const;
+  // Clears the accumulated foam.
+  void reset_foam();
+
+  // The CPU core with the same sea (null when the OceanDesc was invalid).
+  // The cpu_upload path updates it in update(); on the other paths it stays
+  // at the time it was last updated -- update it yourself to query it.
+  const Ocean* ocean() const;
+  Ocean* ocean();
+
+  struct Impl;  // public only so the library's own files can name it
+
+ private:
+  explicit OceanSimulation(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

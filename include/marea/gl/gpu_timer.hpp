@@ -16,6 +16,7 @@
 // Thread safety: GL thread only.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "marea/gl/gl_object.hpp"
@@ -55,7 +56,7 @@ class GpuStageTimers {
   bool available_ = false;
   int stage_count_ = 0;
   int running_ = -1;
-  size_t current_ = 0;
+  std::size_t current_ = 0;
   std::vector<Frame> frames_;
   std::vector<double> last_ms_;
 };

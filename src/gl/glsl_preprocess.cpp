@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -178,18 +179,24 @@ class Assembler {
 
   Result<void> include(const std::string& from, std::string_view target, const std::string& here) {
     // Candidates: beside the including file, then from the shaders root.
+    // A candidate that would leave the root (a "../" too many from the
+    // folder, or from the root itself) is skipped; if none is left, that is the error.
     std::vector<std::string> candidates;
+    std::optional<Error> path_error;
     const std::string folder = std::filesystem::path(from).parent_path().generic_string();
     for (const std::string& raw :
          {folder.empty() ? std::string() : folder + "/" + std::string(target), std::string(target)}) {
       if (raw.empty()) continue;
       auto n = normalize_shader_path(raw);
       if (!n) {
-        if (candidates.empty() && raw != std::string(target)) continue;  // ../ beyond the root from the folder
-        return Error{"shader.bad_path", here + ": #include \"" + std::string(target) + "\": " + n.error().message};
+        path_error = n.error();
+        continue;
       }
       if (std::find(candidates.begin(), candidates.end(), *n) == candidates.end()) candidates.push_back(*n);
     }
+    if (candidates.empty())
+      return Error{"shader.bad_path", here + ": #include \"" + std::string(target) +
+                                          "\": " + (path_error ? path_error->message : std::string("no usable path"))};
     std::string found;
     for (const std::string& c : candidates) {
       if (touched_) touched_->push_back(c);
@@ -321,9 +328,9 @@ Result<void> validate_shader_text(std::string_view bytes, std::string_view name)
       extra = 3, cp = c & 0x07u;
     else
       return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: invalid byte" + where(i)};
-    if (i + static_cast<size_t>(extra) >= s.size())
-      return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: truncated sequence" + where(i)};
     for (int k = 1; k <= extra; ++k) {
+      if (i + static_cast<size_t>(k) >= s.size())
+        return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: truncated sequence" + where(i)};
       const auto cc = static_cast<unsigned char>(s[i + static_cast<size_t>(k)]);
       if ((cc & 0xC0u) != 0x80u)
         return Error{"shader.file_not_text", single_quoted(name) + " is not UTF-8 text: invalid sequence" + where(i)};

@@ -9,7 +9,20 @@
 //   marea::WorkerPool pool(2);                  // 2 threads in all
 //   pool.parallel_for(rows, [&](size_t begin, size_t end) { ... });
 //
-// Thread safety: parallel_for may be called from one thread at a time.
+// How a loop is split: into c = min(size(), count) chunks, chunk i being
+// [i * count / c, (i + 1) * count / c) -- contiguous, sizes differing by at
+// most one, the same for the same count and size (so results never depend
+// on scheduling). The caller runs chunk 0, worker i chunk i.
+//
+// Idle workers sleep on a condition variable (no spinning); the threads
+// live as long as the pool.
+//
+// Errors: an exception thrown by `body` in any chunk is rethrown to the
+// caller of parallel_for after all chunks have finished (the caller's own
+// chunk's first, else the first worker's); the pool stays usable.
+//
+// Thread safety: parallel_for may be called from one thread at a time, and
+// is not reentrant: `body` must not call parallel_for on the same pool.
 #pragma once
 
 #include <cstddef>
@@ -29,10 +42,9 @@ class WorkerPool {
 
   unsigned size() const;
 
-  // Splits [0, count) into contiguous chunks and runs body(begin, end) on
-  // them concurrently; returns when all are done. The calling thread works
-  // too. Deterministic partitioning: the same count and size give the same
-  // chunks.
+  // Splits [0, count) into contiguous chunks (see above) and runs
+  // body(begin, end) on them concurrently; returns when all are done. The
+  // calling thread works too. count == 0 calls nothing.
   void parallel_for(size_t count, const std::function<void(size_t begin, size_t end)>& body);
 
  private:

@@ -11,6 +11,7 @@
 #include "marea/fft.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -128,6 +129,12 @@ Scratch thread_scratch(int len, int blocks) {
   const auto addr = reinterpret_cast<std::uintptr_t>(storage.data());
   float* base = storage.data() + ((64 - addr % 64) % 64) / sizeof(float);
   return Scratch{base, base + set};
+}
+
+// Whether [p, p + pb) and [q, q + qb) share a byte (for the asserts).
+[[maybe_unused]] bool overlap(const void* p, size_t pb, const void* q, size_t qb) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p), b = reinterpret_cast<std::uintptr_t>(q);
+  return a < b + qb && b < a + pb;
 }
 
 float* as_floats(std::complex<float>* p) { return reinterpret_cast<float*>(p); }
@@ -252,10 +259,12 @@ int Fft2d::size() const { return impl_->n; }
 FftIsa Fft2d::isa() const { return impl_->isa; }
 
 void Fft2d::forward(std::complex<float>* data, WorkerPool* pool) const {
+  assert(data && "Fft2d::forward: data is null");
   impl_->complex2d(as_floats(data), false, pool);
 }
 
 void Fft2d::inverse(std::complex<float>* data, WorkerPool* pool) const {
+  assert(data && "Fft2d::inverse: data is null");
   impl_->complex2d(as_floats(data), true, pool);
 }
 
@@ -264,6 +273,10 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
   const Impl& m = *impl_;
   const int n = m.n;
   const size_t un = static_cast<size_t>(n);
+  assert(A && B && a && b && "Fft2d::inverse_two_real: null buffer");
+  assert(!overlap(a, un * un * 4, A, un * un * 8) && !overlap(a, un * un * 4, B, un * un * 8) &&
+         !overlap(b, un * un * 4, A, un * un * 8) && !overlap(b, un * un * 4, B, un * un * 8) &&
+         !overlap(a, un * un * 4, b, un * un * 4) && "Fft2d::inverse_two_real: outputs overlap inputs or each other");
   const float* fa = as_floats(A);
   const float* fb = as_floats(B);
   // Rows of z = A + iB, inverse (swapped) 1D transforms; the intermediate
@@ -290,6 +303,8 @@ void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool*
   const size_t un = static_cast<size_t>(n);
   const size_t uh = static_cast<size_t>(h);
   const size_t lanes = static_cast<size_t>(m.k->lanes);
+  assert(half && out && "Fft2d::inverse_c2r: null buffer");
+  assert(!overlap(out, un * un * 4, half, un * (uh + 1) * 8) && "Fft2d::inverse_c2r: out overlaps half");
   const float* src = as_floats(half);
   // out, seen as n rows of h complex, holds G(kx, y) for kx < h after the
   // column pass; the Nyquist column kx = h has no room there and goes to

@@ -29,13 +29,13 @@ namespace marea {
 // wavevector (kx, kz) = dk * (s(i), s(j)), s(i) = i < n/2 ? i : i - n.
 // Bins outside the band (and the Nyquist row/column, k = 0) hold a = b = 0.
 struct CascadeSpectrumData {
-  int n = 0;                  // resolution
-  double patch_size_m = 0;    // L
-  double dk_rad_per_m = 0;    // 2 pi / L
-  double k_min_rad_per_m = 0; // kept: k_min <= |k| < k_max
+  int n = 0;                   // resolution
+  double patch_size_m = 0;     // L
+  double dk_rad_per_m = 0;     // 2 pi / L
+  double k_min_rad_per_m = 0;  // kept: k_min <= |k| < k_max
   double k_max_rad_per_m = 0;
-  double lambda = 1;          // choppiness of the Ocean
-  int bins = 0;               // bins inside the band
+  double lambda = 1;                   // choppiness of the Ocean
+  int bins = 0;                        // bins inside the band
   std::vector<std::complex<float>> a;  // a(k), metres (amplitude of e^{-iwt})
   std::vector<std::complex<float>> b;  // conj(a(-k)), metres (amplitude of e^{+iwt})
   std::vector<double> cycles_per_s;    // w(|k|) / (2 pi), Hz, 0 outside the band

@@ -22,31 +22,33 @@
 
 namespace marea::gl {
 
+namespace {
+
+// Table 8.19 as a frame per face: the major axis, and the world axes that
+// sc and tc measure (sc = dot(r, s_axis), tc = dot(r, t_axis)).
+struct FaceFrame {
+  double major[3], s_axis[3], t_axis[3];
+};
+constexpr FaceFrame kFrames[6] = {
+    {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},   // +X: sc = -rz, tc = -ry
+    {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},   // -X: sc = +rz, tc = -ry
+    {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},     // +Y: sc = +rx, tc = +rz
+    {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}},   // -Y: sc = +rx, tc = -rz
+    {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},    // +Z: sc = +rx, tc = -ry
+    {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},  // -Z: sc = -rx, tc = -ry
+};
+
+double dot(const Direction& d, const double a[3]) { return d.x * a[0] + d.y * a[1] + d.z * a[2]; }
+
+}  // namespace
+
 Direction cube_face_direction(int face, double s, double t) {
   assert(face >= 0 && face < 6 && "cube face index out of 0..5");
-  // Invert table 8.19 at |ma| = 1: sc and tc in [-1, 1].
+  // Invert table 8.19 at |ma| = 1: r = major + sc * s_axis + tc * t_axis.
+  const FaceFrame& f = kFrames[face];
   const double sc = 2 * s - 1, tc = 2 * t - 1;
-  Direction d;
-  switch (face) {
-    case 0:
-      d = {1, -tc, -sc};
-      break;  // +X: sc = -rz, tc = -ry
-    case 1:
-      d = {-1, -tc, sc};
-      break;  // -X: sc = +rz, tc = -ry
-    case 2:
-      d = {sc, 1, tc};
-      break;  // +Y: sc = +rx, tc = +rz
-    case 3:
-      d = {sc, -1, -tc};
-      break;  // -Y: sc = +rx, tc = -rz
-    case 4:
-      d = {sc, -tc, 1};
-      break;  // +Z: sc = +rx, tc = -ry
-    default:
-      d = {-sc, -tc, -1};
-      break;  // -Z: sc = -rx, tc = -ry
-  }
+  const Direction d{f.major[0] + sc * f.s_axis[0] + tc * f.t_axis[0], f.major[1] + sc * f.s_axis[1] + tc * f.t_axis[1],
+                    f.major[2] + sc * f.s_axis[2] + tc * f.t_axis[2]};
   const double n = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
   return {d.x / n, d.y / n, d.z / n};
 }
@@ -54,26 +56,21 @@ Direction cube_face_direction(int face, double s, double t) {
 CubeFaceCoord cube_face_coord(const Direction& d) {
   const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
   assert(ax + ay + az > 0 && "cube_face_coord of a zero direction");
-  // Select the major axis (table 8.19), then project onto that face.
+  // Select the major axis (ties go to X, then Y), then project onto that face.
   int face;
-  double sc, tc, ma;
+  double ma;
   if (ax >= ay && ax >= az) {
     face = d.x >= 0 ? 0 : 1;
-    sc = d.x >= 0 ? -d.z : d.z;
-    tc = -d.y;
     ma = ax;
   } else if (ay >= az) {
     face = d.y >= 0 ? 2 : 3;
-    sc = d.x;
-    tc = d.y >= 0 ? d.z : -d.z;
     ma = ay;
   } else {
     face = d.z >= 0 ? 4 : 5;
-    sc = d.z >= 0 ? d.x : -d.x;
-    tc = -d.y;
     ma = az;
   }
-  return {face, (sc / ma + 1) / 2, (tc / ma + 1) / 2};
+  const FaceFrame& f = kFrames[face];
+  return {face, (dot(d, f.s_axis) / ma + 1) / 2, (dot(d, f.t_axis) / ma + 1) / 2};
 }
 
 void direction_to_equirect(const Direction& d, double& u, double& v) {

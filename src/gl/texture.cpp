@@ -67,7 +67,11 @@ void set_sampling(GLuint tex, GLenum target, GLsizei levels, const TextureOption
   glTextureParameteri(tex, GL_TEXTURE_WRAP_R, wrap);
   glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (o.max_anisotropy > 1 && levels > 1 && has_anisotropy()) {
+  // Anisotropy serves 2D surfaces seen at grazing angles. Cube maps are
+  // looked up by direction and do not get it: besides, Mesa 22.3 llvmpipe
+  // returns wrong texels (errors up to 0.13 measured) for anisotropic cube
+  // lookups with an explicit LOD.
+  if (target == GL_TEXTURE_2D && o.max_anisotropy > 1 && levels > 1 && has_anisotropy()) {
     GLfloat max_aniso = 1;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max_aniso);
     glTextureParameterf(tex, GL_TEXTURE_MAX_ANISOTROPY, std::clamp(o.max_anisotropy, 1.0f, max_aniso));

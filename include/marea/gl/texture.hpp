@@ -95,7 +95,7 @@ struct TextureOptions {
   bool srgb = true;          // 8-bit colour images are sRGB-encoded (GL_SRGB8_ALPHA8); false: GL_RGBA8
   bool hdr_float32 = false;  // HDR images as GL_RGBA32F instead of GL_RGBA16F
   bool flip_y = true;        // 2D only: first uploaded row = image's bottom row
-  float max_anisotropy = 8;  // clamped to what the driver offers; 1 = off
+  float max_anisotropy = 8;  // 2D only; clamped to what the driver offers; 1 = off
 };
 
 // Cube faces in GL order: +X, -X, +Y, -Y, +Z, -Z (file names px nx py ny pz nz).

@@ -1,18 +1,197 @@
-// marea render -- placeholder until its issue lands; says so and fails.
+// marea render -- a headless render of the lake scene to a PNG (EGL,
+// surfaceless; Mesa llvmpipe where there is no GPU). Deterministic: the
+// same arguments give the same image on the same machine.
+#include <stb/stb_image_write.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
 
 #include "commands.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/render_target.hpp"
+#include "marea/gl/renderer.hpp"
+#include "marea/gl/texture.hpp"
+#include "platform/gl_debug.hpp"
+#include "platform/headless_context.hpp"
+#include "render_options.hpp"
 
 namespace marea::app {
+namespace {
+
+struct RenderArgs {
+  std::string scene = "lake";
+  std::string out = "marea.png";
+  std::string size = "960x540";
+  double time_s = 0.0;
+  float sun_elevation_deg = 18.0f;
+  float sun_azimuth_deg = 200.0f;
+  float turbidity = 2.5f;
+  float exposure = 1.0f;
+  float ior = 1.333f;
+  std::string fresnel = "schlick";
+  std::string reflection = "dynamic";
+  float ripple = 1.0f;
+  std::string env;
+  std::string shaders;
+  std::string camera;   // "x,y,z"
+  std::string look_at;  // "x,y,z"
+  float fov_deg = 55.0f;
+  bool verbose = false;
+};
+
+int run_render(const RenderArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Validate what the parser could not.
+  const auto size = parse_size(a.size);
+  if (!size) {
+    std::fprintf(stderr, "marea render: --size '%s' must be WxH with both in 16..8192 (e.g. 960x540)\n",
+                 a.size.c_str());
+    return 2;
+  }
+  if (!std::isfinite(a.time_s)) {
+    std::fprintf(stderr, "marea render: --time must be a finite number of seconds\n");
+    return 2;
+  }
+  gl::Camera camera;
+  if (!a.camera.empty()) {
+    const auto p = parse_vec3(a.camera);
+    if (!p) {
+      std::fprintf(stderr, "marea render: --camera '%s' must be x,y,z in metres\n", a.camera.c_str());
+      return 2;
+    }
+    camera.position = *p;
+  }
+  if (!a.look_at.empty()) {
+    const auto p = parse_vec3(a.look_at);
+    if (!p || *p == camera.position) {
+      std::fprintf(stderr, "marea render: --look-at '%s' must be x,y,z in metres, away from the camera\n",
+                   a.look_at.c_str());
+      return 2;
+    }
+    camera = gl::Camera::look_at(camera.position, *p, a.fov_deg);
+  }
+  camera.fov_y_deg = a.fov_deg;
+
+  // Everything the library says goes to stderr (debug only with --verbose).
+  const bool verbose = a.verbose;
+  Logger log([verbose](const LogMessage& m) {
+    if (m.level == LogLevel::debug && !verbose) return;
+    std::fprintf(stderr, "[%s] %.*s: %.*s\n", to_string(m.level), static_cast<int>(m.id.size()), m.id.data(),
+                 static_cast<int>(m.text.size()), m.text.data());
+  });
+  auto ctx = platform::HeadlessContext::create(log);
+  if (!ctx) {
+    std::fprintf(stderr, "marea render: no headless OpenGL 4.5 context: %s\n", ctx.error().message.c_str());
+    return 1;
+  }
+  auto debug = platform::install_gl_debug_output(log);
+  std::printf("marea render: GL renderer %s, %s\n", (*ctx)->renderer().c_str(), (*ctx)->version().c_str());
+
+  gl::ShaderLibrary shaders(log);
+  if (!a.shaders.empty()) shaders.set_override_dir(a.shaders);
+  auto target = gl::RenderTarget::create(size->width, size->height, log);
+  if (!target) {
+    std::fprintf(stderr, "marea render: %s\n", target.error().message.c_str());
+    return 1;
+  }
+  gl::LakeRenderer renderer(shaders, log);
+  if (!a.env.empty()) {
+    // A bad environment falls back to the procedural sky, saying why.
+    gl::Texture env = gl::Texture::load_environment(a.env, log);
+    if (env.fallback()) {
+      std::fprintf(stderr, "marea render: environment '%s' unusable (%s); using the procedural sky\n", a.env.c_str(),
+                   env.error() ? env.error()->message.c_str() : "unknown reason");
+    } else if (!renderer.set_environment(std::move(env))) {
+      std::fprintf(stderr, "marea render: environment '%s' rejected; using the procedural sky\n", a.env.c_str());
+    }
+  }
+
+  gl::LakeSettings s;
+  s.sun_elevation_deg = a.sun_elevation_deg;
+  s.sun_azimuth_deg = a.sun_azimuth_deg;
+  s.turbidity = a.turbidity;
+  s.exposure = a.exposure;
+  s.ior = a.ior;
+  s.fresnel = a.fresnel == "exact" ? gl::FresnelModel::exact : gl::FresnelModel::schlick;
+  s.reflection =
+      a.reflection == "static" ? gl::ReflectionMode::static_environment : gl::ReflectionMode::dynamic_cubemap;
+  s.ripple_strength = a.ripple;
+
+  target->bind();
+  const gl::FrameStats st = renderer.render(camera, s, a.time_s, size->width, size->height);
+  const std::vector<uint8_t> pixels = target->read_rgba8();  // waits for the GPU
+  const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::filesystem::path out(a.out);
+  if (out.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out.parent_path(), ec);
+  }
+  if (!stbi_write_png(a.out.c_str(), size->width, size->height, 4, pixels.data(), size->width * 4)) {
+    std::fprintf(stderr, "marea render: cannot write '%s'\n", a.out.c_str());
+    return 1;
+  }
+  std::printf(
+      "marea render: wrote %s (%dx%d, scene %s, t=%.3f s, sun %.1f/%.1f deg, ior %.3f, %s Fresnel, %s "
+      "reflection, ripple %.2f%s) in %.0f ms (frame submit %.1f ms)\n",
+      a.out.c_str(), size->width, size->height, a.scene.c_str(), a.time_s, static_cast<double>(s.sun_elevation_deg),
+      static_cast<double>(s.sun_azimuth_deg), static_cast<double>(s.ior), gl::to_string(s.fresnel),
+      gl::to_string(s.reflection), static_cast<double>(s.ripple_strength),
+      renderer.has_user_environment() ? ", user environment" : "", render_ms, st.cpu_ms);
+  if (!renderer.shaders_ok()) std::fprintf(stderr, "marea render: some shaders fell back (see the log above)\n");
+  return 0;
+}
+
+}  // namespace
 
 void register_render(CLI::App& root, int& exit_code) {
-  CLI::App* cmd = root.add_subcommand("render", "(not built yet)");
-  cmd->callback([&exit_code] {
-    std::fprintf(stderr, "marea render: not implemented yet\n");
-    exit_code = 2;
-  });
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = root.add_subcommand("render", "Render the lake scene headless (EGL) to a PNG");
+  cmd->add_option("--scene", args->scene, "Scene to render")->check(CLI::IsMember({"lake"}))->capture_default_str();
+  cmd->add_option("--out,-o", args->out, "Output PNG path")->capture_default_str();
+  cmd->add_option("--size", args->size, "Image size WxH, 16..8192 each")->capture_default_str();
+  cmd->add_option("--time,-t", args->time_s, "Time in seconds (drives the ripples)")->capture_default_str();
+  cmd->add_option("--sun-elevation", args->sun_elevation_deg, "Sun elevation above the horizon, degrees")
+      ->check(CLI::Range(-10.0f, 90.0f))
+      ->capture_default_str();
+  cmd->add_option("--sun-azimuth", args->sun_azimuth_deg, "Sun azimuth, degrees clockwise from north (-Z)")
+      ->check(CLI::Range(-360.0f, 720.0f))
+      ->capture_default_str();
+  cmd->add_option("--turbidity", args->turbidity, "Atmospheric turbidity (Preetham), 1.7..10")
+      ->check(CLI::Range(1.7f, 10.0f))
+      ->capture_default_str();
+  cmd->add_option("--exposure", args->exposure, "Exposure multiplier, 0.01..100")
+      ->check(CLI::Range(0.01f, 100.0f))
+      ->capture_default_str();
+  cmd->add_option("--ior", args->ior, "Refractive index of the water, 1..3")
+      ->check(CLI::Range(1.0f, 3.0f))
+      ->capture_default_str();
+  cmd->add_option("--fresnel", args->fresnel, "Fresnel model")
+      ->check(CLI::IsMember({"schlick", "exact"}))
+      ->capture_default_str();
+  cmd->add_option("--reflection", args->reflection, "Reflection technique")
+      ->check(CLI::IsMember({"dynamic", "static"}))
+      ->capture_default_str();
+  cmd->add_option("--ripple", args->ripple, "Ripple strength, 0 (mirror)..4")
+      ->check(CLI::Range(0.0f, 4.0f))
+      ->capture_default_str();
+  cmd->add_option("--env", args->env,
+                  "Environment replacing the procedural sky: equirect panorama (.hdr/.png/...) or a folder of six "
+                  "faces px nx py ny pz nz");
+  cmd->add_option("--shaders", args->shaders, "Directory overriding the embedded shaders");
+  cmd->add_option("--camera", args->camera, "Camera position x,y,z in metres (default 0,3,76)");
+  cmd->add_option("--look-at", args->look_at, "Point the camera looks at, x,y,z in metres");
+  cmd->add_option("--fov", args->fov_deg, "Vertical field of view, degrees")
+      ->check(CLI::Range(5.0f, 150.0f))
+      ->capture_default_str();
+  cmd->add_flag("--verbose,-v", args->verbose, "Also print debug messages");
+  cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }
 
 }  // namespace marea::app

@@ -96,6 +96,7 @@ Heightfield make_lake_basin(const LakeBasinDesc& in) {
   hf.heights.resize(static_cast<size_t>(d.resolution) * static_cast<size_t>(d.resolution));
   const float R = d.lake_radius_m;
   constexpr float kShoreSlope = 0.08f;  // 8 % beach gradient, typical of a sandy lake shore
+  constexpr float kBedSlope = 0.16f;    // the bed drops faster below the waterline (a littoral shelf)
   for (int iz = 0; iz < d.resolution; ++iz) {
     for (int ix = 0; ix < d.resolution; ++ix) {
       const float x = -0.5f * d.size_m + static_cast<float>(ix) * hf.spacing_m();
@@ -107,15 +108,15 @@ Heightfield make_lake_basin(const LakeBasinDesc& in) {
       const float s = r - R * (1.0f + wander);  // m; < 0 inside the lake
       float h;
       if (s < 0) {
-        // Under water: the beach slope continues down and levels off at the
-        // floor, h = -D (1 - exp(k s / D)) (continuous slope at the shore),
+        // Under water: the bed drops with slope k at the shore and levels off
+        // at the floor, h = -D (1 - exp(k s / D)),
         // with a gently undulating bed.
-        h = -d.lake_depth_m * (1.0f - std::exp(kShoreSlope * s / d.lake_depth_m));
+        h = -d.lake_depth_m * (1.0f - std::exp(kBedSlope * s / d.lake_depth_m));
         h += 0.4f * fbm(x / 15.0f, z / 15.0f, 3, d.seed + 3u) * smoothstep(0.0f, 10.0f, -s);
       } else {
         // On land: beach, then grassy slopes rising into hills 30..300 m
         // from the shore, shaped by fractal noise.
-        const float hills = d.hill_height_m * smoothstep(25.0f, 320.0f, s) *
+        const float hills = d.hill_height_m * smoothstep(20.0f, 260.0f, s) *
                             (0.55f + 0.45f * fbm(x / 180.0f, z / 180.0f, 5, d.seed + 5u));
         const float undulation = 2.5f * fbm(x / 40.0f, z / 40.0f, 4, d.seed + 7u) * smoothstep(5.0f, 40.0f, s);
         h = kShoreSlope * s * (1.0f - smoothstep(5.0f, 60.0f, s)) + 2.0f * smoothstep(5.0f, 60.0f, s) + hills +

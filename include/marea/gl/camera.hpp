@@ -18,7 +18,7 @@
 namespace marea::gl {
 
 struct Camera {
-  glm::vec3 position{0.0f, 3.0f, 95.0f};  // eye, m
+  glm::vec3 position{0.0f, 3.0f, 76.0f};  // eye, m: above the south shallows, 3 m up
   float yaw_deg = 0.0f;                   // heading about +Y; 0 looks toward -Z, 90 toward -X
   float pitch_deg = -6.0f;                // up positive, clamped to (-89, 89) by view()
   float fov_y_deg = 55.0f;                // vertical field of view

@@ -48,38 +48,38 @@ const char* to_string(ReflectionMode m);
 // default; ranges in the comments (values outside are clamped).
 struct LakeSettings {
   // Sun and sky (Preetham et al. 1999).
-  float sun_elevation_deg = 18.0f;   // -10..90, above the horizon
-  float sun_azimuth_deg = 200.0f;    // 0..360, clockwise from north (-Z) seen from above: 90 = east (+X)
-  float turbidity = 3.0f;            // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
-  float exposure = 1.0f;             // 0.01..100, linear multiplier before tone mapping
+  float sun_elevation_deg = 18.0f;  // -10..90, above the horizon
+  float sun_azimuth_deg = 200.0f;   // 0..360, clockwise from north (-Z) seen from above: 90 = east (+X)
+  float turbidity = 2.5f;           // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
+  float exposure = 1.0f;            // 0.01..100, linear multiplier before tone mapping
   // Water optics.
-  float ior = 1.333f;                // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)
+  float ior = 1.333f;  // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)
   FresnelModel fresnel = FresnelModel::schlick;
-  float ripple_strength = 1.0f;      // 0..4; 0 = a perfect mirror, 1 = light breeze capillary ripples
-  float water_clarity_m = 4.0f;      // 0.1..100, e-folding distance of light in the water (Beer-Lambert)
+  float ripple_strength = 1.0f;  // 0..4; 0 = a perfect mirror, 1 = light breeze capillary ripples
+  float water_clarity_m = 4.0f;  // 0.1..100, e-folding distance of light in the water (Beer-Lambert)
   // Reflection.
   ReflectionMode reflection = ReflectionMode::dynamic_cubemap;
-  int reflection_update_every = 1;   // 1..1000 frames between dynamic cube map updates
-  bool draw_sky = true;              // false: clear to black behind the scene (tests)
+  int reflection_update_every = 1;  // 1..1000 frames between dynamic cube map updates
+  bool draw_sky = true;             // false: clear to black behind the scene (tests)
 };
 
 // Scene construction (fixed for the renderer's life).
 struct LakeSceneDesc {
-  uint32_t seed = 7;                 // terrain noise
-  int sky_face_size = 128;           // 16..1024, RGBA16F sky cube map
-  int reflection_face_size = 256;    // 16..2048, RGBA16F dynamic reflection cube map
-  int terrain_resolution = 192;      // 16..1024 vertices per side of the heightfield
-  float terrain_size_m = 900.0f;     // side of the square terrain
-  float lake_radius_m = 75.0f;       // shoreline radius of the basin
-  float lake_depth_m = 6.0f;         // deepest point
-  bool objects = true;               // posts, rock and buoy
+  uint32_t seed = 7;               // terrain noise
+  int sky_face_size = 128;         // 16..1024, RGBA16F sky cube map
+  int reflection_face_size = 256;  // 16..2048, RGBA16F dynamic reflection cube map
+  int terrain_resolution = 192;    // 16..1024 vertices per side of the heightfield
+  float terrain_size_m = 900.0f;   // side of the square terrain
+  float lake_radius_m = 75.0f;     // shoreline radius of the basin
+  float lake_depth_m = 6.0f;       // deepest point
+  bool objects = true;             // posts, rock and buoy
 };
 
 struct FrameStats {
-  double cpu_ms = 0;                 // time spent in render() on the CPU (submission, not GPU time)
-  bool sky_updated = false;          // the sky cube map was re-rendered (sun or turbidity changed)
-  bool reflection_updated = false;   // the dynamic cube map was re-rendered this frame
-  uint64_t frame = 0;                // frames rendered so far, this one included
+  double cpu_ms = 0;                // time spent in render() on the CPU (submission, not GPU time)
+  bool sky_updated = false;         // the sky cube map was re-rendered (sun or turbidity changed)
+  bool reflection_updated = false;  // the dynamic cube map was re-rendered this frame
+  uint64_t frame = 0;               // frames rendered so far, this one included
 };
 
 class LakeRenderer {
@@ -96,7 +96,7 @@ class LakeRenderer {
   // rejected: logged "lake.env_rejected" naming the reason, procedural sky
   // kept, returns false.
   bool set_environment(Texture environment);
-  void clear_environment();        // back to the procedural sky
+  void clear_environment();  // back to the procedural sky
   bool has_user_environment() const;
 
   // Draws one frame into the currently bound draw framebuffer, viewport

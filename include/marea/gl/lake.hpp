@@ -1,0 +1,72 @@
+// marea/gl/lake.hpp -- the water plane of the lake ("Crear Lago"): a grid at
+// the water level whose vertex stage computes world position, incidence
+// vector, normal, Fresnel term, reflection and refraction vectors (R9-R13),
+// and whose fragment stage looks both up in cube maps and mixes them by the
+// Fresnel term (R14-R15, R18), with animated capillary ripples, a sun glint,
+// and Beer-Lambert darkening of what is seen through the water.
+//
+// What it does NOT do: no waves that move the geometry (that is the ocean),
+// no caustics, no foam, no underwater fog volume. The lake talks only to a
+// ReflectionTechnique (marea/gl/reflection.hpp), never to a concrete one.
+//
+// Usage:
+//   marea::gl::LakeSurface lake(shaders, log, {.half_extent_m = 120});
+//   lake.draw({.view_proj = vp, .eye = cam.position, .reflection = technique.get(), ...});
+//
+// Errors: shader failures fall back (program.hpp). Thread safety: GL thread only.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+
+#include "marea/gl/program.hpp"
+#include "marea/gl/reflection.hpp"
+#include "marea/log.hpp"
+
+namespace marea::gl {
+
+struct LakeSurfaceDesc {
+  float half_extent_m = 120.0f;  // the water square spans [-e, e]^2 around the origin (hidden under the shore)
+  int grid = 96;                 // 2..1024 vertices per side
+};
+
+struct LakeDrawParams {
+  glm::mat4 view_proj{1.0f};
+  glm::vec3 eye{0.0f};
+  float water_level_m = 0.0f;
+  float ior = 1.333f;
+  bool exact_fresnel = false;
+  float ripple_strength = 1.0f;
+  glm::vec2 wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel
+  double time_s = 0.0;
+  const ReflectionTechnique* reflection = nullptr;
+  unsigned heightmap = 0;          // R32F terrain heights, m
+  glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
+  glm::vec3 extinction_per_m{0.45f, 0.12f, 0.10f};
+  glm::vec3 water_radiance{0.0f};  // in-scattered, kcd/m^2
+  glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};
+  glm::vec3 sun_irradiance{0.0f};  // klux
+  bool sun_glint = true;
+  bool display = true;
+  float exposure = 0.08f;
+};
+
+class LakeSurface {
+ public:
+  LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc = {});
+  ~LakeSurface();
+  LakeSurface(LakeSurface&&) noexcept;
+  LakeSurface& operator=(LakeSurface&&) noexcept;
+
+  // Draws the water with depth testing into the bound framebuffer.
+  void draw(const LakeDrawParams& params) const;
+  bool reload_if_changed();
+  bool ok() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

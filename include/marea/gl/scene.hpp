@@ -1,0 +1,75 @@
+// marea/gl/scene.hpp -- the things around the lake: the terrain basin
+// (a heightfield mesh with material bands) and a few objects standing in and
+// beside the water (wooden posts, a rock, a red buoy), drawn for one pass:
+// the main view, or a face of a reflection/refraction capture.
+//
+// What it does NOT do: no shadows, no instancing, no scene graph; the
+// objects are one static mesh generated at construction.
+//
+// Usage:
+//   marea::gl::LakeScene scene(shaders, log, {});      // builds meshes and programs
+//   marea::gl::ScenePass pass{.view_proj = p * v, .eye = cam.position, ...};
+//   scene.draw(pass);
+//
+// Errors: shader failures fall back (program.hpp) and are logged.
+// Thread safety: GL thread only.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+
+#include "marea/gl/program.hpp"
+#include "marea/log.hpp"
+#include "marea/terrain.hpp"
+
+namespace marea::gl {
+
+// Everything a scene program needs for one pass.
+struct ScenePass {
+  glm::mat4 view_proj{1.0f};
+  glm::vec3 eye{0.0f};                           // camera or capture point, m
+  glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // keep dot(plane, (p, 1)) >= 0; default keeps all
+  bool display = true;                           // tone-mapped sRGB vs linear radiance
+  float exposure = 0.08f;
+  glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
+  glm::vec3 sun_irradiance{0.0f};       // klux, linear sRGB
+  unsigned sky_cubemap = 0;             // ambient source (mipmapped cube map)
+  float sky_ambient_lod = 5.0f;         // mip level sampled for ambient light
+  float visibility_m = 25000.0f;        // meteorological visibility (haze)
+};
+
+struct SceneObjectsDesc {
+  bool posts = true;
+  bool rock = true;
+  bool buoy = true;
+};
+
+class LakeScene {
+ public:
+  LakeScene(const ShaderLibrary& shaders, const Logger& log, const LakeBasinDesc& basin,
+            const SceneObjectsDesc& objects = {});
+  ~LakeScene();
+  LakeScene(LakeScene&&) noexcept;
+  LakeScene& operator=(LakeScene&&) noexcept;
+
+  // Draws terrain and objects with depth testing into the bound framebuffer.
+  void draw(const ScenePass& pass) const;
+
+  const Heightfield& heightfield() const;
+  // R32F texture of the heightfield (metres) and the mapping from world
+  // (x, z) to its texture coordinates: uv = (xz - rect.xy) * rect.zw.
+  unsigned heightmap_texture() const;
+  glm::vec4 heightmap_rect() const;
+  int object_triangles() const;
+  int terrain_triangles() const;
+
+  bool reload_if_changed();
+  bool ok() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

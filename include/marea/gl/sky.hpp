@@ -1,0 +1,66 @@
+// marea/gl/sky.hpp -- the procedural sky on the GPU: the Preetham daylight
+// model (marea/sky_model.hpp) rendered into a float cube map (RGBA16F,
+// mipmapped: the low mips serve as the sky's ambient light), and drawn as
+// the skybox with an analytic sun disc.
+//
+// What it does NOT do: no clouds, no stars, no atmosphere ray marching. The
+// cube map holds the sky without the sun disc (the disc's energy would swamp
+// the ambient mips); the skybox and the water's glint add it analytically.
+//
+// Usage:
+//   marea::gl::Sky sky(shaders, log, 128);
+//   sky.update({.sun_elevation_deg = 18, .turbidity = 3});   // re-renders only on change
+//   sky.draw(view, projection, {.exposure = 0.08f});          // into the bound framebuffer
+//   glBindTextureUnit(0, sky.cubemap());                       // linear radiance, kcd/m^2
+//
+// Errors: shader failures fall back (program.hpp) and are logged. face_size
+// is clamped to 16..1024. Thread safety: GL thread only.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+
+#include "marea/gl/program.hpp"
+#include "marea/log.hpp"
+#include "marea/sky_model.hpp"
+
+namespace marea::gl {
+
+struct SkyDrawParams {
+  unsigned environment = 0;     // cube map to draw; 0 = this sky's own cube map
+  float environment_scale = 1;  // radiance units (kcd/m^2) per unit of `environment`
+  bool sun_disc = true;
+  bool display = true;               // true: tone-mapped sRGB; false: linear radiance (captures)
+  float exposure = 0.08f;            // display value per kcd/m^2
+  float sun_disc_radius_deg = 0.6f;  // drawn radius (the real sun is 0.27 deg; larger reads better on screen)
+};
+
+class Sky {
+ public:
+  Sky(const ShaderLibrary& shaders, const Logger& log, int face_size = 128);
+  ~Sky();
+  Sky(Sky&&) noexcept;
+  Sky& operator=(Sky&&) noexcept;
+
+  // Re-renders the cube map when the model's description changed (or on the
+  // first call); returns true when it did. Leaves framebuffer state as found.
+  bool update(const SkyModelDesc& desc);
+  const PreethamSky& model() const;
+  unsigned cubemap() const;  // GL texture name, GL_TEXTURE_CUBE_MAP, RGBA16F
+  int face_size() const;
+  int mip_levels() const;
+
+  // Draws the sky behind everything (depth test off, no depth write) into
+  // the bound framebuffer with the view's rotation only.
+  void draw(const glm::mat4& view, const glm::mat4& projection, const SkyDrawParams& params) const;
+
+  bool reload_if_changed();
+  bool ok() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

@@ -1,0 +1,91 @@
+// The lake's fragment stage (R14, R15, R18): samplerCube lookups of the
+// reflection and the refraction, mixed by the Fresnel term, with animated
+// ripple normals, a sun glint, and Beer-Lambert depth darkening of what is
+// seen through the water.
+#include "common/optics.glsl"
+#include "common/tonemap.glsl"
+#include "ripples.glsl"
+in vec3 v_world;
+in vec3 v_incident;
+in vec3 v_normal;
+in float v_fresnel;
+in vec3 v_reflect;
+in vec3 v_refract;
+
+uniform vec3 u_eye;
+uniform float u_ior = 1.333;
+uniform int u_fresnel_exact = 0;
+uniform float u_water_level = 0.0;
+uniform samplerCube u_reflection;    // linear radiance, kcd/m^2 (times u_reflection_scale)
+uniform samplerCube u_refraction;
+uniform float u_reflection_scale = 1.0;
+uniform int u_refraction_parallax = 0;  // 1: u_refraction was captured at u_refraction_origin
+uniform vec3 u_refraction_origin;
+uniform sampler2D u_heightmap;       // terrain height, m, over the square below
+uniform vec4 u_heightmap_rect;       // x0, z0, 1/size_x, 1/size_z
+uniform vec3 u_extinction;           // 1/m, per channel (absorption + scattering)
+uniform vec3 u_water_radiance;       // in-scattered radiance of deep water, kcd/m^2
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_irradiance;       // klux
+uniform float u_sun_visible = 1.0;   // 0 with a user environment (no known sun)
+layout(location = 0) out vec4 o_colour;
+
+void main() {
+  bool above = u_eye.y >= u_water_level;
+  float n1 = above ? 1.0 : u_ior, n2 = above ? u_ior : 1.0;
+  vec3 i = normalize(v_incident);
+  vec3 n = v_normal;
+  float fresnel = v_fresnel;
+  vec3 r = v_reflect;
+  vec3 t = v_refract;
+  float rough_var = 0.0;
+  if (u_ripple_strength > 0.0) {
+    // Per-pixel footprint of the surface, m, for the ripples' filtering.
+    float footprint = max(length(dFdx(v_world.xz)), length(dFdy(v_world.xz)));
+    vec3 rn = ripple_normal(v_world.xz, footprint, rough_var);
+    n = above ? rn : -rn;
+    // A normal tilted away from the eye would light the back of a wave.
+    if (dot(-i, n) < 0.02) n = normalize(n + (0.02 - dot(-i, n)) * -i);
+    fresnel = fresnel_term(dot(-i, n), n1, n2, u_fresnel_exact);
+    r = reflect(i, n);
+    t = refract(i, n, n1 / n2);
+  }
+  // Reflection: keep the ray above the plane (a rippled normal can send it below).
+  if (above) r.y = max(r.y, 0.003);
+  vec3 l_reflect = texture(u_reflection, normalize(r)).rgb * u_reflection_scale;
+
+  // Refraction: what lies at the end of t, darkened by the water it crosses.
+  vec3 l_refract = vec3(0.0);
+  if (dot(t, t) > 0.0 && above) {
+    vec2 uv = (v_world.xz - u_heightmap_rect.xy) * u_heightmap_rect.zw;
+    float depth = max(u_water_level - texture(u_heightmap, uv).r, 0.0);  // m
+    float cos_t = max(-t.y, 0.05);
+    float path_up = depth / cos_t;                    // bed -> surface along the refracted ray
+    // The sun's light reaches the bed along its own refracted direction.
+    float sin_s = sqrt(max(1.0 - u_sun_dir.y * u_sun_dir.y, 0.0)) / u_ior;
+    float path_down = depth / sqrt(max(1.0 - sin_s * sin_s, 0.05));
+    vec3 dir = t;
+    if (u_refraction_parallax != 0) dir = (v_world + t * path_up) - u_refraction_origin;
+    vec3 bed = texture(u_refraction, normalize(dir)).rgb * u_reflection_scale;
+    vec3 trans_up = exp(-u_extinction * path_up);
+    vec3 trans = exp(-u_extinction * (path_up + path_down));
+    l_refract = bed * trans + u_water_radiance * (1.0 - trans_up);
+  } else if (!above) {
+    l_refract = texture(u_reflection, normalize(t)).rgb * u_reflection_scale;
+  }
+
+  // Sun glint: normalised Blinn-Phong lobe whose width follows the slope
+  // variance the ripples could not draw (Beckmann: exponent ~ 2 / sigma^2 - 2).
+  vec3 glint = vec3(0.0);
+  if (above && u_sun_visible > 0.0 && u_sun_dir.y > 0.0) {
+    vec3 h = normalize(u_sun_dir - i);
+    float var = 0.0006 + rough_var;
+    float s = 2.0 / var - 2.0;
+    float ndh = max(dot(n, h), 0.0);
+    float f_sun = fresnel_term(max(dot(u_sun_dir, h), 0.0), n1, n2, u_fresnel_exact);
+    glint = u_sun_irradiance * f_sun * (s + 8.0) / (8.0 * 3.14159265) * pow(ndh, s) * max(dot(n, u_sun_dir), 0.0);
+  }
+
+  vec3 l = mix(l_refract, l_reflect, fresnel) + glint;
+  o_colour = encode_output(l);
+}

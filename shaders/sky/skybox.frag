@@ -1,0 +1,25 @@
+// The sky behind the scene: the environment cube map (procedural sky or the
+// user's) plus, for the procedural sky, the sun disc with limb darkening.
+#include "common/tonemap.glsl"
+in vec3 v_dir;
+uniform samplerCube u_environment;
+uniform float u_env_scale = 1.0;      // kcd/m^2 per unit of a user environment
+uniform int u_draw_sun = 1;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_radiance;          // disc radiance, kcd/m^2 (irradiance / disc solid angle)
+uniform float u_sun_cos_radius;       // cos of the disc's angular radius
+layout(location = 0) out vec4 o_colour;
+
+void main() {
+  vec3 d = normalize(v_dir);
+  vec3 l = texture(u_environment, d).rgb * u_env_scale;
+  if (u_draw_sun != 0) {
+    float c = dot(d, u_sun_dir);
+    // Limb darkening, I(mu) / I(1) = 1 - 0.6 (1 - mu) (a linear law with u = 0.6, Neckel & Labs 1994).
+    float r = clamp((1.0 - c) / (1.0 - u_sun_cos_radius), 0.0, 1.0);
+    float mu = sqrt(1.0 - r * r);
+    float edge = 1.0 - smoothstep(0.85, 1.0, r);
+    l += u_sun_radiance * (1.0 - 0.6 * (1.0 - mu)) * edge;
+  }
+  o_colour = encode_output(l);
+}

@@ -1,0 +1,96 @@
+// The lake's water plane: grid mesh and the "Crear Lago" program.
+#include "marea/gl/lake.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gl_util.hpp"
+
+namespace marea::gl {
+
+struct LakeSurface::Impl {
+  GlObject vbo, ibo, vao;
+  GLsizei indices = 0;
+  Program program;
+};
+
+LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const int n = std::clamp(desc.grid, 2, 1024);
+  const float e = std::isfinite(desc.half_extent_m) ? std::clamp(desc.half_extent_m, 1.0f, 1e5f) : 120.0f;
+  // A grid, so the per-vertex terms (R9-R13) vary across the surface as the
+  // thesis's vertex stage intends; positions on y = 0 (the shader moves them
+  // to the water level).
+  std::vector<glm::vec3> vertices;
+  vertices.reserve(static_cast<size_t>(n) * static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      vertices.emplace_back(-e + 2 * e * static_cast<float>(i) / static_cast<float>(n - 1), 0.0f,
+                            -e + 2 * e * static_cast<float>(j) / static_cast<float>(n - 1));
+  std::vector<uint32_t> idx;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const auto a = static_cast<uint32_t>(j * n + i), b = a + 1, c = a + static_cast<uint32_t>(n), d = c + 1;
+      idx.insert(idx.end(), {a, c, b, b, c, d});
+    }
+  s.indices = static_cast<GLsizei>(idx.size());
+  s.vbo = detail::make_buffer(vertices);
+  s.ibo = detail::make_buffer(idx);
+  s.vao = detail::make_vertex_array();
+  glVertexArrayVertexBuffer(s.vao.id(), 0, s.vbo.id(), 0, sizeof(glm::vec3));
+  glVertexArrayElementBuffer(s.vao.id(), s.ibo.id());
+  detail::vertex_attribute(s.vao.id(), 0, 3, 0);
+  s.program =
+      Program::build({.name = "lake", .stages = {"lake/lake.vert", "lake/lake.frag"}, .defines = {}}, shaders, log);
+}
+
+LakeSurface::~LakeSurface() = default;
+LakeSurface::LakeSurface(LakeSurface&&) noexcept = default;
+LakeSurface& LakeSurface::operator=(LakeSurface&&) noexcept = default;
+
+void LakeSurface::draw(const LakeDrawParams& p) const {
+  const Impl& s = *impl_;
+  const Program& prog = s.program;
+  prog.use();
+  prog.set("u_view_proj", p.view_proj);
+  prog.set("u_eye", p.eye);
+  prog.set("u_water_level", p.water_level_m);
+  prog.set("u_ior", p.ior);
+  prog.set("u_fresnel_exact", p.exact_fresnel ? 1 : 0);
+  prog.set("u_ripple_strength", p.ripple_strength);
+  prog.set("u_wind_dir", p.wind_dir);
+  // Ripple phases need seconds modulo a long period in float: 2^-10 s
+  // resolution up to ~4.6 h is plenty; wrap at an hour.
+  prog.set("u_time", static_cast<float>(std::fmod(p.time_s, 3600.0)));
+  const unsigned refl = p.reflection ? p.reflection->cubemap() : 0;
+  const unsigned refr = p.reflection ? p.reflection->refraction_cubemap() : 0;
+  prog.set_texture("u_reflection", 0, GL_TEXTURE_CUBE_MAP, refl);
+  prog.set_texture("u_refraction", 1, GL_TEXTURE_CUBE_MAP, refr);
+  prog.set_texture("u_heightmap", 2, GL_TEXTURE_2D, p.heightmap);
+  prog.set("u_heightmap_rect", p.heightmap_rect);
+  prog.set("u_reflection_scale", p.reflection ? p.reflection->radiance_scale() : 1.0f);
+  const auto origin = p.reflection ? p.reflection->refraction_origin() : std::nullopt;
+  prog.set("u_refraction_parallax", origin ? 1 : 0);
+  prog.set("u_refraction_origin", origin.value_or(glm::vec3(0)));
+  prog.set("u_extinction", p.extinction_per_m);
+  prog.set("u_water_radiance", p.water_radiance);
+  prog.set("u_sun_dir", p.sun_dir);
+  prog.set("u_sun_irradiance", p.sun_irradiance);
+  prog.set("u_sun_visible", p.sun_glint ? 1.0f : 0.0f);
+  prog.set("u_display", p.display ? 1 : 0);
+  prog.set("u_exposure", p.exposure);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glBindVertexArray(s.vao.id());
+  glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+bool LakeSurface::reload_if_changed() { return impl_->program.reload_if_changed(); }
+bool LakeSurface::ok() const { return impl_->program.ok(); }
+
+}  // namespace marea::gl

@@ -1,0 +1,247 @@
+// LakeRenderer: the frame of the lake scene -- sky, reflection update,
+// terrain and objects, water -- into whatever framebuffer is bound.
+#include "marea/gl/renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "gl_util.hpp"
+#include "marea/gl/lake.hpp"
+#include "marea/gl/reflection.hpp"
+#include "marea/gl/scene.hpp"
+#include "marea/gl/sky.hpp"
+#include "marea/sky_model.hpp"
+
+namespace marea::gl {
+
+const char* to_string(FresnelModel m) { return m == FresnelModel::exact ? "exact" : "schlick"; }
+const char* to_string(ReflectionMode m) { return m == ReflectionMode::static_environment ? "static" : "dynamic"; }
+
+namespace {
+// Display value per kcd/m^2 at exposure 1: a clear sky's ~5-10 kcd/m^2 lands
+// in the middle of the tone curve.
+constexpr float kBaseExposure = 0.06f;
+// A user environment's values (sRGB-decoded LDR 0..1, or HDR relative
+// radiance) mapped to kcd/m^2 so that 1.0 displays like a bright sky.
+constexpr float kUserEnvScale = 10.0f;
+constexpr float kWaterLevel = 0.0f;
+}  // namespace
+
+struct LakeRenderer::Impl {
+  Logger log;
+  LakeSceneDesc desc;
+  Sky sky;
+  LakeScene scene;
+  LakeSurface lake;
+  StaticEnvironment static_env;
+  DynamicCubemap dynamic;
+  std::optional<Texture> user_env;
+  uint64_t frame = 0;
+  std::set<std::string> clamp_logged;
+
+  Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
+      : log(l),
+        desc(d),
+        sky(shaders, l, d.sky_face_size),
+        scene(shaders, l,
+              LakeBasinDesc{.resolution = d.terrain_resolution,
+                            .size_m = d.terrain_size_m,
+                            .lake_radius_m = d.lake_radius_m,
+                            .lake_depth_m = d.lake_depth_m,
+                            .hill_height_m = 70.0f,
+                            .seed = d.seed},
+              SceneObjectsDesc{.posts = d.objects, .rock = d.objects, .buoy = d.objects}),
+        lake(shaders, l, LakeSurfaceDesc{.half_extent_m = 1.7f * d.lake_radius_m, .grid = 96}),
+        dynamic(d.reflection_face_size, 1) {}
+
+  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
+  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
+    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
+    if (c != v && clamp_logged.insert(field).second)
+      log.warning("lake.setting_clamped", std::string("LakeSettings::") + field + " = " + std::to_string(v) +
+                                              " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
+                                              "; using " + std::to_string(c));
+    return c;
+  }
+};
+
+LakeRenderer::LakeRenderer(const ShaderLibrary& shaders, const Logger& log, const LakeSceneDesc& desc)
+    : impl_(std::make_unique<Impl>(shaders, log, desc)) {}
+LakeRenderer::~LakeRenderer() = default;
+LakeRenderer::LakeRenderer(LakeRenderer&&) noexcept = default;
+LakeRenderer& LakeRenderer::operator=(LakeRenderer&&) noexcept = default;
+
+glm::vec3 LakeRenderer::sun_direction(float elevation_deg, float azimuth_deg) {
+  return glm::vec3(marea::sun_direction(elevation_deg, azimuth_deg));
+}
+
+bool LakeRenderer::set_environment(Texture environment) {
+  std::string why;
+  if (environment.fallback())
+    why = environment.error() ? environment.error()->message : "the texture is a fallback";
+  else if (environment.id() == 0)
+    why = "the texture is empty";
+  else if (environment.target() != GL_TEXTURE_CUBE_MAP)
+    why = "the texture is not a cube map";
+  if (!why.empty()) {
+    impl_->log.warning("lake.env_rejected", "environment rejected, keeping the procedural sky: " + why);
+    return false;
+  }
+  impl_->user_env = std::move(environment);
+  impl_->dynamic.invalidate();
+  return true;
+}
+
+void LakeRenderer::clear_environment() {
+  impl_->user_env.reset();
+  impl_->dynamic.invalidate();
+}
+bool LakeRenderer::has_user_environment() const { return impl_->user_env.has_value(); }
+void LakeRenderer::invalidate_reflection() { impl_->dynamic.invalidate(); }
+
+bool LakeRenderer::reload_shaders_if_changed() {
+  bool any = impl_->sky.reload_if_changed();
+  any = impl_->scene.reload_if_changed() || any;
+  any = impl_->lake.reload_if_changed() || any;
+  if (any) impl_->dynamic.invalidate();
+  return any;
+}
+
+bool LakeRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->scene.ok() && impl_->lake.ok(); }
+
+FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, double time_s, int width, int height) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  FrameStats stats;
+  stats.frame = ++s.frame;
+  if (width < 1 || height < 1) {
+    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(width) + "x" + std::to_string(height) +
+                                         " is empty; nothing drawn");
+    return stats;
+  }
+  // Settings, clamped to their documented ranges.
+  LakeSettings st = in;
+  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, 18);
+  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, 200);
+  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, 3);
+  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, 1);
+  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, 1.333f);
+  st.ripple_strength = s.clamp_setting("ripple_strength", in.ripple_strength, 0, 4, 1);
+  st.water_clarity_m = s.clamp_setting("water_clarity_m", in.water_clarity_m, 0.1f, 100, 4);
+  st.reflection_update_every = static_cast<int>(
+      s.clamp_setting("reflection_update_every", static_cast<float>(in.reflection_update_every), 1, 1000, 1));
+  if (!std::isfinite(time_s)) time_s = 0;
+
+  // Sky: re-rendered only when the sun or the air changed.
+  stats.sky_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
+                                    .sun_azimuth_deg = st.sun_azimuth_deg,
+                                    .turbidity = st.turbidity,
+                                    .ground_albedo = 0.2});
+  if (stats.sky_updated) s.dynamic.invalidate();
+  const PreethamSky& model = s.sky.model();
+  const unsigned env = s.user_env ? s.user_env->id() : s.sky.cubemap();
+  const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
+
+  ScenePass lighting;
+  lighting.exposure = st.exposure * kBaseExposure;
+  lighting.sun_dir = glm::vec3(model.sun_direction());
+  lighting.sun_irradiance = glm::vec3(model.sun_irradiance());
+  lighting.sky_cubemap = s.sky.cubemap();
+  lighting.sky_ambient_lod = static_cast<float>(std::max(0, s.sky.mip_levels() - 2));
+  // Koschmieder visibility from turbidity: ~25 km at T = 3 (clear), ~8 km at T = 10.
+  lighting.visibility_m = 75000.0f / st.turbidity;
+
+  const bool draw_sky = st.draw_sky;
+  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& view, const glm::mat4& proj) {
+    if (draw_sky)
+      s.sky.draw(view, proj,
+                 {.environment = env,
+                  .environment_scale = env_scale,
+                  .sun_disc = false,
+                  .display = pass.display,
+                  .exposure = pass.exposure,
+                  .sun_disc_radius_deg = 0.6f});
+    s.scene.draw(pass);
+  };
+
+  // Reflection: the lake sees only the interface.
+  ReflectionTechnique* technique = &s.static_env;
+  if (st.reflection == ReflectionMode::dynamic_cubemap) {
+    s.dynamic.set_update_every(st.reflection_update_every);
+    technique = &s.dynamic;
+  } else {
+    s.static_env.set(env, env_scale);
+  }
+  {
+    ReflectionUpdate up;
+    up.eye = camera.position;
+    up.water_level_m = kWaterLevel;
+    up.frame = s.frame;
+    up.lighting = lighting;
+    up.draw_scene = draw_scene;
+    stats.reflection_updated = technique->update(up);
+  }
+
+  // Main pass into the caller's framebuffer.
+  glViewport(0, 0, width, height);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_FRAMEBUFFER_SRGB);  // shaders encode sRGB themselves
+  glClearColor(0, 0, 0, 1);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const glm::mat4 view = camera.view(), proj = camera.projection(aspect);
+  ScenePass main = lighting;
+  main.view_proj = proj * view;
+  main.eye = camera.position;
+  main.display = true;
+  if (draw_sky)
+    s.sky.draw(view, proj,
+               {.environment = env,
+                .environment_scale = env_scale,
+                .sun_disc = !s.user_env,
+                .display = true,
+                .exposure = main.exposure,
+                .sun_disc_radius_deg = 0.6f});
+  s.scene.draw(main);
+
+  // Water. In-scattered radiance of the water body: remote-sensing
+  // reflectance of a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr
+  // (typical inland waters, e.g. Mobley 1994, ch. 1), times the downwelling
+  // irradiance E_d = E_sun cos(z) + E_sky.
+  const glm::dvec3 e_d = model.sun_irradiance() * std::max(model.sun_direction().y, 0.0) + model.sky_irradiance();
+  LakeDrawParams lp;
+  lp.view_proj = main.view_proj;
+  lp.eye = camera.position;
+  lp.water_level_m = kWaterLevel;
+  lp.ior = st.ior;
+  lp.exact_fresnel = st.fresnel == FresnelModel::exact;
+  lp.ripple_strength = st.ripple_strength;
+  lp.time_s = time_s;
+  lp.reflection = technique;
+  lp.heightmap = s.scene.heightmap_texture();
+  lp.heightmap_rect = s.scene.heightmap_rect();
+  // Extinction: pure water absorption at 680/550/440 nm (Pope & Fry 1997:
+  // 0.45, 0.056, 0.0145 /m) plus particle attenuation 1 / clarity.
+  lp.extinction_per_m = glm::vec3(0.45f, 0.056f, 0.0145f) + glm::vec3(1.0f / st.water_clarity_m);
+  lp.water_radiance = glm::vec3(glm::dvec3(0.0020, 0.0055, 0.0050) * e_d);
+  lp.sun_dir = lighting.sun_dir;
+  lp.sun_irradiance = lighting.sun_irradiance;
+  lp.sun_glint = !s.user_env;
+  lp.display = true;
+  lp.exposure = main.exposure;
+  s.lake.draw(lp);
+
+  stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+}  // namespace marea::gl

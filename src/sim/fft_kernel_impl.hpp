@@ -17,7 +17,12 @@
 //
 // Not a header to include anywhere else (no include guard on purpose).
 
-typedef float V __attribute__((vector_size(MAREA_FFT_LANES * sizeof(float)), aligned(4)));  // unaligned loads ok
+// V holds values (naturally aligned: locals, spills); VU is the same vector
+// at float alignment, only for loads and stores through data pointers.
+// (Locals of the under-aligned type made Clang spill with vmovaps to
+// unaligned stack slots.)
+typedef float V __attribute__((vector_size(MAREA_FFT_LANES * sizeof(float))));
+typedef float VU __attribute__((vector_size(MAREA_FFT_LANES * sizeof(float)), aligned(4)));
 
 constexpr int L = MAREA_FFT_LANES;
 constexpr int BS = 2 * L;  // floats per element of a lane block
@@ -66,8 +71,8 @@ static_assert(sizeof(V) == L * sizeof(float), "one vector holds the lanes of one
 
 // Helpers are macros, not functions: a function taking or returning a
 // 64-byte vector by value draws GCC's -Wpsabi note, which no pragma silences.
-#define MAREA_LD(p) (*reinterpret_cast<const V*>(p))
-inline void st(float* p, const V& v) { *reinterpret_cast<V*>(p) = v; }
+#define MAREA_LD(p) static_cast<V>(*reinterpret_cast<const VU*>(p))
+inline void st(float* p, const V& v) { *reinterpret_cast<VU*>(p) = v; }
 
 // Even and odd floats of the 2L in (x, y): real and imaginary parts of L
 // interleaved complex numbers, and the inverse interleave.

@@ -5,6 +5,8 @@
 // reload, and compute programs.
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "gl/embedded_shaders.hpp"
+#include "gl/glsl_preprocess.hpp"
 #include "gl/program_impl.hpp"
 #include "gl/program_test_support.hpp"
 #include "marea/gl/program.hpp"
@@ -458,6 +462,103 @@ TEST_F(ProgramGLTest, EvenABrokenFallbackDoesNotCrash) {
   p.set("u_color", glm::vec4(1));
   EXPECT_EQ(drain_gl_errors(), "");
   forget_provoked_shader_errors();
+}
+
+TEST_F(ProgramGLTest, GeometryStageIsSupported) {
+  Program p = build({"test/fullscreen.vert", "test/passthrough.geom", "test/solid.frag"});
+  ASSERT_TRUE(p.ok()) << captured.dump();
+  p.set("u_color", glm::vec4(1, 0, 1, 1) * 0.5f);
+  EXPECT_TRUE(is_solid(draw(p), {128, 0, 128, 128}, 1)) << describe(draw(p));
+}
+
+TEST_F(ProgramGLTest, FallbackTakesTheShapeOfTheCallersGeometry) {
+  // Attribute 0 holds the lower-left half-screen triangle; the fallback must
+  // draw stripes there and leave the clear colour elsewhere.
+  const float positions[] = {-1, -1, 0, 1, -1, 0, -1, 1, 0};
+  GLuint vbo = 0;
+  glCreateBuffers(1, &vbo);
+  gl::GlObject owned(vbo, gl::GlObjectKind::buffer);
+  glNamedBufferData(vbo, sizeof positions, positions, GL_STATIC_DRAW);
+  glVertexArrayVertexBuffer(vao_.id(), 0, vbo, 0, 3 * sizeof(float));
+  glVertexArrayAttribFormat(vao_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao_.id(), 0, 0);
+  glEnableVertexArrayAttrib(vao_.id(), 0);
+
+  Program p = build({"test/fullscreen.vert", "test/not_there.frag"});
+  ASSERT_FALSE(p.ok());
+  // Pixels of the half above the anti-diagonal (x + y > size) are untouched.
+  const auto split = [&](const Rgba8Image& image, bool mirrored) {
+    size_t stripes = 0, clear = 0, other = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const int gx = mirrored ? kSize - 1 - x : x, gy = kSize - 1 - y;  // GL coordinates, bottom-up
+        if (gx + gy == kSize - 1) continue;                               // the diagonal itself
+        const Rgba c = pixel(image, static_cast<size_t>(y * kSize + x));
+        const bool inside = gx + gy < kSize - 1;
+        const bool striped = c == Rgba{255, 0, 255, 255} || c == Rgba{0, 0, 0, 255};
+        if (inside && striped)
+          ++stripes;
+        else if (!inside && c == Rgba{128, 128, 128, 255})
+          ++clear;
+        else
+          ++other;
+      }
+    return std::array<size_t, 3>{stripes, clear, other};
+  };
+  auto counts = split(draw(p), false);
+  EXPECT_EQ(counts[2], 0u) << describe(draw(p));
+  EXPECT_GT(counts[0], 400u);
+  EXPECT_GT(counts[1], 400u);
+  // The caller's matrix applies: mirrored in x, the stripes move to the lower right.
+  p.set("u_mvp",
+        glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1)));
+  counts = split(draw(p), true);
+  EXPECT_EQ(counts[2], 0u) << describe(draw(p));
+  EXPECT_GT(counts[0], 400u);
+  glDisableVertexArrayAttrib(vao_.id(), 0);
+  forget_provoked_shader_errors();
+}
+
+TEST_F(ProgramGLTest, EveryEmbeddedStageAssemblesAndTheFallbackCompiles) {
+  // Each stage file of shaders/ (as embedded) assembles from the embedded
+  // table alone: its includes resolve, no cycles, no #version misuse, valid
+  // text. Catches a broken include in any shader before a renderer test has
+  // to. Only the fallback's stages are also compiled here: other stages may
+  // need the defines their owner's ProgramDesc passes (e.g. the ocean's
+  // MAX_CASCADES), so their owners' tests build them as whole programs.
+  ShaderLibrary embedded;
+  gl::detail::SourceReader reader{.exists = [&](const std::string& p) { return embedded.exists(p); },
+                                  .read = [&](const std::string& p) -> Result<std::string> {
+                                    auto f = gl::detail::read_shader_file(embedded, p);
+                                    if (!f) return f.error();
+                                    return f->text;
+                                  }};
+  int assembled = 0, compiled = 0;
+  for (const auto& e : gl::detail::embedded_shaders()) {
+    const auto stage = gl::stage_from_path(e.path);
+    if (!stage) continue;
+    SCOPED_TRACE(std::string(e.path));
+    auto source = gl::detail::assemble_glsl(std::string(e.path), {}, reader);
+    ASSERT_TRUE(source.ok()) << source.error().message;
+    ++assembled;
+    if (!e.path.starts_with("fallback/")) continue;
+    const GLenum kind = *stage == gl::ShaderStage::vertex     ? GL_VERTEX_SHADER
+                        : *stage == gl::ShaderStage::fragment ? GL_FRAGMENT_SHADER
+                                                              : GL_COMPUTE_SHADER;
+    gl::GlObject shader(glCreateShader(kind), gl::GlObjectKind::shader);
+    const char* text = source->text.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = 0, length = 0;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
+    EXPECT_EQ(ok, GL_TRUE) << gl::detail::map_info_log(log.c_str(), *source);
+    ++compiled;
+  }
+  EXPECT_EQ(compiled, 3);  // fallback.vert, .frag, .comp
+  EXPECT_GE(assembled, compiled);
 }
 
 TEST_F(ProgramGLTest, MovedFromAndDefaultProgramsAreHarmless) {

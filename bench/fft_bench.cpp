@@ -14,9 +14,12 @@
 // Arguments of each benchmark: {n, threads}; ours also run with an ISA cap
 // at 512 (ours_isa/...: {n, threads, isa}, isa 0 portable, 1 avx2, 2 avx512).
 // Items per second count n*n output points per transform call.
+//
+// On a shared or loaded machine compare cpu_time (the main thread's CPU
+// time; with 2 threads it is about the wall time an idle machine would
+// show if the work splits evenly) rather than real_time.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <complex>
 #include <cstring>
 #include <map>
@@ -206,8 +209,9 @@ void BM_fftw_two_real(benchmark::State& state) {
 }
 
 // FFTW's multi-dimensional c2r destroys its input (FFTW_PRESERVE_INPUT is
-// not supported there), so the input is restored before every call and
-// only fftwf_execute is timed (manual time).
+// not supported there), so the input is restored before every call with
+// the timers paused (PauseTiming costs well under a microsecond a call,
+// which counts against FFTW: under 2% at 128, negligible above).
 void BM_fftw_c2r(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const size_t un = static_cast<size_t>(n), hcount = un * (un / 2 + 1);
@@ -217,12 +221,11 @@ void BM_fftw_c2r(benchmark::State& state) {
   fftwf_plan plan = fftwf_plan_dft_c2r_2d(n, n, half.p, out.data(), FFTW_MEASURE);
   const auto H = random_spectrum(hcount, 4);
   for (auto _ : state) {
+    state.PauseTiming();
     fill(half.p, H);
-    const auto t0 = std::chrono::steady_clock::now();
+    state.ResumeTiming();
     fftwf_execute(plan);
     benchmark::ClobberMemory();
-    const auto t1 = std::chrono::steady_clock::now();
-    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
   }
   fftwf_destroy_plan(plan);
   set_items(state, n);
@@ -230,7 +233,7 @@ void BM_fftw_c2r(benchmark::State& state) {
 
 BENCHMARK(BM_fftw_inverse)->Apply(sizes_and_threads);
 BENCHMARK(BM_fftw_two_real)->Apply(sizes_and_threads);
-BENCHMARK(BM_fftw_c2r)->Apply(sizes_and_threads)->UseManualTime();
+BENCHMARK(BM_fftw_c2r)->Apply(sizes_and_threads);
 
 #endif  // MAREA_HAVE_FFTW
 

@@ -191,7 +191,14 @@ Result<Probe> probe_bmp(Bytes b, const std::filesystem::path& path) {
   }
   if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24 && bpp != 32)
     return make_error("texture.corrupt", path, "BMP header gives " + std::to_string(bpp) + " bits per pixel");
-  if (compression == 0 || compression == 3) {  // BI_RGB, BI_BITFIELDS: rows padded to 4 bytes
+  if (compression == 1 || compression == 2)
+    return make_error("texture.unsupported_format", path,
+                      "is a run-length compressed BMP (BI_RLE8/BI_RLE4), which is not supported; save it uncompressed");
+  if (compression != 0 && compression != 3)
+    return make_error("texture.unsupported_format", path,
+                      "is a BMP with compression type " + std::to_string(compression) +
+                          " (only uncompressed and bit-field BMPs are supported)");
+  {  // BI_RGB, BI_BITFIELDS: rows padded to 4 bytes
     const uint64_t row = (uint64_t{bpp} * p.width + 31) / 32 * 4;
     const uint64_t need = uint64_t{offset} + row * p.height;
     if (p.width != 0 && p.height != 0 && p.width <= kMaxImageSize && p.height <= kMaxImageSize && need > b.size())

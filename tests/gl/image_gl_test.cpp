@@ -144,6 +144,13 @@ TEST(ImageTest, BmpHeaderClaimingZeroByZero) {
   expect_error(write_bytes(dir / "zero.bmp", bytes), "texture.zero_size", "claims a size of 0x0");
 }
 
+TEST(ImageTest, RleBmpIsUnsupported) {
+  const auto dir = test_dir();
+  auto bytes = read_bytes(write_bmp(dir / "good.bmp", pattern_image(4, 4)));
+  bytes[30] = 1;  // biCompression = BI_RLE8
+  expect_error(write_bytes(dir / "rle.bmp", bytes), "texture.unsupported_format", "run-length compressed BMP");
+}
+
 TEST(ImageTest, PngHeaderClaimingAnAbsurdSize) {
   const auto dir = test_dir();
   auto bytes = read_bytes(write_png(dir / "good.png", pattern_image(4, 4)));

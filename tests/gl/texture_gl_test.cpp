@@ -300,6 +300,11 @@ TEST_F(TextureGLTest, CubemapFacesReadBackInGlOrder) {
   EXPECT_EQ(cube.width(), 16);
   EXPECT_EQ(tex_param(cube, GL_TEXTURE_IMMUTABLE_LEVELS), 5);
   EXPECT_EQ(tex_param(cube, GL_TEXTURE_WRAP_S), GL_CLAMP_TO_EDGE);
+  if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
+    GLfloat aniso = 0;  // cube maps get none (see set_sampling in texture.cpp)
+    glGetTextureParameterfv(cube.id(), GL_TEXTURE_MAX_ANISOTROPY, &aniso);
+    EXPECT_EQ(aniso, 1.0f);
+  }
   for (int f = 0; f < 6; ++f)
     EXPECT_EQ(read_rgba8(cube, f), pattern_image(16, 16, false, unsigned(f) + 1).rgba8) << gl::kCubeFaceAxes[size_t(f)];
 }

@@ -281,6 +281,10 @@ bool Program::reload_if_changed() {
     return false;
   }
   // Success: switch over; the old program (good or fallback) is deleted.
+  // The values the application set on the last good program carry over
+  // wherever name and type still match (not from the fallback, which lacks
+  // the application's uniforms).
+  if (impl.ok && impl.program) detail::copy_uniform_values(impl.program.id(), built->program.id(), impl.set_names());
   impl.program = std::move(built->program);
   impl.compute = built->compute;
   impl.ok = true;

@@ -39,6 +39,15 @@ struct ProgramState {
   };
   std::map<std::string, Uniform, std::less<>> uniforms;
   std::set<std::string, std::less<>> warned;  // "<kind>:<name>" warned once
+  int max_texture_units = 0;                  // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, queried on first use
+
+  // Names the application set that exist in the program.
+  std::vector<std::string> set_names() const {
+    std::vector<std::string> names;
+    for (const auto& [name, u] : uniforms)
+      if (u.location >= 0) names.push_back(name);
+    return names;
+  }
 
   void forget_uniforms() {
     uniforms.clear();
@@ -49,6 +58,14 @@ struct ProgramState {
 // Reads a shader file as ShaderLibrary::read does, without logging (the
 // Program logs with the program's name as context).
 Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::string_view path);
+
+// Copies the values of the uniforms `names` from program `from` to program
+// `to`, where both have the uniform with the same type; returns how many were
+// copied. Hot reload passes the names the application set through the
+// Program, so a rebuilt program keeps values set once (sampler units,
+// constants) while an initializer edited in the shader still takes effect
+// for uniforms the application never set.
+int copy_uniform_values(unsigned from, unsigned to, const std::vector<std::string>& names);
 
 struct ProgramBuilder {
   // Program::build with the fallback taken from `fallback_library` instead

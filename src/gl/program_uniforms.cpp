@@ -3,8 +3,12 @@
 // the program need not be bound.
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cassert>
+#include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
+#include <string>
+#include <vector>
 
 #include "marea/gl/program.hpp"
 #include "program_impl.hpp"
@@ -213,7 +217,153 @@ const detail::ProgramState::Uniform* find(detail::ProgramState* impl, std::strin
   return &u;
 }
 
+// How to copy one uniform element: which glGetUniform*/glProgramUniform*
+// family, how many components, and for matrices the column/row counts.
+struct Layout {
+  char base = 0;  // 'f' float, 'i' int/bool/opaque, 'u' unsigned; 0 = not copied (double)
+  int components = 0;
+  int columns = 0, rows = 0;  // matrices only
+};
+
+Layout layout_of(GLenum type) {
+  switch (type) {
+    case GL_FLOAT:
+      return {'f', 1};
+    case GL_FLOAT_VEC2:
+      return {'f', 2};
+    case GL_FLOAT_VEC3:
+      return {'f', 3};
+    case GL_FLOAT_VEC4:
+      return {'f', 4};
+    case GL_INT:
+    case GL_BOOL:
+      return {'i', 1};
+    case GL_INT_VEC2:
+    case GL_BOOL_VEC2:
+      return {'i', 2};
+    case GL_INT_VEC3:
+    case GL_BOOL_VEC3:
+      return {'i', 3};
+    case GL_INT_VEC4:
+    case GL_BOOL_VEC4:
+      return {'i', 4};
+    case GL_UNSIGNED_INT:
+      return {'u', 1};
+    case GL_UNSIGNED_INT_VEC2:
+      return {'u', 2};
+    case GL_UNSIGNED_INT_VEC3:
+      return {'u', 3};
+    case GL_UNSIGNED_INT_VEC4:
+      return {'u', 4};
+    case GL_FLOAT_MAT2:
+      return {'f', 4, 2, 2};
+    case GL_FLOAT_MAT3:
+      return {'f', 9, 3, 3};
+    case GL_FLOAT_MAT4:
+      return {'f', 16, 4, 4};
+    case GL_FLOAT_MAT2x3:
+      return {'f', 6, 2, 3};
+    case GL_FLOAT_MAT2x4:
+      return {'f', 8, 2, 4};
+    case GL_FLOAT_MAT3x2:
+      return {'f', 6, 3, 2};
+    case GL_FLOAT_MAT3x4:
+      return {'f', 12, 3, 4};
+    case GL_FLOAT_MAT4x2:
+      return {'f', 8, 4, 2};
+    case GL_FLOAT_MAT4x3:
+      return {'f', 12, 4, 3};
+    default:
+      return is_opaque(type) ? Layout{'i', 1} : Layout{};
+  }
+}
+
+void copy_element(GLuint from, GLint from_loc, GLuint to, GLint to_loc, const Layout& l) {
+  if (l.base == 'i') {
+    GLint v[4] = {};
+    glGetUniformiv(from, from_loc, v);
+    if (l.components == 1) glProgramUniform1iv(to, to_loc, 1, v);
+    if (l.components == 2) glProgramUniform2iv(to, to_loc, 1, v);
+    if (l.components == 3) glProgramUniform3iv(to, to_loc, 1, v);
+    if (l.components == 4) glProgramUniform4iv(to, to_loc, 1, v);
+  } else if (l.base == 'u') {
+    GLuint v[4] = {};
+    glGetUniformuiv(from, from_loc, v);
+    if (l.components == 1) glProgramUniform1uiv(to, to_loc, 1, v);
+    if (l.components == 2) glProgramUniform2uiv(to, to_loc, 1, v);
+    if (l.components == 3) glProgramUniform3uiv(to, to_loc, 1, v);
+    if (l.components == 4) glProgramUniform4uiv(to, to_loc, 1, v);
+  } else if (l.base == 'f') {
+    GLfloat v[16] = {};
+    glGetUniformfv(from, from_loc, v);
+    const int key = l.columns * 10 + l.rows;
+    switch (key) {
+      case 0:
+        if (l.components == 1) glProgramUniform1fv(to, to_loc, 1, v);
+        if (l.components == 2) glProgramUniform2fv(to, to_loc, 1, v);
+        if (l.components == 3) glProgramUniform3fv(to, to_loc, 1, v);
+        if (l.components == 4) glProgramUniform4fv(to, to_loc, 1, v);
+        break;
+      case 22:
+        glProgramUniformMatrix2fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 33:
+        glProgramUniformMatrix3fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 44:
+        glProgramUniformMatrix4fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 23:
+        glProgramUniformMatrix2x3fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 24:
+        glProgramUniformMatrix2x4fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 32:
+        glProgramUniformMatrix3x2fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 34:
+        glProgramUniformMatrix3x4fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 42:
+        glProgramUniformMatrix4x2fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      case 43:
+        glProgramUniformMatrix4x3fv(to, to_loc, 1, GL_FALSE, v);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
 }  // namespace
+
+namespace detail {
+
+int copy_uniform_values(unsigned from, unsigned to, const std::vector<std::string>& names) {
+  const auto type_of = [](GLuint program, const std::string& name) -> GLenum {
+    const GLuint index = glGetProgramResourceIndex(program, GL_UNIFORM, name.c_str());
+    if (index == GL_INVALID_INDEX) return 0;
+    const GLenum prop = GL_TYPE;
+    GLint type = 0;
+    glGetProgramResourceiv(program, GL_UNIFORM, index, 1, &prop, 1, nullptr, &type);
+    return static_cast<GLenum>(type);
+  };
+  int copied = 0;
+  for (const std::string& name : names) {
+    const GLint a = glGetUniformLocation(from, name.c_str()), b = glGetUniformLocation(to, name.c_str());
+    if (a < 0 || b < 0) continue;
+    const GLenum type = type_of(from, name);
+    const Layout l = layout_of(type);
+    if (type == 0 || type != type_of(to, name) || l.base == 0) continue;  // the type changed, or unknown
+    copy_element(from, a, to, b, l);
+    ++copied;
+  }
+  return copied;
+}
+
+}  // namespace detail
 
 void Program::set(std::string_view name, int v) const {
   if (const auto* u = find(impl_.get(), name, Kind::int1)) glProgramUniform1i(impl_->program.id(), u->location, v);
@@ -248,8 +398,11 @@ void Program::set(std::string_view name, const glm::mat4& v) const {
 }
 
 void Program::set_texture(std::string_view name, int unit, unsigned target, unsigned texture) const {
-  GLint max_units = 0;
-  glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &max_units);
+  GLint max_units = impl_ ? impl_->max_texture_units : 0;
+  if (max_units == 0) {
+    glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &max_units);
+    if (impl_) impl_->max_texture_units = max_units;
+  }
   assert(unit >= 0 && unit < max_units && "Program::set_texture: texture unit out of range");
   if (unit < 0 || unit >= max_units) return;
   // The texture is bound even when the uniform is unknown: the unit is

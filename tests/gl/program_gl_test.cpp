@@ -395,6 +395,39 @@ TEST_F(ProgramGLTest, HotReloadKeepsTheLastGoodProgram) {
   EXPECT_TRUE(is_solid(draw(p), {0, 0, 255, 255}));
 }
 
+TEST_F(ProgramGLTest, HotReloadKeepsTheValuesTheApplicationSet) {
+  const fs::path dir = scratch_dir("reload_values");
+  write_file(dir / "fullscreen.vert", read_text(kShaders + "/test/fullscreen.vert"));
+  const auto shader = [](const char* declarations, const char* colour) {
+    return std::string(declarations) + "\nlayout(location = 0) out vec4 o_color;\nvoid main() { o_color = " + colour +
+           "; }\n";
+  };
+  write_file(dir / "carry.frag",
+             shader("uniform vec4 u_color = vec4(0, 1, 0, 1);\nuniform float u_gain = 1.0;", "u_color * u_gain"));
+  ShaderLibrary lib(logger());
+  lib.set_override_dir(dir);
+  Program p =
+      Program::build({.name = "carry", .stages = {"fullscreen.vert", "carry.frag"}, .defines = {}}, lib, logger());
+  ASSERT_TRUE(p.ok()) << captured.dump();
+  p.set("u_color", glm::vec4(1, 0, 0, 1));  // set once, never again
+  EXPECT_TRUE(is_solid(draw(p), {255, 0, 0, 255}));
+
+  // The artist edits u_gain's initializer (never set by the application): the
+  // reload keeps u_color's value and takes the new initializer.
+  write_file(dir / "carry.frag",
+             shader("uniform vec4 u_color = vec4(0, 1, 0, 1);\nuniform float u_gain = 0.5;", "u_color * u_gain"));
+  bump_mtime(dir / "carry.frag", 2);
+  ASSERT_TRUE(p.reload_if_changed()) << captured.dump();
+  EXPECT_TRUE(is_solid(draw(p), {128, 0, 0, 128}, 1)) << describe(draw(p));
+
+  // A uniform whose type changed is not carried over: its initializer shows.
+  write_file(dir / "carry.frag", shader("uniform vec3 u_color = vec3(0, 0, 1);", "vec4(u_color, 1)"));
+  bump_mtime(dir / "carry.frag", 4);
+  ASSERT_TRUE(p.reload_if_changed()) << captured.dump();
+  EXPECT_TRUE(is_solid(draw(p), {0, 0, 255, 255})) << describe(draw(p));
+  EXPECT_EQ(drain_gl_errors(), "");
+}
+
 TEST_F(ProgramGLTest, HotReloadTurnsAFallbackIntoTheFixedProgram) {
   const fs::path dir = scratch_dir("reload_missing");
   write_file(dir / "fullscreen.vert", read_text(kShaders + "/test/fullscreen.vert"));

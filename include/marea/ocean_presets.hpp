@@ -1,0 +1,86 @@
+// marea/ocean_presets.hpp -- named sea states (calm, Beaufort 4, 6, 8) and
+// times of day (sunrise, noon, sunset, overcast) for the ocean scene, in
+// physical units, GL-free.
+//
+// What it is for: the viewer's and `marea render --scene ocean`'s preset
+// menus, and tests that need "a Beaufort 6 sea" without re-deriving it. A
+// sea preset fills a marea::OceanDesc (spectrum, choppiness) and carries the
+// foam parameters the GPU simulation takes; a time-of-day preset gives the
+// sun, the air (Preetham turbidity), an exposure that keeps the image in
+// the tone curve, and how overcast the sky is.
+//
+// What it does NOT do: no GL, no rendering, no camera. It does not change a
+// preset at run time; copy the struct and edit the copy.
+//
+// Sources: wind speeds are the midpoints of the WMO Beaufort classes (WMO
+// No. 8, table 5.1, U10 in m/s): force 1 0.3-1.5, 4 5.5-7.9, 6 10.8-13.8,
+// 8 17.2-20.7. Expected whitecap coverage after Monahan & O'Muircheartaigh
+// (1980), W = 3.84e-6 U10^3.41 (see whitecap_fraction_monahan()).
+//
+// Usage:
+//   const marea::SeaPreset& sea = marea::sea_preset(marea::SeaPresetId::beaufort6);
+//   marea::OceanDesc desc = sea.ocean_desc(256, 4, /*seed=*/7);
+//   const marea::TimeOfDayPreset& tod = *marea::find_time_of_day("sunset");
+//
+// Thread safety: the tables are immutable; every function is thread-safe.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "marea/ocean.hpp"
+
+namespace marea {
+
+enum class SeaPresetId { calm, beaufort4, beaufort6, beaufort8 };
+enum class TimeOfDayId { sunrise, noon, sunset, overcast };
+
+struct SeaPreset {
+  SeaPresetId id = SeaPresetId::calm;
+  const char* name = "";          // "calm", "beaufort4", ... (the CLI's --preset)
+  const char* description = "";   // one line for menus
+  int beaufort = 0;               // Beaufort force the wind speed is the midpoint of
+  double wind_speed_mps = 0;      // U10
+  double wind_direction_deg = 0;  // toward, from +x toward +z
+  double fetch_km = 0;            // JONSWAP fetch
+  double choppiness = 1;          // lambda of x + lambda D
+  SwellDesc swell{};              // a distant swell (the calm sea is not a mirror)
+  // Foam of the GPU simulation (marea/gl/ocean_simulation.hpp FoamDesc).
+  double foam_jacobian_threshold = 0.5;  // J below which crests make foam
+  double foam_decay_s = 2.5;             // e-folding time of foam left alone, s
+
+  // The OceanDesc of this sea: JONSWAP with Donelan-Banner spreading in deep
+  // water, the wind/fetch/choppiness/swell above and the given grid.
+  OceanDesc ocean_desc(int resolution = 256, int cascade_count = 4, uint64_t seed = 7) const;
+};
+
+struct TimeOfDayPreset {
+  TimeOfDayId id = TimeOfDayId::noon;
+  const char* name = "";  // "sunrise", "noon", "sunset", "overcast"
+  const char* description = "";
+  double sun_elevation_deg = 45;  // above the horizon
+  double sun_azimuth_deg = 180;   // clockwise from north (-Z) seen from above; 90 = east (+X)
+  double turbidity = 3;           // Preetham, 1.7..10
+  double exposure = 1;            // multiplier of the renderer's base exposure
+  // 0 = clear Preetham sky; 1 = fully overcast: the sky becomes the CIE
+  // standard overcast sky (Moon & Spencer 1942, L(theta) = Lz (1 + 2 cos
+  // theta) / 3) carrying the daylight, and the sun disc and glitter vanish.
+  double overcast = 0;
+};
+
+std::span<const SeaPreset> sea_presets();                // calm, beaufort4, beaufort6, beaufort8
+std::span<const TimeOfDayPreset> time_of_day_presets();  // sunrise, noon, sunset, overcast
+const SeaPreset& sea_preset(SeaPresetId id);
+const TimeOfDayPreset& time_of_day_preset(TimeOfDayId id);
+// By name (exact, lower case; "b6" and "6" are accepted for "beaufort6").
+// nullopt for an unknown name.
+std::optional<SeaPreset> find_sea_preset(std::string_view name);
+std::optional<TimeOfDayPreset> find_time_of_day(std::string_view name);
+
+// Whitecap coverage fraction W(U10) = 3.84e-6 U10^3.41 (Monahan &
+// O'Muircheartaigh 1980), 0 for U10 <= 0, capped at 1.
+double whitecap_fraction_monahan(double u10_mps);
+
+}  // namespace marea

@@ -1,0 +1,134 @@
+// Presets: every sea preset is a valid OceanDesc whose wind is inside its
+// Beaufort class and whose Hs agrees with the WMO table for that force;
+// time-of-day presets are inside the sky model's range; lookup by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "marea/ocean_presets.hpp"
+#include "marea/spectrum.hpp"
+
+namespace marea {
+namespace {
+
+// WMO No. 8 table 5.1: Beaufort force, U10 range (m/s), probable and
+// maximum wave height in the open sea (m).
+struct BeaufortRow {
+  int force;
+  double u_lo, u_hi, h_probable, h_max;
+};
+constexpr BeaufortRow kWmo[] = {
+    {1, 0.3, 1.5, 0.1, 0.1}, {4, 5.5, 7.9, 1.0, 1.5}, {6, 10.8, 13.8, 3.0, 4.0}, {8, 17.2, 20.7, 5.5, 7.5}};
+
+const BeaufortRow* row(int force) {
+  for (const auto& r : kWmo)
+    if (r.force == force) return &r;
+  return nullptr;
+}
+
+TEST(OceanPresets, SeaPresetsAreValidAndInsideTheirBeaufortClass) {
+  ASSERT_EQ(sea_presets().size(), 4u);
+  for (const SeaPreset& p : sea_presets()) {
+    SCOPED_TRACE(p.name);
+    const BeaufortRow* r = row(p.beaufort);
+    ASSERT_NE(r, nullptr);
+    EXPECT_GE(p.wind_speed_mps, r->u_lo);
+    EXPECT_LE(p.wind_speed_mps, r->u_hi);
+    // The midpoint of the class, as the header promises.
+    EXPECT_NEAR(p.wind_speed_mps, 0.5 * (r->u_lo + r->u_hi), 0.06);
+    const OceanDesc d = p.ocean_desc(64, 3, 1);
+    const Result<void> ok = validate(d);
+    EXPECT_TRUE(ok.ok()) << (ok ? "" : ok.error().message);
+    EXPECT_EQ(d.spectrum.wind_speed_mps, p.wind_speed_mps);
+    EXPECT_EQ(d.choppiness, p.choppiness);
+    EXPECT_EQ(d.resolution, 64);
+    EXPECT_EQ(d.cascade_count, 3);
+  }
+}
+
+TEST(OceanPresets, WindSeaHeightFollowsTheWmoTable) {
+  double previous_hs = 0;
+  for (const SeaPreset& p : sea_presets()) {
+    SCOPED_TRACE(p.name);
+    SpectrumDesc wind_only = p.ocean_desc().spectrum;
+    wind_only.swell.enabled = false;
+    const SeaState s = sea_state(wind_only);
+    const BeaufortRow* r = row(p.beaufort);
+    ASSERT_NE(r, nullptr);
+    if (p.beaufort >= 4) {
+      // Within [0.7 probable, maximum] of the table.
+      EXPECT_GE(s.hs_m, 0.7 * r->h_probable) << "Hs " << s.hs_m;
+      EXPECT_LE(s.hs_m, r->h_max) << "Hs " << s.hs_m;
+    } else {
+      EXPECT_LT(s.hs_m, 0.05) << "a light air raises ripples only";
+    }
+    EXPECT_GT(s.hs_m, previous_hs) << "Hs grows with the force";
+    previous_hs = s.hs_m;
+  }
+}
+
+TEST(OceanPresets, CalmSeaKeepsASwell) {
+  const SeaPreset& calm = sea_preset(SeaPresetId::calm);
+  EXPECT_TRUE(calm.swell.enabled);
+  const SeaState s = sea_state(calm.ocean_desc().spectrum);
+  EXPECT_NEAR(s.hs_m, calm.swell.height_m, 0.1 * calm.swell.height_m);
+  EXPECT_NEAR(s.peak_period_s, calm.swell.period_s, 0.5);
+}
+
+TEST(OceanPresets, MonahanWhitecapsGrowSteeplyWithWind) {
+  EXPECT_EQ(whitecap_fraction_monahan(0), 0.0);
+  EXPECT_EQ(whitecap_fraction_monahan(-3), 0.0);
+  EXPECT_EQ(whitecap_fraction_monahan(std::nan("")), 0.0);
+  // 3.84e-6 * 10^3.41 = 0.00987
+  EXPECT_NEAR(whitecap_fraction_monahan(10), 0.00987, 1e-4);
+  double prev = 0;
+  for (const SeaPreset& p : sea_presets()) {
+    const double w = whitecap_fraction_monahan(p.wind_speed_mps);
+    EXPECT_GT(w, prev);
+    prev = w;
+  }
+  EXPECT_LT(whitecap_fraction_monahan(sea_preset(SeaPresetId::calm).wind_speed_mps), 1e-5);
+  EXPECT_EQ(whitecap_fraction_monahan(1000), 1.0);
+}
+
+TEST(OceanPresets, TimeOfDayPresetsAreInsideTheSkyModel) {
+  ASSERT_EQ(time_of_day_presets().size(), 4u);
+  for (const TimeOfDayPreset& t : time_of_day_presets()) {
+    SCOPED_TRACE(t.name);
+    EXPECT_GE(t.sun_elevation_deg, -10);
+    EXPECT_LE(t.sun_elevation_deg, 90);
+    EXPECT_GE(t.turbidity, 1.7);
+    EXPECT_LE(t.turbidity, 10);
+    EXPECT_GT(t.exposure, 0);
+    EXPECT_GE(t.overcast, 0);
+    EXPECT_LE(t.overcast, 1);
+  }
+  const auto& rise = time_of_day_preset(TimeOfDayId::sunrise);
+  const auto& set = time_of_day_preset(TimeOfDayId::sunset);
+  EXPECT_NEAR(rise.sun_azimuth_deg, 90, 30) << "the sun rises in the east";
+  EXPECT_NEAR(set.sun_azimuth_deg, 270, 30) << "and sets in the west";
+  EXPECT_LT(rise.sun_elevation_deg, 10);
+  EXPECT_LT(set.sun_elevation_deg, 10);
+  EXPECT_GT(time_of_day_preset(TimeOfDayId::noon).sun_elevation_deg, 45);
+  EXPECT_EQ(time_of_day_preset(TimeOfDayId::overcast).overcast, 1.0);
+  EXPECT_EQ(time_of_day_preset(TimeOfDayId::noon).overcast, 0.0);
+}
+
+TEST(OceanPresets, LookupByName) {
+  for (const SeaPreset& p : sea_presets()) {
+    auto f = find_sea_preset(p.name);
+    ASSERT_TRUE(f.has_value()) << p.name;
+    EXPECT_EQ(f->id, p.id);
+  }
+  EXPECT_EQ(find_sea_preset("b6")->id, SeaPresetId::beaufort6);
+  EXPECT_EQ(find_sea_preset("8")->id, SeaPresetId::beaufort8);
+  EXPECT_FALSE(find_sea_preset("beaufort12").has_value());
+  EXPECT_FALSE(find_sea_preset("").has_value());
+  EXPECT_FALSE(find_sea_preset("1").has_value()) << "calm is only 'calm'";
+  for (const TimeOfDayPreset& t : time_of_day_presets()) EXPECT_EQ(find_time_of_day(t.name)->id, t.id);
+  EXPECT_FALSE(find_time_of_day("midnight").has_value());
+  EXPECT_FALSE(find_time_of_day("Noon").has_value());
+}
+
+}  // namespace
+}  // namespace marea

@@ -3,6 +3,7 @@
 // Eq. 40-42), Pierson-Moskowitz (1964), JONSWAP (Hasselmann et al. 1973),
 // TMA (Bouws et al. 1985), spreading and swell.
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "marea/spectrum.hpp"
@@ -35,6 +36,8 @@ double cos2s(double log_norm, double s, double theta) {
 }  // namespace
 
 SpectrumEvaluator::SpectrumEvaluator(const SpectrumDesc& d) : desc_(d) {
+  // Tier 1: a desc that fails validate() is a programmer error here.
+  assert(validate(d).ok() && "SpectrumEvaluator: the SpectrumDesc must pass marea::validate()");
   const double u = d.wind_speed_mps;
   wind_ = u > 0;
   wind_dir_rad_ = d.wind_direction_deg * detail::kDegToRad;

@@ -159,7 +159,6 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
   // Assemble and compile every stage, so that one build reports all of them.
   const MuteCompilerDebugOutput mute;
   std::vector<GlObject> shaders;
-  std::optional<Error> first_error;
   std::string compile_errors;
   for (size_t i = 0; i < desc.stages.size(); ++i) {
     auto source = detail::assemble_glsl(desc.stages[i], desc.defines, reader, &touched);

@@ -3,7 +3,9 @@
 // uniform locations, a visible fallback when a file is bad, hot reload.
 //
 // What it does NOT do: no SPIR-V, no pipeline state, no file watching thread
-// (the app calls reload_if_changed() when it wants, e.g. once a frame).
+// (the app calls reload_if_changed() when it wants, e.g. once a frame), no
+// #if evaluation (the driver does that), no uniform blocks or arrays setters.
+// docs/shaders.md has the rules for shader authors and every log id.
 //
 // The business rule (thesis): a stage file that is missing, has the wrong
 // extension for its stage, is empty, is binary / not UTF-8, does not compile
@@ -22,7 +24,8 @@
 //   lake.set("u_time", t);                           // unknown name: warns once
 //   if (lake.reload_if_changed()) { /* rebuilt; on failure the last good one stays */ }
 //
-// Thread safety: GL thread only (the thread whose context is current).
+// Thread safety: Program is GL-thread only (the thread whose context is
+// current); ShaderLibrary does no GL and may be shared read-only.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "cascade_evolve.hpp"
 #include "random.hpp"
 
 namespace marea::detail {
@@ -16,17 +17,6 @@ namespace {
 inline int signed_index(int i, int n) { return i < n / 2 ? i : i - n; }
 
 }  // namespace
-
-Phasor phasor_cycles(double cycles_per_s, double time_s) {
-  // Reduce w t modulo 2 pi in cycles, in double: f t has ~1e-16 relative
-  // error, so at t = 1e6 s and f = 2 Hz the phase is off by ~1e-9 rad; a
-  // float product would be off by radians.
-  const double cycles = cycles_per_s * time_s;
-  const double frac = cycles - std::floor(cycles);  // [0, 1)
-  const float phase = static_cast<float>(2.0 * std::numbers::pi * frac);
-  // e^{-i phase}
-  return {std::cos(phase), -std::sin(phase)};
-}
 
 Result<Cascade> Cascade::create(const CascadeSetup& setup, const Logger& log) {
   auto fft = Fft2d::create(setup.n, log);
@@ -41,6 +31,7 @@ Cascade::Cascade(const CascadeSetup& setup, Fft2d fft) : setup_(setup), n_(setup
   a_.assign(nn, {});
   b_.assign(nn, {});
   cycles_per_s_.assign(nn, 0.0);
+  inv_k_.assign(nn, 0.0f);
   const int packed_count = setup_.velocity ? 5 : 4;
   for (int f = 0; f < packed_count; ++f) packed_[f].assign(nn, {});
   if (setup_.velocity) half_vz_.assign(static_cast<size_t>(n_ / 2 + 1) * static_cast<size_t>(n_), {});
@@ -79,9 +70,10 @@ void Cascade::init_amplitudes() {
       const int si = signed_index(i, n);
       const size_t idx = static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i);
       // Nyquist rows/columns have no Hermitian partner: never in a band.
-      if (si == -n / 2 || sj == -n / 2) continue;
       const double kx = dk * si, kz = dk * sj;
       const double k = std::hypot(kx, kz);
+      if (k > 0.0) inv_k_[idx] = static_cast<float>(1.0 / k);
+      if (si == -n / 2 || sj == -n / 2) continue;
       if (k == 0.0 || k < setup_.k_lo || k >= setup_.k_hi) continue;
       ++bins;
       const double F = directional_spectrum_k(setup_.spectrum, kx, kz);  // m^4
@@ -106,56 +98,34 @@ void Cascade::init_amplitudes() {
 void Cascade::height_spectrum(double time_s, std::complex<float>* out) const {
   const size_t nn = static_cast<size_t>(n_) * static_cast<size_t>(n_);
   for (size_t idx = 0; idx < nn; ++idx) {
-    const Phasor e = phasor_cycles(cycles_per_s_[idx], time_s);
-    const std::complex<float> ph{e.c, e.s};
-    out[idx] = a_[idx] * ph + b_[idx] * std::conj(ph);
+    float c, s;
+    phasor(cycles_per_s_[idx], time_s, c, s);
+    const std::complex<float> e{c, s};
+    out[idx] = a_[idx] * e + b_[idx] * std::conj(e);
   }
 }
 
 void Cascade::evolve_rows(double time_s, size_t row_begin, size_t row_end) {
   const int n = n_;
-  const float dk = static_cast<float>(band_.dk_rad_per_m);
-  const float lambda = static_cast<float>(setup_.lambda);
-  const bool vel = setup_.velocity;
   const int half = n / 2 + 1;
+  EvolveRow row;
+  row.n = n;
+  row.dk = static_cast<float>(band_.dk_rad_per_m);
+  row.lambda = static_cast<float>(setup_.lambda);
+  row.time_s = time_s;
   for (size_t j = row_begin; j < row_end; ++j) {
-    const float kz = dk * static_cast<float>(signed_index(static_cast<int>(j), n));
-    const size_t row = j * static_cast<size_t>(n);
-    std::complex<float>* z1 = packed_[0].data() + row;
-    std::complex<float>* z2 = packed_[1].data() + row;
-    std::complex<float>* z3 = packed_[2].data() + row;
-    std::complex<float>* z4 = packed_[3].data() + row;
-    for (int i = 0; i < n; ++i) {
-      const size_t idx = row + static_cast<size_t>(i);
-      const float kx = dk * static_cast<float>(signed_index(i, n));
-      const float k2 = kx * kx + kz * kz;
-      const float inv_k = k2 > 0.0f ? 1.0f / std::sqrt(k2) : 0.0f;
-      // h~(k,t) = a e^{-iwt} + conj(a(-k)) e^{+iwt}  (brief, corrected Eq. 12)
-      const Phasor e = phasor_cycles(cycles_per_s_[idx], time_s);
-      const std::complex<float> a = a_[idx] * std::complex<float>{e.c, e.s};
-      const std::complex<float> b = b_[idx] * std::complex<float>{e.c, -e.s};
-      const std::complex<float> h = a + b;
-      const float ux = kx * inv_k, uz = kz * inv_k;
-      // Pack two Hermitian spectra per complex transform, Z = A + iB, so
-      // IFFT(Z) = IFFT(A) + i IFFT(B) with both parts real:
-      //   Z1 = h + i(lambda Dx),  lambda Dx~ = -i lambda ux h  -> (1 + lambda ux) h
-      //   Z2 = lambda Dz + i Sx,  Sx~ = i kx h                 -> -(kx + i lambda uz) h
-      //   Z3 = Sz + i lambda dDx/dx, (lambda kx^2/k) h          -> i (kz + lambda kx ux) h
-      //   Z4 = lambda dDz/dz + i lambda dDx/dz                 -> lambda (kz uz + i kx uz) h
-      z1[i] = (1.0f + lambda * ux) * h;
-      z2[i] = std::complex<float>{-kx, -lambda * uz} * h;
-      z3[i] = std::complex<float>{0.0f, kz + lambda * kx * ux} * h;
-      z4[i] = std::complex<float>{lambda * kz * uz, lambda * kx * uz} * h;
-      if (vel) {
-        // dh~/dt = -i w (a e^{-iwt} - conj(a(-k)) e^{+iwt}).
-        const float w = static_cast<float>(2.0 * std::numbers::pi * cycles_per_s_[idx]);
-        const std::complex<float> hv = std::complex<float>{0.0f, -w} * (a - b);
-        packed_[4][idx] = (1.0f + lambda * ux) * hv;  // Vy + i Vx
-        if (i < half)
-          half_vz_[j * static_cast<size_t>(half) + static_cast<size_t>(i)] =
-              std::complex<float>{0.0f, -lambda * uz} * hv;  // Vz
-      }
+    const size_t off = j * static_cast<size_t>(n);
+    row.kz = row.dk * static_cast<float>(signed_index(static_cast<int>(j), n));
+    row.a = a_.data() + off;
+    row.b = b_.data() + off;
+    row.cycles_per_s = cycles_per_s_.data() + off;
+    row.inv_k = inv_k_.data() + off;
+    for (int f = 0; f < 4; ++f) row.z[f] = packed_[f].data() + off;
+    if (setup_.velocity) {
+      row.z[4] = packed_[4].data() + off;
+      row.vz_half = half_vz_.data() + j * static_cast<size_t>(half);
     }
+    evolve_row(row);
   }
 }
 

@@ -58,16 +58,10 @@ class Cascade {
   std::vector<std::complex<float>> a_;  // a(k)
   std::vector<std::complex<float>> b_;  // conj(a(-k))
   std::vector<double> cycles_per_s_;    // w(|k|) / (2 pi), Hz
+  std::vector<float> inv_k_;            // 1 / |k|, 0 at k = 0
   std::vector<std::complex<float>> packed_[5];
   std::vector<std::complex<float>> half_vz_;  // (n/2+1) * n
   CascadeFields fields_;
 };
-
-// Phase of e^{-i w t} for w = 2 pi f: returns (cos, sin) of 2 pi * frac(f t),
-// the fraction taken in double so that t = 1e6 s keeps ~1e-9 rad.
-struct Phasor {
-  float c = 1, s = 0;
-};
-Phasor phasor_cycles(double cycles_per_s, double time_s);
 
 }  // namespace marea::detail

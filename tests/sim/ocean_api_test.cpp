@@ -14,6 +14,7 @@
 #include "marea/fft.hpp"
 #include "marea/ocean.hpp"
 #include "sim/cascade.hpp"
+#include "sim/cascade_evolve.hpp"
 #include "sim/random.hpp"
 
 namespace {
@@ -195,13 +196,25 @@ TEST(OceanTime, PhaseWrappedAccuratelyAtLargeTimes) {
       const long double cycles = static_cast<long double>(f) * static_cast<long double>(t);
       const long double frac = cycles - std::floor(cycles);
       const long double phase = 2.0L * std::numbers::pi_v<long double> * frac;
-      const auto e = marea::detail::phasor_cycles(f, t);
-      const double err = std::abs(std::arg(std::complex<double>(static_cast<double>(e.c), static_cast<double>(e.s)) *
+      float ec = 0, es = 0;
+      marea::detail::phasor(f, t, ec, es);
+      const double err = std::abs(std::arg(std::complex<double>(static_cast<double>(ec), static_cast<double>(es)) *
                                            std::polar(1.0, static_cast<double>(phase))));
       worst = std::max(worst, err);
     }
     EXPECT_LT(worst, 1e-6) << "phase error (rad) at t = " << t;
   }
+  // The polynomial sin/cos agree with libm over the whole circle.
+  double worst_abs = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double frac = (i + 0.37) / 20000.0;
+    float ec = 0, es = 0;
+    marea::detail::phasor(frac, 1.0, ec, es);
+    const double phi = 2.0 * std::numbers::pi * frac;
+    worst_abs = std::max({worst_abs, std::abs(static_cast<double>(ec) - std::cos(phi)),
+                          std::abs(static_cast<double>(es) + std::sin(phi))});
+  }
+  EXPECT_LT(worst_abs, 2e-7) << "phasor vs cos/sin";
   // And the naive float product w t really would be wrong there.
   const float naive = static_cast<float>(2.0 * std::numbers::pi * 1.98765) * 1e6f;
   const double exact = 2.0 * std::numbers::pi * 1.98765 * 1e6;

@@ -1,0 +1,39 @@
+// cascade_evolve.hpp (internal) -- the per-frame spectral kernel of a
+// cascade: for each bin of one row, the phasor e^{-i w t} (phase reduced in
+// double, sin/cos by polynomial so the loop vectorises), the evolved
+// h~(k,t), and the packed spectra of the 8 (or 11) real fields.
+//
+// Buffers, n = resolution, one row of n bins:
+//   a, b            n complex<float>   a(k), conj(a(-k))
+//   cycles_per_s    n double           w(|k|) / (2 pi)
+//   inv_k           n float            1/|k| (0 at k = 0)
+//   z[0..3]         n complex<float>   packed outputs, z[4] with velocity
+//   vz_half         n/2+1 complex      half-spectrum row of the z velocity
+#pragma once
+
+#include <complex>
+#include <cstddef>
+
+namespace marea::detail {
+
+struct EvolveRow {
+  int n = 0;
+  float dk = 0;      // rad/m
+  float kz = 0;      // rad/m, this row's wavenumber
+  float lambda = 1;  // choppiness
+  double time_s = 0;
+  const std::complex<float>* a = nullptr;
+  const std::complex<float>* b = nullptr;
+  const double* cycles_per_s = nullptr;
+  const float* inv_k = nullptr;
+  std::complex<float>* z[5] = {};
+  std::complex<float>* vz_half = nullptr;  // null: no velocity fields
+};
+
+void evolve_row(const EvolveRow& row);
+
+// e^{-i 2 pi frac(f t)} as (cos, sin of the negative phase): the same
+// arithmetic evolve_row uses, for tests.
+void phasor(double cycles_per_s, double time_s, float& c, float& s);
+
+}  // namespace marea::detail

@@ -29,7 +29,6 @@ Result<Cascade> Cascade::create(const CascadeSetup& setup, const Logger& log) {
 Cascade::Cascade(const CascadeSetup& setup, Fft2d fft) : setup_(setup), n_(setup.n), fft_(std::move(fft)) {
   const size_t nn = static_cast<size_t>(n_) * static_cast<size_t>(n_);
   a_.assign(nn, {});
-  b_.assign(nn, {});
   cycles_per_s_.assign(nn, 0.0);
   inv_k_.assign(nn, 0.0f);
   const int packed_count = setup_.velocity ? 5 : 4;
@@ -84,46 +83,46 @@ void Cascade::init_amplitudes() {
     }
   }
   band_.bins = bins;
-  // b(k) = conj(a(-k)).
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const size_t idx = static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i);
-      const size_t mirror =
-          static_cast<size_t>((n - j) % n) * static_cast<size_t>(n) + static_cast<size_t>((n - i) % n);
-      b_[idx] = std::conj(a_[mirror]);
-    }
-  }
 }
 
 void Cascade::height_spectrum(double time_s, std::complex<float>* out) const {
-  const size_t nn = static_cast<size_t>(n_) * static_cast<size_t>(n_);
+  const size_t n = static_cast<size_t>(n_), nn = n * n;
+  // Bin -k of bin (i, j) is ((n - i) % n, (n - j) % n).
+  auto mirror_index = [n](size_t idx) { return ((n - idx / n) % n) * n + (n - idx % n) % n; };
   for (size_t idx = 0; idx < nn; ++idx) {
     float c, s;
     phasor(cycles_per_s_[idx], time_s, c, s);
     const std::complex<float> e{c, s};
-    out[idx] = a_[idx] * e + b_[idx] * std::conj(e);
+    out[idx] = a_[idx] * e + std::conj(a_[mirror_index(idx)]) * std::conj(e);
   }
 }
 
 void Cascade::evolve_rows(double time_s, size_t row_begin, size_t row_end) {
+  // Row pairs: task j handles rows j and (n - j) % n (rows 0 and n/2 are
+  // their own mirrors).
   const int n = n_;
   const int half = n / 2 + 1;
-  EvolveRow row;
-  row.n = n;
-  row.dk = static_cast<float>(band_.dk_rad_per_m);
-  row.lambda = static_cast<float>(setup_.lambda);
-  row.time_s = time_s;
   for (size_t j = row_begin; j < row_end; ++j) {
-    const size_t off = j * static_cast<size_t>(n);
+    const size_t jm = (static_cast<size_t>(n) - j) % static_cast<size_t>(n);
+    const size_t off = j * static_cast<size_t>(n), offm = jm * static_cast<size_t>(n);
+    EvolveRow row;
+    row.n = n;
+    row.dk = static_cast<float>(band_.dk_rad_per_m);
+    row.lambda = static_cast<float>(setup_.lambda);
+    row.time_s = time_s;
     row.kz = row.dk * static_cast<float>(signed_index(static_cast<int>(j), n));
     row.a = a_.data() + off;
-    row.b = b_.data() + off;
+    row.a_mirror = a_.data() + offm;
     row.cycles_per_s = cycles_per_s_.data() + off;
     row.inv_k = inv_k_.data() + off;
-    for (int f = 0; f < 4; ++f) row.z[f] = packed_[f].data() + off;
+    const int count = setup_.velocity ? 5 : 4;
+    for (int f = 0; f < count; ++f) {
+      row.z[f] = packed_[f].data() + off;
+      if (jm != j) row.zm[f] = packed_[f].data() + offm;
+    }
     if (setup_.velocity) {
-      row.z[4] = packed_[4].data() + off;
       row.vz_half = half_vz_.data() + j * static_cast<size_t>(half);
+      if (jm != j) row.vzm_half = half_vz_.data() + jm * static_cast<size_t>(half);
     }
     evolve_row(row);
   }
@@ -156,7 +155,7 @@ void Cascade::unpack_rows(size_t row_begin, size_t row_end) {
 void Cascade::update(double time_s, WorkerPool* pool) {
   const size_t n = static_cast<size_t>(n_);
   // 1. Evolve the spectra and pack them, row by row.
-  parallel_for(pool, n, [&](size_t b, size_t e) { evolve_rows(time_s, b, e); });
+  parallel_for(pool, n / 2 + 1, [&](size_t b, size_t e) { evolve_rows(time_s, b, e); });
   // 2. Inverse transforms in place.
   const int packed_count = setup_.velocity ? 5 : 4;
   for (int p = 0; p < packed_count; ++p) fft_.inverse(packed_[p].data(), pool);

@@ -2,8 +2,8 @@
 // amplitudes, its band of wavenumbers, and the per-frame synthesis
 // (evolve + packed inverse FFTs + unpacking). marea::Ocean owns several.
 //
-// Sizes: n = resolution. Per bin (n*n): a(k) and conj(a(-k)) as
-// complex<float> (16 B), the wave frequency w/(2 pi) as double (8 B). Per
+// Sizes: n = resolution. Per bin (n*n): a(k) as complex<float> (8 B), the
+// wave frequency w/(2 pi) as double (8 B), 1/|k| as float (4 B). Per
 // frame: 4 (or 5 with velocity) packed n*n complex<float> spectra plus one
 // (n/2+1)*n half spectrum for the last velocity field, transformed in place.
 #pragma once
@@ -56,7 +56,6 @@ class Cascade {
   Fft2d fft_;
   CascadeBand band_;
   std::vector<std::complex<float>> a_;  // a(k)
-  std::vector<std::complex<float>> b_;  // conj(a(-k))
   std::vector<double> cycles_per_s_;    // w(|k|) / (2 pi), Hz
   std::vector<float> inv_k_;            // 1 / |k|, 0 at k = 0
   std::vector<std::complex<float>> packed_[5];

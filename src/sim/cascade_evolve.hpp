@@ -3,11 +3,13 @@
 // double, sin/cos by polynomial so the loop vectorises), the evolved
 // h~(k,t), and the packed spectra of the 8 (or 11) real fields.
 //
-// Buffers, n = resolution, one row of n bins:
-//   a, b            n complex<float>   a(k), conj(a(-k))
+// Rows j and (n - j) % n are done together: bin -k has the same w (one
+// phasor for two bins) and h~(-k,t) = conj(h~(k,t)).
+// Buffers, n = resolution (<= 2048), one row of n bins:
+//   a, a_mirror     n complex<float>   a(k) of row j and of the mirror row
 //   cycles_per_s    n double           w(|k|) / (2 pi)
 //   inv_k           n float            1/|k| (0 at k = 0)
-//   z[0..3]         n complex<float>   packed outputs, z[4] with velocity
+//   z, zm[0..3]     n complex<float>   packed outputs, [4] with velocity
 //   vz_half         n/2+1 complex      half-spectrum row of the z velocity
 #pragma once
 
@@ -22,12 +24,14 @@ struct EvolveRow {
   float kz = 0;      // rad/m, this row's wavenumber
   float lambda = 1;  // choppiness
   double time_s = 0;
-  const std::complex<float>* a = nullptr;
-  const std::complex<float>* b = nullptr;
+  const std::complex<float>* a = nullptr;         // row j
+  const std::complex<float>* a_mirror = nullptr;  // row (n - j) % n: a(-k) lives there
   const double* cycles_per_s = nullptr;
   const float* inv_k = nullptr;
-  std::complex<float>* z[5] = {};
-  std::complex<float>* vz_half = nullptr;  // null: no velocity fields
+  std::complex<float>* z[5] = {};           // outputs, row j
+  std::complex<float>* zm[5] = {};          // outputs, mirror row; null when it is row j itself
+  std::complex<float>* vz_half = nullptr;   // null: no velocity fields
+  std::complex<float>* vzm_half = nullptr;  // mirror row of the half spectrum
 };
 
 void evolve_row(const EvolveRow& row);

@@ -185,6 +185,89 @@ TEST(OceanSynthesis, OutputIsRealByConstruction) {
   }
 }
 
+TEST(OceanSynthesis, PackedFieldsEqualSeparateTransformsOfTheHeightSpectrum) {
+  // The production path packs 8 (11) fields into 4 (5 + c2r) transforms and
+  // evolves rows k and -k together; here each field is its own complex
+  // inverse FFT of (factor(k) * h~(k, t)), built from height_spectrum().
+  const int n = 64;
+  const double L = 250.0, lambda = 0.8, t = 33.3;
+  marea::detail::CascadeSetup setup{.spectrum = {.wind_speed_mps = 14},
+                                    .n = n,
+                                    .patch_m = L,
+                                    .k_lo = 0.0,
+                                    .k_hi = std::numbers::pi * n / L,
+                                    .lambda = lambda,
+                                    .key = marea::detail::stream_key(8, 1),
+                                    .velocity = true};
+  auto cascade = marea::detail::Cascade::create(setup, {});
+  ASSERT_TRUE(cascade.ok());
+  cascade->update(t, nullptr);
+  auto fft = marea::Fft2d::create(n);
+  ASSERT_TRUE(fft.ok());
+  const size_t nn = static_cast<size_t>(n * n);
+  std::vector<std::complex<float>> h(nn), hp(nn), hm(nn);
+  cascade->height_spectrum(t, h.data());
+  const double dt = 1e-3;
+  cascade->height_spectrum(t + dt, hp.data());
+  cascade->height_spectrum(t - dt, hm.data());
+  const double dk = 2.0 * std::numbers::pi / L;
+  using F = std::complex<double>;
+  auto field_of = [&](const std::vector<std::complex<float>>& spec, auto factor) {
+    std::vector<std::complex<float>> z(nn);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double kx = dk * (i < n / 2 ? i : i - n), kz = dk * (j < n / 2 ? j : j - n);
+        const double k = std::hypot(kx, kz);
+        const size_t idx = static_cast<size_t>(j * n + i);
+        z[idx] = std::complex<float>(factor(kx, kz, k) * F(spec[idx]));
+      }
+    fft->inverse(z.data());
+    std::vector<double> re(nn);
+    for (size_t i = 0; i < nn; ++i) re[i] = static_cast<double>(z[i].real());
+    return re;
+  };
+  auto compare = [&](const std::vector<float>& got, const std::vector<double>& want, double tol, const char* what) {
+    double err = 0, rms = 0;
+    for (size_t i = 0; i < nn; ++i) {
+      err = std::max(err, std::abs(static_cast<double>(got[i]) - want[i]));
+      rms += want[i] * want[i];
+    }
+    rms = std::sqrt(rms / static_cast<double>(nn));
+    EXPECT_GT(rms, 0.0) << what;
+    EXPECT_LT(err / rms, tol) << what << ": max error " << err << ", field RMS " << rms;
+  };
+  const auto& f = cascade->fields();
+  const F I(0, 1);
+  auto safe = [](double k) { return k > 0 ? 1.0 / k : 0.0; };
+  compare(f.height, field_of(h, [](double, double, double) { return F(1); }), 1e-5, "height");
+  compare(f.displacement_x, field_of(h, [&](double kx, double, double k) { return -I * lambda * kx * safe(k); }), 1e-5,
+          "displacement_x");
+  compare(f.displacement_z, field_of(h, [&](double, double kz, double k) { return -I * lambda * kz * safe(k); }), 1e-5,
+          "displacement_z");
+  compare(f.slope_x, field_of(h, [&](double kx, double, double) { return I * kx; }), 1e-5, "slope_x");
+  compare(f.slope_z, field_of(h, [&](double, double kz, double) { return I * kz; }), 1e-5, "slope_z");
+  compare(f.ddx_dx, field_of(h, [&](double kx, double, double k) { return F(lambda * kx * kx * safe(k)); }), 1e-5,
+          "ddx_dx");
+  compare(f.ddz_dz, field_of(h, [&](double, double kz, double k) { return F(lambda * kz * kz * safe(k)); }), 1e-5,
+          "ddz_dz");
+  compare(f.ddx_dz, field_of(h, [&](double kx, double kz, double k) { return F(lambda * kx * kz * safe(k)); }), 1e-5,
+          "ddx_dz");
+  // Velocity against a central difference in time of the spectrum.
+  std::vector<std::complex<float>> dh(nn);
+  for (size_t i = 0; i < nn; ++i) dh[i] = std::complex<float>((F(hp[i]) - F(hm[i])) / (2 * dt));
+  compare(f.velocity_y, field_of(dh, [](double, double, double) { return F(1); }), 2e-3, "velocity_y");
+  compare(f.velocity_x, field_of(dh, [&](double kx, double, double k) { return -I * lambda * kx * safe(k); }), 2e-3,
+          "velocity_x");
+  compare(f.velocity_z, field_of(dh, [&](double, double kz, double k) { return -I * lambda * kz * safe(k); }), 2e-3,
+          "velocity_z");
+  // Jacobian (Tessendorf 2001, Eq. 44) from the separately transformed terms.
+  for (size_t i = 0; i < nn; i += 7) {
+    const double J = (1 + static_cast<double>(f.ddx_dx[i])) * (1 + static_cast<double>(f.ddz_dz[i])) -
+                     static_cast<double>(f.ddx_dz[i]) * static_cast<double>(f.ddx_dz[i]);
+    EXPECT_NEAR(static_cast<double>(f.jacobian[i]), J, 1e-5);
+  }
+}
+
 TEST(OceanTime, PhaseWrappedAccuratelyAtLargeTimes) {
   // Reference: the phase 2 pi frac(f t) in long double (64-bit mantissa on
   // x86) for the same double f; the float phasor must be within float

@@ -220,8 +220,10 @@ class Assembler {
     auto r = expand(found, false);
     if (!r) {
       Error e = r.error();
-      // Name where the failing include came from, unless the message already does.
-      if (e.message.find(here) == std::string::npos) e.message += " (included from " + here + ")";
+      // Name where the failing include came from, unless the message already
+      // does (a cycle's message holds the whole chain).
+      if (e.id != "shader.include_cycle" && e.message.find(here) == std::string::npos)
+        e.message += " (included from " + here + ")";
       return e;
     }
     return {};

@@ -139,14 +139,22 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
         text.append(chunk, static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
       }
       if (in.bad()) return Error{"shader.file_unreadable", "shader file " + where + ": read error"};
-      if (auto valid = validate_shader_text(text, rel + " (" + disk->string() + ")"); !valid) return valid.error();
+      if (auto valid = validate_shader_text(text, rel); !valid) {
+        Error e = valid.error();
+        e.message += " (" + disk->string() + ")";
+        return e;
+      }
       return ShaderLibrary::File{rel, disk->string(), std::move(text),
                                  ec ? std::nullopt : std::optional<std::filesystem::file_time_type>(mtime)};
     }
   }
 
   if (const EmbeddedShader* e = find_embedded(rel)) {
-    if (auto valid = validate_shader_text(e->text, "embedded:" + rel); !valid) return valid.error();
+    if (auto valid = validate_shader_text(e->text, rel); !valid) {
+      Error err = valid.error();
+      err.message += " (embedded)";
+      return err;
+    }
     return ShaderLibrary::File{rel, "embedded:" + rel, std::string(e->text), std::nullopt};
   }
 

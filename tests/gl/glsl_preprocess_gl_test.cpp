@@ -146,6 +146,7 @@ TEST(GlslPreprocess, CycleIsReportedWithTheWholeChain) {
   EXPECT_EQ(r.error().id, "shader.include_cycle");
   EXPECT_NE(r.error().message.find("c.glsl:2: #include cycle: a.frag -> b.glsl -> c.glsl -> b.glsl"), std::string::npos)
       << r.error().message;
+  EXPECT_EQ(r.error().message.find("included from"), std::string::npos) << r.error().message;  // the chain says it
 
   fs.files["self.frag"] = "#include \"self.frag\"\n";
   auto self = assemble_glsl("self.frag", {}, fs.reader());

@@ -227,7 +227,7 @@ SeaState sea_state(const SpectrumDesc& desc, double k_max_rad_per_m = 0);
 
 // --- Reference relations (observations the spectra are compared with) -------
 // Wind speed at height z from U10 by a neutral log profile, scaled so that
-// U19.5 = 1.026 U10 (Stewart, Introduction to Physical Oceanography, 16.3).
+// U19.5 = 1.026 U10 (Stewart, Introduction to Physical Oceanography, ch. 16).
 double wind_speed_at_height(double u10_mps, double height_m);
 // Cox & Munk (1954), clean surface: mss = 0.003 + 5.12e-3 U12.5 (+-0.004).
 double cox_munk_mean_square_slope(double u10_mps);

@@ -143,7 +143,7 @@ double wind_speed_at_height(double u10, double z) {
 }
 
 double cox_munk_mean_square_slope(double u10) {
-  // Cox & Munk (1954), clean sea surface, Eq. for the total mss:
+  // Cox & Munk (1954), clean sea surface, total (upwind + crosswind) mss:
   //   mss = 0.003 + 5.12e-3 U12.5, U12.5 in m/s at 12.5 m above the sea.
   return 0.003 + 5.12e-3 * wind_speed_at_height(u10, 12.5);
 }

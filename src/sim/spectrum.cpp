@@ -43,7 +43,7 @@ namespace detail {
 
 double jonswap_shape(double x, double gamma) {
   if (!(x > 0)) return 0.0;
-  // Hasselmann et al. (1973) Eq. 2.4 with alpha g^2 = 1 and omega_p = 1:
+  // Hasselmann et al. (1973), their spectral form, with alpha g^2 = 1 and omega_p = 1:
   //   x^-5 exp(-5/4 x^-4) gamma^{exp(-(x-1)^2 / (2 sigma^2))}.
   const double sigma = x <= 1.0 ? kJonswapSigmaBelow : kJonswapSigmaAbove;
   const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));

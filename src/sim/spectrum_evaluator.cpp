@@ -49,7 +49,7 @@ SpectrumEvaluator::SpectrumEvaluator(const SpectrumDesc& d) : desc_(d) {
     phillips_norm_ = 1.0 / (0.5 * kPi * (1.0 + d.against_wind_factor));
     // PM 1964: omega0 = g / U19.5, U19.5 = 1.026 U10.
     pm_omega0_ = kGravity / (detail::kU195OverU10 * u);
-    // JONSWAP (Hasselmann et al. 1973, Eq. 2.5-2.6) in the dimensionless
+    // JONSWAP (Hasselmann et al. 1973, fits to the fetch data) in the dimensionless
     // fetch x = g F / U10^2, capped where omega_p reaches PM's 0.855 g / U10:
     //   alpha = 0.076 x^-0.22,  omega_p = 22 (g / U10) x^(-1/3).
     const double x = std::min(kGravity * d.fetch_km * 1000.0 / (u * u), detail::kJonswapFullyDevelopedFetch);

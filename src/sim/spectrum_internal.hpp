@@ -8,7 +8,7 @@ namespace marea::detail {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDegToRad = kPi / 180.0;
 
-// PM 1964 constants and the U10 -> U19.5 conversion (Stewart, 16.3).
+// PM 1964 constants and the U10 -> U19.5 conversion (Stewart, Introduction to Physical Oceanography, ch. 16).
 inline constexpr double kPmAlpha = 8.1e-3;
 inline constexpr double kPmBeta = 0.74;
 inline constexpr double kU195OverU10 = 1.026;

@@ -31,7 +31,7 @@ double spreading_cos2s(double s, double theta) {
 
 double donelan_banner_beta(double r) {
   assert(r >= 0 && "donelan_banner_beta: omega/omega_p >= 0 required");
-  // Donelan, Hamilton & Hui (1985) Eq. 8.x, fitted for 0.56 < r < 1.6; the
+  // Donelan, Hamilton & Hui (1985), fitted for 0.56 < r < 1.6; the
   // low branch is extended below 0.56 (little energy there). Above 1.6 the
   // extension of Banner (1990), continuous with the middle branch at 1.6.
   if (r < 0.95) return 2.61 * std::pow(r, 1.3);
@@ -52,7 +52,7 @@ double spreading_donelan_banner(double r, double theta) {
 
 double hasselmann_s(double r, double u_over_cp) {
   assert(r >= 0 && "hasselmann_s: omega/omega_p >= 0 required");
-  // Hasselmann, Dunckel & Ewing (1980), Eq. 28-29 as used by Horvath (2015):
+  // Hasselmann, Dunckel & Ewing (1980), as used by Horvath (2015):
   //   s = 6.97 r^4.06                              r < 1
   //   s = 9.77 r^{-2.33 - 1.45 (U/c_p - 1.17)}     r >= 1
   if (r < 1.0) return 6.97 * std::pow(r, 4.06);

@@ -15,7 +15,7 @@ constexpr double kPi = std::numbers::pi;
 
 TEST(SeaState, PiersonMoskowitzHsFollowsTheWindLaw) {
   // Pierson & Moskowitz (1964): fully developed Hs = 0.21 U19.5^2 / g
-  // (Stewart, Introduction to Physical Oceanography, Eq. 16.x; U19.5 = 1.026 U10).
+  // (Stewart, Introduction to Physical Oceanography, ch. 16; U19.5 = 1.026 U10).
   // The closed form of the spectrum gives 2 sqrt(alpha/beta) = 0.2092.
   for (double u = 5; u <= 25; u += 2.5) {
     const SeaState s = sea_state({.type = SpectrumType::pierson_moskowitz, .wind_speed_mps = u});
@@ -49,7 +49,7 @@ TEST(SeaState, JonswapPeakPeriodFollowsItsFetchRelation) {
 }
 
 TEST(SeaState, JonswapHsFollowsTheFetchLawForShortFetches) {
-  // Hasselmann et al. (1973), Fig. 2.x: dimensionless energy
+  // Hasselmann et al. (1973), fetch law of the dimensionless energy:
   // g^2 m0 / U10^4 = 1.6e-7 g F / U10^2, i.e. Hs = 4 sqrt(m0) = 1.6e-3 U10 sqrt(F / g)
   // (the constant 1.6e-3 is 4 sqrt(1.6e-7); the CERC Shore Protection Manual 1984 uses it too).
   // The spectral parameters alpha ~ x^-0.22 and omega_p ~ x^-1/3 imply

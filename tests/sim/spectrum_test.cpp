@@ -318,6 +318,20 @@ TEST(Validate, RejectsEachBadValueNamingTheField) {
     }
 }
 
+TEST(Validate, RejectsEnumValuesOutsideTheEnum) {
+  SpectrumDesc d;
+  d.type = static_cast<SpectrumType>(7);
+  Result<void> r = validate(d);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().id, "spectrum.bad_parameter");
+  EXPECT_EQ(r.error().message.rfind("type = 7", 0), 0u) << r.error().message;
+  d = SpectrumDesc{};
+  d.spreading = static_cast<Spreading>(-1);
+  r = validate(d);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message.rfind("spreading = -1", 0), 0u) << r.error().message;
+}
+
 TEST(Validate, AcceptsDefaultsAndTheEdgesOfEachRange) {
   EXPECT_TRUE(validate(SpectrumDesc{}).ok());
   EXPECT_TRUE(validate(SpectrumDesc{.wind_speed_mps = 0}).ok());

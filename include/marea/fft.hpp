@@ -37,7 +37,10 @@
 //
 // Thread safety: a const Fft2d may be used from several threads at once on
 // different data (all scratch is per thread or per call). The WorkerPool
-// is the caller's, and one pool serves one transform at a time.
+// is the caller's, and one pool serves one transform at a time. Memory:
+// each thread that runs a transform keeps its lane-block scratch (up to
+// 512 KiB, at n = 2048) until it exits, so steady-state calls allocate
+// nothing but c2r's n-element Nyquist column.
 #pragma once
 
 #include <complex>

@@ -14,4 +14,10 @@ else()
   if(MAREA_WARNINGS_AS_ERRORS)
     target_compile_options(marea_warnings INTERFACE -Werror)
   endif()
+  # GCC 12 at -O3 reports -Wrestrict/-Wstringop-overflow false positives from
+  # inside libstdc++'s std::string operator+ (GCC PR105329, PR105651); they
+  # name no line of ours, so they stay warnings rather than errors.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(marea_warnings INTERFACE -Wno-error=restrict -Wno-error=stringop-overflow)
+  endif()
 endif()

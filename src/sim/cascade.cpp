@@ -129,27 +129,21 @@ void Cascade::evolve_rows(double time_s, size_t row_begin, size_t row_end) {
 }
 
 void Cascade::unpack_rows(size_t row_begin, size_t row_end) {
-  const size_t n = static_cast<size_t>(n_);
+  const size_t n = static_cast<size_t>(n_), off = row_begin * n;
   CascadeFields& f = fields_;
-  const bool vel = setup_.velocity;
-  for (size_t idx = row_begin * n; idx < row_end * n; ++idx) {
-    const std::complex<float> z1 = packed_[0][idx], z2 = packed_[1][idx];
-    const std::complex<float> z3 = packed_[2][idx], z4 = packed_[3][idx];
-    f.height[idx] = z1.real();
-    f.displacement_x[idx] = z1.imag();
-    f.displacement_z[idx] = z2.real();
-    f.slope_x[idx] = z2.imag();
-    f.slope_z[idx] = z3.real();
-    f.ddx_dx[idx] = z3.imag();
-    f.ddz_dz[idx] = z4.real();
-    f.ddx_dz[idx] = z4.imag();
-    // Jacobian of x0 -> x0 + lambda D(x0) (Tessendorf 2001, Eq. 44).
-    f.jacobian[idx] = (1.0f + z3.imag()) * (1.0f + z4.real()) - z4.imag() * z4.imag();
-    if (vel) {
-      f.velocity_y[idx] = packed_[4][idx].real();
-      f.velocity_x[idx] = packed_[4][idx].imag();
-    }
+  UnpackRange u;
+  u.count = (row_end - row_begin) * n;
+  for (int p = 0; p < 4; ++p) u.z[p] = packed_[p].data() + off;
+  float* outs[] = {f.height.data(),  f.displacement_x.data(), f.displacement_z.data(),
+                   f.slope_x.data(), f.slope_z.data(),        f.ddx_dx.data(),
+                   f.ddz_dz.data(),  f.ddx_dz.data(),         f.jacobian.data()};
+  for (int k = 0; k < 9; ++k) u.out[k] = outs[k] + off;
+  if (setup_.velocity) {
+    u.z[4] = packed_[4].data() + off;
+    u.out[9] = f.velocity_y.data() + off;
+    u.out[10] = f.velocity_x.data() + off;
   }
+  unpack_range(u);
 }
 
 void Cascade::update(double time_s, WorkerPool* pool) {

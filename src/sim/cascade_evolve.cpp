@@ -209,4 +209,36 @@ MAREA_EVOLVE_CLONES void evolve_row(const EvolveRow& row) {
   }
 }
 
+MAREA_EVOLVE_CLONES void unpack_range(const UnpackRange& u) {
+  const size_t count = u.count;
+  const float* __restrict z1 = reinterpret_cast<const float*>(u.z[0]);
+  const float* __restrict z2 = reinterpret_cast<const float*>(u.z[1]);
+  const float* __restrict z3 = reinterpret_cast<const float*>(u.z[2]);
+  const float* __restrict z4 = reinterpret_cast<const float*>(u.z[3]);
+  float* __restrict h = u.out[0];
+  float* __restrict dx = u.out[1];
+  float* __restrict dz = u.out[2];
+  float* __restrict sx = u.out[3];
+  float* __restrict sz = u.out[4];
+  float* __restrict dxx = u.out[5];
+  float* __restrict dzz = u.out[6];
+  float* __restrict dxz = u.out[7];
+  float* __restrict jac = u.out[8];
+  // One complex array per loop (GCC 12 vectorises these, not a fused loop).
+  auto split = [count](const float* __restrict z, float* __restrict re, float* __restrict im) {
+    for (size_t i = 0; i < count; ++i) {
+      re[i] = z[2 * i];
+      im[i] = z[2 * i + 1];
+    }
+  };
+  split(z1, h, dx);
+  split(z2, dz, sx);
+  split(z3, sz, dxx);
+  split(z4, dzz, dxz);
+  for (size_t i = 0; i < count; ++i) jac[i] = (1.0f + dxx[i]) * (1.0f + dzz[i]) - dxz[i] * dxz[i];
+  if (!u.z[4]) return;
+  const float* __restrict z5 = reinterpret_cast<const float*>(u.z[4]);
+  split(z5, u.out[9], u.out[10]);
+}
+
 }  // namespace marea::detail

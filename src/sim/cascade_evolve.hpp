@@ -36,6 +36,19 @@ struct EvolveRow {
 
 void evolve_row(const EvolveRow& row);
 
+// Splits the transformed packed spectra of `count` texels into the fields
+// and forms the Jacobian (Tessendorf 2001, Eq. 44):
+//   z[0] -> out[0] h, out[1] lambda Dx     z[1] -> out[2] lambda Dz, out[3] dh/dx
+//   z[2] -> out[4] dh/dz, out[5] ddx_dx    z[3] -> out[6] ddz_dz, out[7] ddx_dz
+//   out[8] = (1 + out[5])(1 + out[6]) - out[7]^2
+//   z[4] (optional) -> out[9] v_y, out[10] v_x
+struct UnpackRange {
+  size_t count = 0;
+  const std::complex<float>* z[5] = {};
+  float* out[11] = {};
+};
+void unpack_range(const UnpackRange& u);
+
 // e^{-i 2 pi frac(f t)} as (cos, sin of the negative phase): the same
 // arithmetic evolve_row uses, for tests.
 void phasor(double cycles_per_s, double time_s, float& c, float& s);

@@ -67,6 +67,10 @@ std::string single_quoted(std::string_view s) {
 
 std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
 
+// Nesting limit for #include: far beyond any real shader, it bounds the
+// recursion when a generated tree of includes chains thousands of files.
+constexpr size_t kMaxIncludeDepth = 32;
+
 class Assembler {
  public:
   Assembler(const SourceReader& reader, std::vector<std::string>* touched) : reader_(reader), touched_(touched) {}
@@ -217,13 +221,23 @@ class Assembler {
       return Error{"shader.include_cycle", here + ": #include cycle: " + chain + found};
     }
     if (expanded_.count(found)) return {};  // already included once in this stage
+    if (stack_.size() >= kMaxIncludeDepth)
+      return Error{"shader.include_too_deep", here + ": #include \"" + std::string(target) +
+                                                  "\": includes nest deeper than " + std::to_string(kMaxIncludeDepth) +
+                                                  " files"};
     auto r = expand(found, false);
     if (!r) {
       Error e = r.error();
-      // Name where the failing include came from, unless the message already
-      // does (a cycle's message holds the whole chain).
-      if (e.id != "shader.include_cycle" && e.message.find(here) == std::string::npos)
-        e.message += " (included from " + here + ")";
+      // Name where the failing include came from, innermost first:
+      // "(included from b.glsl:2 <- a.frag:3)". A cycle's message already
+      // holds the chain, and a too-deep one would only repeat it.
+      if (e.id != "shader.include_cycle" && e.id != "shader.include_too_deep" &&
+          e.message.find(here) == std::string::npos) {
+        if (e.message.ends_with(")") && e.message.find(" (included from ") != std::string::npos)
+          e.message.insert(e.message.size() - 1, " <- " + here);
+        else
+          e.message += " (included from " + here + ")";
+      }
       return e;
     }
     return {};

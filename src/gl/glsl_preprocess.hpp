@@ -58,6 +58,7 @@ struct AssembledSource {
 // `touched` when given, so that hot reload can watch even a file that is
 // missing now. Errors: "shader.bad_define", "shader.include_malformed",
 // "shader.include_missing", "shader.include_cycle", "shader.bad_path",
+// "shader.include_too_deep" (more than 32 files nested),
 // "shader.version_directive", and whatever `reader.read` returns.
 Result<AssembledSource> assemble_glsl(const std::string& stage_path, const std::vector<std::string>& defines,
                                       const SourceReader& reader, std::vector<std::string>* touched = nullptr);

@@ -154,6 +154,25 @@ TEST(GlslPreprocess, CycleIsReportedWithTheWholeChain) {
   EXPECT_EQ(self.error().id, "shader.include_cycle");
 }
 
+TEST(GlslPreprocess, IncludeNestingIsBounded) {
+  // A chain of 40 distinct files (no cycle): refused past 32 levels.
+  Files fs;
+  fs.files["deep.frag"] = "#include \"d0.glsl\"\n";
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on "d" + std::string.
+  const auto name = [](int i) { return std::string("d").append(std::to_string(i)).append(".glsl"); };
+  for (int i = 0; i < 40; ++i) fs.files[name(i)] = std::string("#include \"").append(name(i + 1)).append("\"\n");
+  fs.files["d40.glsl"] = "float end;\n";
+  auto r = assemble_glsl("deep.frag", {}, fs.reader());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().id, "shader.include_too_deep");
+  // deep.frag and d0..d30 are 32 open files: d30's include is refused.
+  EXPECT_NE(r.error().message.find("d30.glsl:1: #include \"d31.glsl\""), std::string::npos) << r.error().message;
+  EXPECT_EQ(r.error().message.find("included from"), std::string::npos) << r.error().message;
+  // 31 open files are fine.
+  fs.files["d30.glsl"] = "float end;\n";
+  EXPECT_TRUE(assemble_glsl("deep.frag", {}, fs.reader()).ok());
+}
+
 TEST(GlslPreprocess, EachFileIsIncludedOncePerStage) {
   Files fs;
   fs.files["d.frag"] = "#include \"l.glsl\"\n#include \"r.glsl\"\n#include \"s.glsl\"\n";
@@ -227,6 +246,20 @@ TEST(GlslPreprocess, ErrorsOfAnIncludedFileNameTheIncludeSite) {
   EXPECT_EQ(r.error().id, "shader.file_empty");
   EXPECT_NE(r.error().message.find("empty.glsl"), std::string::npos);
   EXPECT_NE(r.error().message.find("included from main.frag:2"), std::string::npos) << r.error().message;
+}
+
+TEST(GlslPreprocess, NestedIncludeErrorsNameTheWholeIncludePath) {
+  Files fs;
+  fs.files["a.frag"] = "\n\n#include \"b.glsl\"\n";
+  fs.files["b.glsl"] = "#include \"c.glsl\"\n";
+  fs.files["c.glsl"] = std::string("bad\0", 4);
+  auto r = assemble_glsl("a.frag", {}, fs.reader());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().id, "shader.file_not_text");
+  EXPECT_NE(r.error().message.find("'c.glsl' is not text: NUL byte at line 1, byte offset 3 (included from b.glsl:1 <- "
+                                   "a.frag:3)"),
+            std::string::npos)
+      << r.error().message;
 }
 
 TEST(GlslPreprocess, RewritesMesaNvidiaAndAmdLogs) {

@@ -152,7 +152,8 @@ class Ocean {
   // Synthesises every cascade at time t (s, double precision; phases are
   // reduced modulo 2 pi in double, so t = 1e6 s is as exact as t = 1 s).
   // Deterministic: the same desc gives bit-identical fields for any number
-  // of threads. @thread_safety not concurrent with any other call.
+  // of threads. @errors a non-finite time logs "ocean.bad_time" and keeps
+  // the previous fields. @thread_safety not concurrent with any other call.
   void update(double time_s);
   double time_s() const;
 

@@ -145,6 +145,12 @@ const CascadeFields& Ocean::fields(int cascade) const {
 double Ocean::time_s() const { return impl_->time_s; }
 
 void Ocean::update(double time_s) {
+  if (!std::isfinite(time_s)) {
+    // Keep the last good fields rather than fill them with NaN.
+    impl_->log.error("ocean.bad_time", "Ocean::update: time_s = " + std::to_string(time_s) +
+                                           " is not finite; fields left at t = " + std::to_string(impl_->time_s));
+    return;
+  }
   for (auto& c : impl_->cascades) c.update(time_s, impl_->pool.get());
   impl_->time_s = time_s;
 }

@@ -78,6 +78,19 @@ TEST(OceanValidate, RejectsAbsurdParameters) {
     d.spectrum.wind_speed_mps = nan;
     expect_bad(d, "spectrum.bad_parameter", "NaN wind");
   }
+  {
+    // A non-finite time is reported and leaves the fields as they were.
+    Captured cap;
+    auto ocean = Ocean::create(small_desc(), cap.logger());
+    ASSERT_TRUE(ocean.ok());
+    ocean->update(2.0);
+    const std::vector<float> before = ocean->fields(0).height;
+    ocean->update(nan);
+    ASSERT_FALSE(cap.ids.empty());
+    EXPECT_EQ(cap.ids.back(), "ocean.bad_time");
+    EXPECT_EQ(ocean->time_s(), 2.0);
+    EXPECT_EQ(ocean->fields(0).height, before);
+  }
   EXPECT_TRUE(marea::validate(small_desc()).ok());
   EXPECT_TRUE(marea::validate(OceanDesc{}).ok()) << "the defaults must be valid";
 }

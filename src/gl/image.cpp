@@ -75,6 +75,21 @@ const char* unsupported_signature(Bytes b) {
   return nullptr;
 }
 
+// The format whose signature or fixed header a too-short file begins, if
+// any: "\x89PN" is a cut PNG, not text. TGA has no signature, so a short
+// file counts as a cut TGA only under a TGA name.
+const char* signature_prefix(Bytes b, ImageFormat named) {
+  auto prefix_of = [&](const char* sig, size_t n) { return b.size() < n && std::memcmp(b.data(), sig, b.size()) == 0; };
+  if (prefix_of("\x89PNG\r\n\x1a\n", 8)) return "PNG";
+  if (prefix_of("\xFF\xD8\xFF", 3)) return "JPEG";
+  if ((b.size() >= 2 || named == ImageFormat::hdr) && (prefix_of("#?RADIANCE", 10) || prefix_of("#?RGBE", 6)))
+    return "Radiance HDR";
+  if (b.size() < 18 && (starts_with(b, "BM", 2) || (b.size() == 1 && b[0] == 'B' && named == ImageFormat::bmp)))
+    return "BMP";
+  if (b.size() < 18 && named == ImageFormat::tga) return "TGA";
+  return nullptr;
+}
+
 bool looks_like_text(Bytes b) {
   const size_t n = std::min<size_t>(b.size(), 512);
   for (size_t i = 0; i < n; ++i) {
@@ -241,6 +256,50 @@ Result<Probe> probe_tga(Bytes b, const std::filesystem::path& path) {
   return p;
 }
 
+// Walks the RGBE pixel data the way stb_image decodes it and checks it is
+// all there and well formed. Necessary, not cosmetic: stb_image 2.27 loops
+// forever on a run length of 0, which is what it reads past the end of a
+// cut file (CVE-2021-42715).
+std::optional<Error> check_hdr_pixels(Bytes b, size_t at, const Probe& p, const std::filesystem::path& path) {
+  const uint64_t w = p.width, h = p.height;
+  auto truncated = [&](uint64_t row) {
+    return make_error(
+        "texture.truncated", path,
+        "Radiance HDR of " + dims(w, h) + " ends in scanline " + std::to_string(row) + " of " + std::to_string(h));
+  };
+  auto flat_from = [&](uint64_t pos) -> std::optional<Error> {  // uncompressed RGBE, the whole image
+    if (pos + w * h * 4 > b.size()) return truncated((b.size() - std::min<uint64_t>(pos, b.size())) / 4 / w);
+    return std::nullopt;
+  };
+  if (w < 8 || w >= 32768) return flat_from(at);  // too narrow or wide for RLE scanlines
+  uint64_t pos = at;
+  for (uint64_t row = 0; row < h; ++row) {
+    if (pos + 4 > b.size()) return truncated(row);
+    if (b[pos] != 2 || b[pos + 1] != 2 || (b[pos + 2] & 0x80)) return flat_from(pos);  // not RLE: flat pixels
+    if ((uint64_t{b[pos + 2]} << 8 | b[pos + 3]) != w)
+      return make_error("texture.corrupt", path,
+                        "Radiance HDR scanline " + std::to_string(row) + " has the wrong length");
+    pos += 4;
+    for (int channel = 0; channel < 4; ++channel) {
+      // Each channel of the scanline: runs (count > 128: one value repeated
+      // count - 128 times) and dumps (count literal values).
+      for (uint64_t i = 0; i < w;) {
+        if (pos >= b.size()) return truncated(row);
+        uint64_t count = b[pos++];
+        const bool run = count > 128;
+        if (run) count -= 128;
+        if (count == 0 || count > w - i)
+          return make_error("texture.corrupt", path,
+                            "Radiance HDR scanline " + std::to_string(row) + " has a bad run length");
+        pos += run ? 1 : count;
+        if (pos > b.size()) return truncated(row);
+        i += count;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
   // Radiance RGBE (Ward, Graphics Gems II): text header lines, an empty
   // line, then the resolution string "-Y <height> +X <width>".
@@ -264,9 +323,10 @@ Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
     if (std::sscanf(line.c_str(), "%cY %lld %cX %lld", &ys, &h, &xs, &w) != 4 || ys != '-' || xs != '+')
       return make_error("texture.corrupt", path, "Radiance HDR resolution line '" + line + "' is not '-Y <h> +X <w>'");
     if (w < 0 || h < 0) return make_error("texture.corrupt", path, "Radiance HDR has a negative size");
-    if (at >= b.size() && w > 0 && h > 0)
-      return make_error("texture.truncated", path, "Radiance HDR has a header but no pixel data");
-    return Probe{static_cast<uint64_t>(w), static_cast<uint64_t>(h)};
+    const Probe p{static_cast<uint64_t>(w), static_cast<uint64_t>(h)};
+    if (w == 0 || h == 0 || w > kMaxImageSize || h > kMaxImageSize) return p;  // reported by the caller
+    if (auto e = check_hdr_pixels(b, at, p, path)) return *e;
+    return p;
   }
   return make_error("texture.truncated", path, "Radiance HDR ends inside its header");
 }
@@ -342,12 +402,22 @@ Result<Image> load_image(const std::filesystem::path& path) {
       return make_error("texture.read_failed", path,
                         "read " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
   }
-  const Bytes bytes(data);
+  return decode_image(data, path);
+}
+
+Result<Image> decode_image(std::span<const unsigned char> bytes, const std::filesystem::path& path) {
+  const uint64_t size = bytes.size();
+  if (size == 0) return make_error("texture.zero_size", path, "file is empty (0 bytes)");
+  if (size > static_cast<uint64_t>(INT_MAX))
+    return make_error("texture.too_large", path, "file of " + std::to_string(size) + " bytes is over the 2 GiB limit");
 
   // Identify the format by content; the extension only words the error.
   const ImageFormat format = detect_image_format(bytes);
   const ImageFormat named = format_from_extension(path);
   if (format == ImageFormat::unknown) {
+    if (const char* what = signature_prefix(bytes, named))
+      return make_error("texture.truncated", path,
+                        "file of " + std::to_string(size) + " bytes ends inside the " + what + " header");
     if (const char* what = unsupported_signature(bytes))
       return make_error("texture.unsupported_format", path, std::string("is ") + what + "; " + kSupported);
     if (looks_like_text(bytes))
@@ -392,15 +462,15 @@ Result<Image> load_image(const std::filesystem::path& path) {
   Image image;
   image.format = format;
   int w = 0, h = 0, channels = 0;
-  const int length = static_cast<int>(data.size());
+  const int length = static_cast<int>(bytes.size());
   if (format == ImageFormat::hdr) {
-    float* pixels = stbi_loadf_from_memory(data.data(), length, &w, &h, &channels, 4);
+    float* pixels = stbi_loadf_from_memory(bytes.data(), length, &w, &h, &channels, 4);
     if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
     image.is_float = true;
     image.rgba32f.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
     stbi_image_free(pixels);
   } else {
-    unsigned char* pixels = stbi_load_from_memory(data.data(), length, &w, &h, &channels, 4);
+    unsigned char* pixels = stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 4);
     if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
     image.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
     stbi_image_free(pixels);

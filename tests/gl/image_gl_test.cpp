@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "gl/texture_test_images.hpp"
 #include "marea/gl/texture.hpp"
@@ -366,6 +367,74 @@ TEST(EquirectTest, EightBitIsDeterministicAndKeepsKind) {
   for (size_t i = 0; i < pano.rgba8.size(); ++i) pano.rgba8[i] = static_cast<unsigned char>(i % 4 == 3 ? 255 : 77);
   for (const auto& face : gl::equirect_to_cube_faces(pano, 8))
     for (size_t i = 0; i < face.rgba8.size(); ++i) EXPECT_EQ(face.rgba8[i], i % 4 == 3 ? 255 : 77);
+}
+
+}  // namespace
+}  // namespace marea::test
+
+namespace marea::test {
+namespace {
+
+// --- robustness: every prefix of a good file, and byte flips -----------------
+
+TEST(ImageRobustnessTest, EveryPrefixOfAGoodFileIsAnError) {
+  // A file cut anywhere is an error, never a half-black image. The id is
+  // texture.truncated except for the empty prefix (texture.zero_size).
+  const auto dir = test_dir();
+  const Image src = pattern_image(12, 10);
+  Image hdr = solid_float(12, 10, 0.5f, 2.0f, 0.25f);
+  const std::vector<fs::path> goods = {
+      write_png(dir / "a.png", src),          write_jpg(dir / "a.jpg", smooth_image(12, 10)),
+      write_bmp(dir / "a.bmp", src),          write_tga(dir / "a.tga", src, true),
+      write_tga(dir / "raw.tga", src, false), write_hdr(dir / "a.hdr", hdr)};
+  for (const auto& good : goods) {
+    const auto bytes = read_bytes(good);
+    ASSERT_TRUE(load_image(good)) << good;
+    int wrong = 0;
+    for (size_t n = 0; n < bytes.size(); ++n) {
+      auto img = gl::decode_image(std::span(bytes.data(), n), "cut" + good.extension().string());
+      const char* expected = n == 0 ? "texture.zero_size" : "texture.truncated";
+      if (img || img.error().id != expected) {
+        if (++wrong <= 3)
+          ADD_FAILURE() << good.filename() << " cut to " << n << " of " << bytes.size()
+                        << " bytes: " << (img ? std::string("loaded") : img.error().id + ": " + img.error().message);
+      }
+    }
+    EXPECT_EQ(wrong, 0) << good.filename() << ": " << wrong << " of " << bytes.size() << " prefixes misjudged";
+  }
+}
+
+TEST(ImageRobustnessTest, ByteFlipsNeverCrash) {
+  // Flip random bytes of good files: the result is an image of the header's
+  // size or an error with a known id; never a crash (run under ASan too).
+  const auto dir = test_dir();
+  const Image src = pattern_image(16, 8);
+  const std::vector<fs::path> goods = {write_png(dir / "a.png", src), write_jpg(dir / "a.jpg", smooth_image(16, 8)),
+                                       write_bmp(dir / "a.bmp", src), write_tga(dir / "a.tga", src, true),
+                                       write_hdr(dir / "a.hdr", solid_float(16, 8, 1, 2, 3))};
+  const std::vector<std::string> ids = {"texture.zero_size", "texture.too_large", "texture.unsupported_format",
+                                        "texture.truncated", "texture.corrupt"};
+  std::mt19937 rng(1234);
+  int loaded = 0, failed = 0;
+  for (const auto& good : goods) {
+    const auto bytes = read_bytes(good);
+    for (int trial = 0; trial < 400; ++trial) {
+      auto b = bytes;
+      const int flips = 1 + int(rng() % 4);
+      for (int k = 0; k < flips; ++k) b[rng() % b.size()] = static_cast<unsigned char>(rng());
+      auto img = gl::decode_image(b, "flip" + good.extension().string());
+      if (img) {
+        ++loaded;
+        EXPECT_GT(img->width, 0);
+        EXPECT_EQ(img->is_float ? img->rgba32f.size() : img->rgba8.size(),
+                  size_t(img->width) * size_t(img->height) * 4);
+      } else {
+        ++failed;
+        EXPECT_NE(std::find(ids.begin(), ids.end(), img.error().id), ids.end()) << img.error().id;
+      }
+    }
+  }
+  std::printf("[ measured ] %d damaged files decoded, %d refused\n", loaded, failed);
 }
 
 }  // namespace

@@ -89,6 +89,10 @@ struct Image {
 // Each message names the file and the reason. Never logs (no Logger).
 // Thread safety: any thread.
 Result<Image> load_image(const std::filesystem::path& path);
+// Decodes an image held in memory (an embedded asset, a download). `name`
+// words the messages and is the extension hint; the checks and error ids
+// are load_image()'s from "texture.zero_size" on. Thread safety: any thread.
+Result<Image> decode_image(std::span<const unsigned char> bytes, const std::filesystem::path& name);
 
 struct TextureOptions {
   bool mipmaps = true;       // full chain, trilinear filtering

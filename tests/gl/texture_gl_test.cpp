@@ -397,6 +397,15 @@ TEST_F(TextureGLTest, BadEnvironmentMissingPath) {
   expect_bad(Texture::load_environment(p, logger()), "texture.file_missing", p.string(), "no such file", true);
 }
 
+TEST_F(TextureGLTest, BadTruncatedHdrPanoramaFallsBackInsteadOfHanging) {
+  // stb_image alone never returns on this file (a run length of 0 past the end).
+  auto bytes = read_bytes(write_hdr(test_dir_ / "good.hdr", direction_panorama(64, 32)));
+  bytes.resize(bytes.size() / 2);
+  const auto p = write_bytes(test_dir_ / "cut.hdr", bytes);
+  expect_bad(Texture::load_environment(p, logger(), 16), "texture.truncated", p.string(), "Radiance HDR of 64x32 ends",
+             true);
+}
+
 TEST_F(TextureGLTest, BadEquirectFaceSize) {
   const auto p = write_hdr(test_dir_ / "pano.hdr", direction_panorama(32, 16));
   expect_bad(Texture::load_equirect_cubemap(p, 0, logger()), "texture.invalid_parameter", p.string(), "face size 0",

@@ -6,11 +6,14 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "marea/ocean.hpp"
+#include "sim/cascade.hpp"
+#include "sim/random.hpp"
 
 namespace {
 
@@ -214,6 +217,78 @@ TEST(OceanQuery, VelocityMatchesFiniteDifferencesInTime) {
   // height_rate uses the analytic normal, hence the same interpolation
   // mismatch as the normal test (measured 0.053 m/s at ~1 m/s speeds).
   EXPECT_LT(worst_rate, 0.08) << "d height/dt at fixed (x, z) vs finite difference (m/s)";
+}
+
+TEST(OceanQuery, InterpolationErrorAgainstTheExactFourierSum) {
+  // lambda = 0, one cascade: the exact surface is the Fourier sum
+  // h(x) = sum_k h~(k) e^{ik.x} (and slopes sum i k h~ e^{ik.x}), evaluated
+  // here directly from the cascade's spectrum at off-grid points. It measures
+  // what Catmull-Rom interpolation of the texels costs, and whether the
+  // normal from the slope fields or the finite difference of heights is
+  // closer to the truth.
+  const int n = 64;
+  const double L = 120.0;
+  OceanDesc d = choppy_desc(1);
+  d.choppiness = 0;
+  auto ocean = Ocean::create(d);
+  ASSERT_TRUE(ocean.ok());
+  const double t = 4.0;
+  ocean->update(t);
+  const auto band = ocean->band(0);
+  marea::detail::CascadeSetup setup{.spectrum = d.spectrum,
+                                    .n = n,
+                                    .patch_m = L,
+                                    .k_lo = band.k_min_rad_per_m,
+                                    .k_hi = band.k_max_rad_per_m,
+                                    .lambda = 0,
+                                    .key = marea::detail::stream_key(d.seed, 0),
+                                    .velocity = false};
+  auto cascade = marea::detail::Cascade::create(setup, {});
+  ASSERT_TRUE(cascade.ok());
+  std::vector<std::complex<float>> spec(static_cast<size_t>(n * n));
+  cascade->height_spectrum(t, spec.data());
+  const double dk = 2.0 * std::numbers::pi / L;
+  double h_err = 0, h_rms = 0, n_err_query = 0, n_err_fd = 0;
+  const int points = 40;
+  for (int q = 0; q < points; ++q) {
+    const double x = 1.37 + 2.93 * q, z = 0.71 + 1.61 * q;
+    double h = 0, sx = 0, sz = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::complex<double> a(spec[static_cast<size_t>(j * n + i)]);
+        if (a == 0.0) continue;
+        const double kx = dk * (i < n / 2 ? i : i - n), kz = dk * (j < n / 2 ? j : j - n);
+        const std::complex<double> term = a * std::polar(1.0, kx * x + kz * z);
+        h += term.real();
+        sx += (std::complex<double>(0, kx) * term).real();
+        sz += (std::complex<double>(0, kz) * term).real();
+      }
+    const auto s = ocean->query(x, z);
+    h_err = std::max(h_err, std::abs(s.height_m - h));
+    h_rms += h * h;
+    const double len = std::sqrt(sx * sx + 1 + sz * sz);
+    const std::array<double, 3> exact{-sx / len, 1 / len, -sz / len};
+    auto angle = [&](const std::array<double, 3>& v) {
+      const double dot = v[0] * exact[0] + v[1] * exact[1] + v[2] * exact[2];
+      return std::acos(std::min(1.0, dot / std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))) * 180 /
+             std::numbers::pi;
+    };
+    n_err_query += angle(s.normal) / points;
+    const double eps = 0.005;
+    const double fx = (ocean->query(x + eps, z).height_m - ocean->query(x - eps, z).height_m) / (2 * eps);
+    const double fz = (ocean->query(x, z + eps).height_m - ocean->query(x, z - eps).height_m) / (2 * eps);
+    n_err_fd += angle({-fx, 1, -fz}) / points;
+  }
+  h_rms = std::sqrt(h_rms / points);
+  RecordProperty("height_max_error_m", std::to_string(h_err));
+  RecordProperty("height_rms_m", std::to_string(h_rms));
+  RecordProperty("normal_query_mean_error_deg", std::to_string(n_err_query));
+  RecordProperty("normal_fd_mean_error_deg", std::to_string(n_err_fd));
+  // Measured: max 3.1 cm at an RMS height of 0.38 m; the error comes from
+  // the waves near the Nyquist limit (2-3 texels per wavelength).
+  EXPECT_LT(h_err, 0.12 * h_rms) << "bicubic height vs exact Fourier sum";
+  EXPECT_LT(n_err_query, n_err_fd) << "the slope-field normal should be the more accurate one";
+  EXPECT_LT(n_err_query, 2.0);
 }
 
 TEST(OceanQuery, BatchEqualsSingleQueriesAndNoChoppinessNeedsNoInversion) {

@@ -1,0 +1,72 @@
+# Smoke run of `marea render` (headless EGL): it writes a PNG of the asked
+# size, and a bad argument exits non-zero with a message.
+# Variables: MAREA (the executable), OUT (scratch dir), DATA, SOURCE_DIR.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+
+execute_process(COMMAND ${MAREA} render --size 160x90 --out ${OUT}/x.png --time 1.5
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "marea render failed (${rc}):\n${out}\n${err}")
+endif()
+if(NOT EXISTS ${OUT}/x.png)
+  message(FATAL_ERROR "marea render did not write ${OUT}/x.png:\n${out}\n${err}")
+endif()
+if(NOT out MATCHES "GL renderer")
+  message(FATAL_ERROR "marea render did not print the GL renderer:\n${out}")
+endif()
+
+# PNG: 8-byte signature, then the IHDR chunk (length, "IHDR", width, height
+# as big-endian 32-bit integers) -- bytes 16..23.
+file(READ ${OUT}/x.png header LIMIT 24 HEX)
+string(SUBSTRING "${header}" 0 16 signature)
+if(NOT signature STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "${OUT}/x.png is not a PNG (signature ${signature})")
+endif()
+string(SUBSTRING "${header}" 32 8 width_hex)
+string(SUBSTRING "${header}" 40 8 height_hex)
+math(EXPR width "0x${width_hex}")
+math(EXPR height "0x${height_hex}")
+if(NOT width EQUAL 160 OR NOT height EQUAL 90)
+  message(FATAL_ERROR "${OUT}/x.png is ${width}x${height}, expected 160x90")
+endif()
+
+# Same arguments, same image (deterministic).
+execute_process(COMMAND ${MAREA} render --size 160x90 --out ${OUT}/y.png --time 1.5
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+file(SHA256 ${OUT}/x.png hx)
+file(SHA256 ${OUT}/y.png hy)
+if(NOT hx STREQUAL hy)
+  message(FATAL_ERROR "two renders with the same arguments differ")
+endif()
+
+# Bad arguments: non-zero exit and a message naming the problem.
+foreach(bad "--size;12x9000" "--size;banana" "--fresnel;fancy" "--ior;-1" "--scene;ocean" "--camera;1,2")
+  execute_process(COMMAND ${MAREA} render ${bad} --out ${OUT}/bad.png
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "marea render ${bad} exited 0; expected a failure")
+  endif()
+  if("${out}${err}" STREQUAL "")
+    message(FATAL_ERROR "marea render ${bad} failed without a message")
+  endif()
+endforeach()
+if(EXISTS ${OUT}/bad.png)
+  message(FATAL_ERROR "a rejected command still wrote an image")
+endif()
+
+# A bad environment falls back to the procedural sky, names the file, exits 0.
+file(WRITE ${OUT}/broken.hdr "not an image")
+execute_process(COMMAND ${MAREA} render --size 32x18 --env ${OUT}/broken.hdr --out ${OUT}/env.png
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/env.png)
+  message(FATAL_ERROR "a bad --env must fall back, not fail (${rc}):\n${out}\n${err}")
+endif()
+if(NOT err MATCHES "broken.hdr")
+  message(FATAL_ERROR "the fallback message does not name the file:\n${err}")
+endif()
+
+execute_process(COMMAND ${MAREA} render --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "--sun-elevation")
+  message(FATAL_ERROR "marea render --help failed or lacks the options:\n${out}")
+endif()

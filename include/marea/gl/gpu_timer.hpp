@@ -6,6 +6,13 @@
 // last known value stays. No nesting: one stage at a time (a GL rule for
 // GL_TIME_ELAPSED).
 //
+// Software renderers: Mesa's llvmpipe runs compute dispatches on the CPU
+// outside what its GL_TIME_ELAPSED queries measure (they read ~1 ns for a
+// compute stage, and nonsense around glGenerateMipmap; measured, see
+// docs/ocean_gpu.md). With cpu_clock = true the timers instead call
+// glFinish() around each stage and read the CPU's steady clock: exact there,
+// since the "GPU" is the CPU, but blocking -- never use it on real GPUs.
+//
 // Usage (GL thread):
 //   auto timers = marea::gl::GpuStageTimers(3);   // 3 stages
 //   timers.begin(0); dispatch_a(); timers.end();
@@ -29,11 +36,13 @@ class GpuStageTimers {
   // only after that many end_frame() calls). With no timer-query support
   // (GL < 3.3 without the extension), available() is false and every call
   // is a no-op.
-  explicit GpuStageTimers(int stage_count = 0, int frames_in_flight = 4);
+  // cpu_clock: time stages with glFinish() and the CPU clock (see above).
+  explicit GpuStageTimers(int stage_count = 0, int frames_in_flight = 4, bool cpu_clock = false);
   GpuStageTimers(GpuStageTimers&&) noexcept = default;
   GpuStageTimers& operator=(GpuStageTimers&&) noexcept = default;
 
   bool available() const { return available_; }
+  bool cpu_clock() const { return cpu_clock_; }
   int stage_count() const { return stage_count_; }
 
   // Starts timing stage `stage` of the current frame (ends a running one).
@@ -54,6 +63,9 @@ class GpuStageTimers {
     bool pending = false;           // issued, results not read yet
   };
   bool available_ = false;
+  bool cpu_clock_ = false;
+  double cpu_start_s_ = 0;      // cpu_clock: when the running stage began
+  std::vector<double> cpu_ms_;  // cpu_clock: this frame's stage times
   int stage_count_ = 0;
   int running_ = -1;
   std::size_t current_ = 0;

@@ -113,6 +113,11 @@ struct OceanSimTimings {
   double upload_ms = -1;      // GPU time of the glTextureSubImage3D uploads (mipmaps in mipmaps_ms)
   // any path: CPU wall time spent inside update() (submission on the GPU path).
   double update_call_ms = -1;
+  // How the GPU times were taken: timer queries (false), or -- on software
+  // renderers, whose timer queries do not see compute work -- glFinish()
+  // around each stage and the CPU clock (true; blocking, but there the GPU
+  // is the CPU anyway).
+  bool cpu_clock = false;
 };
 
 class OceanSimulation {

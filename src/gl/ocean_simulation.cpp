@@ -1,0 +1,232 @@
+// ocean_simulation.cpp -- OceanSimulation's creation (the ladder, the
+// textures, the flat sea), per-frame dispatch to the chosen path, and
+// accessors. The passes themselves are in ocean_simulation_gpu.cpp and
+// ocean_simulation_cpu.cpp.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "marea/gl/ocean_simulation.hpp"
+#include "marea/ocean_export.hpp"
+#include "ocean_simulation_impl.hpp"
+
+namespace marea::gl {
+
+namespace detail {
+
+GlObject make_texture_array(GLenum format, int n, int layers, int levels) {
+  GLuint id = 0;
+  glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &id);
+  GlObject tex(id, GlObjectKind::texture);
+  glTextureStorage3D(id, levels, format, n, n, layers);
+  const bool filtered = levels > 1;
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, filtered ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST);
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, filtered ? GL_LINEAR : GL_NEAREST);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return tex;
+}
+
+void fill_flat(OceanSimulation::Impl& s) {
+  // Still water: no displacement, no slope, J = 1 (no compression), no foam.
+  const float zero[4] = {0, 0, 0, 0};
+  const float flat_slope[4] = {0, 0, 1, 0};
+  for (int level = 0; level < s.levels; ++level) {
+    if (s.displacement) glClearTexImage(s.displacement.id(), level, GL_RGBA, GL_FLOAT, zero);
+    if (s.slope_foam) glClearTexImage(s.slope_foam.id(), level, GL_RGBA, GL_FLOAT, flat_slope);
+  }
+}
+
+FoamStep foam_step(const FoamDesc& foam, double dt_s) {
+  // Explicit step of dfoam/dt = -foam / tau + rate c over dt.
+  return {static_cast<float>(std::exp(-dt_s / foam.decay_s)), static_cast<float>(foam.rate_per_s * dt_s)};
+}
+
+}  // namespace detail
+
+namespace {
+
+bool is_pow2(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+// Validated foam parameters: each bad field is logged and replaced by its default.
+FoamDesc checked_foam(const FoamDesc& in, const Logger& log) {
+  FoamDesc out = in;
+  const FoamDesc def;
+  auto check = [&](double& v, double d, bool ok, const char* name, const char* range) {
+    if (ok) return;
+    log.error("ocean.bad_foam", std::string("FoamDesc: ") + name + " = " + std::to_string(v) + " must be " + range +
+                                    "; using the default " + std::to_string(d));
+    v = d;
+  };
+  check(out.decay_s, def.decay_s, std::isfinite(in.decay_s) && in.decay_s > 0, "decay_s", "finite and > 0 s");
+  check(out.jacobian_threshold, def.jacobian_threshold,
+        std::isfinite(in.jacobian_threshold) && std::abs(in.jacobian_threshold) <= 10, "jacobian_threshold",
+        "finite, in [-10, 10]");
+  check(out.softness, def.softness, std::isfinite(in.softness) && in.softness > 0, "softness", "finite and > 0");
+  check(out.rate_per_s, def.rate_per_s, std::isfinite(in.rate_per_s) && in.rate_per_s >= 0, "rate_per_s",
+        "finite and >= 0 per s");
+  check(out.max_step_s, def.max_step_s, std::isfinite(in.max_step_s) && in.max_step_s > 0, "max_step_s",
+        "finite and > 0 s");
+  return out;
+}
+
+std::string gl_error_text(GLenum e) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%04X", e);
+  return buf;
+}
+
+}  // namespace
+
+OceanSimulation::OceanSimulation() : impl_(std::make_unique<Impl>()) {}
+OceanSimulation::OceanSimulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+OceanSimulation::OceanSimulation(OceanSimulation&&) noexcept = default;
+OceanSimulation& OceanSimulation::operator=(OceanSimulation&&) noexcept = default;
+OceanSimulation::~OceanSimulation() = default;
+
+OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLibrary& shaders, const Logger& log) {
+  auto s = std::make_unique<Impl>();
+  s->log = log;
+  s->desc = desc;
+  s->desc.foam = checked_foam(desc.foam, log);
+
+  // 1. The CPU core: the source of the spectrum, and the cpu_upload path.
+  std::string ocean_error;
+  if (auto ocean = Ocean::create(desc.ocean, log)) {
+    s->ocean = std::make_unique<Ocean>(std::move(*ocean));
+  } else {
+    ocean_error = ocean.error().message;
+  }
+
+  // 2. The sizes: the Ocean's, or for an invalid desc the nearest sane ones.
+  if (s->ocean) {
+    s->n = s->ocean->resolution();
+    s->cascades = s->ocean->cascade_count();
+    for (int c = 0; c < s->cascades; ++c) s->patch_m.push_back(s->ocean->band(c).patch_size_m);
+  } else {
+    const int n = desc.ocean.resolution;
+    s->n = is_pow2(n) && n >= 16 && n <= 2048 ? n : 16;
+    s->cascades = std::clamp(desc.ocean.cascade_count, 1, kMaxCascades);
+    const auto def = default_patch_sizes_m();
+    s->patch_m.assign(def.begin(), def.begin() + s->cascades);
+  }
+  s->slope_variance.assign(static_cast<size_t>(s->cascades), 0.0);
+  s->height_variance.assign(static_cast<size_t>(s->cascades), 0.0);
+  s->levels = 1;
+  while ((1 << (s->levels - 1)) < s->n) ++s->levels;  // log2(n) + 1
+
+  // 3. The ladder.
+  const detail::SimCaps caps = detail::query_sim_caps();
+  detail::PathChoice choice = detail::choose_sim_path(desc.path, caps, s->ocean != nullptr, ocean_error);
+  if (choice.downgraded)
+    log.warning("ocean.sim_fallback", std::string("ocean simulation: ") + to_string(desc.path) +
+                                          " unavailable, using " + to_string(choice.path) + ": " + choice.reason);
+
+  // 4. The textures the renderer samples.
+  s->displacement_format = desc.displacement_float32 ? GL_RGBA32F : GL_RGBA16F;
+  s->slope_format = desc.slope_foam_float32 ? GL_RGBA32F : GL_RGBA16F;
+  s->displacement = detail::make_texture_array(s->displacement_format, s->n, s->cascades, s->levels);
+  s->slope_foam = detail::make_texture_array(s->slope_format, s->n, s->cascades, s->levels);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    log.error("ocean.sim_gl_error", "ocean simulation: GL error " + gl_error_text(e) + " creating " +
+                                        std::to_string(s->n) + "x" + std::to_string(s->n) + "x" +
+                                        std::to_string(s->cascades) + " textures; using a flat sea");
+    choice = {OceanSimPath::flat, "GL error " + gl_error_text(e) + " creating the textures", true};
+  }
+  detail::fill_flat(*s);
+  if (desc.timers) s->timers = GpuStageTimers(detail::stage_count, 4, caps.software);
+  s->timings.cpu_clock = caps.software;
+
+  // 5. Path resources; a failure moves one rung down.
+  if (choice.path == OceanSimPath::gpu_compute) {
+    if (auto ok = detail::gpu_init(*s, shaders); !ok) {
+      s->gpu.reset();
+      choice = {OceanSimPath::cpu_upload, "compute path failed: " + ok.error().message, true};
+      log.warning("ocean.sim_fallback", "ocean simulation: " + choice.reason + "; using cpu_upload");
+    }
+  }
+  if (choice.path == OceanSimPath::cpu_upload) detail::cpu_init(*s);
+  if (choice.path != OceanSimPath::flat && s->ocean) {
+    for (int c = 0; c < s->cascades; ++c) {
+      // Band statistics for the renderer (the GPU path computed them already).
+      if (s->slope_variance[static_cast<size_t>(c)] == 0.0) {
+        const CascadeSpectrumData data = cascade_spectrum(*s->ocean, c);
+        s->slope_variance[static_cast<size_t>(c)] = data.slope_variance;
+        s->height_variance[static_cast<size_t>(c)] = data.height_variance_m2;
+      }
+    }
+  }
+  s->path = choice.path;
+  s->reason = choice.reason;
+  log.info("ocean.sim_path", std::string("ocean simulation path: ") + to_string(s->path) + " (" + s->reason + "); " +
+                                 std::to_string(s->cascades) + " cascades of " + std::to_string(s->n) + "^2 on '" +
+                                 caps.renderer + "'");
+  OceanSimulation sim(std::move(s));
+  if (sim.impl_->path != OceanSimPath::flat) sim.update(0.0);
+  return sim;
+}
+
+void OceanSimulation::update(double time_s) {
+  Impl& s = *impl_;
+  if (!std::isfinite(time_s)) {
+    s.log.warning("ocean.bad_time", "OceanSimulation::update: time_s = " + std::to_string(time_s) +
+                                        " is not finite; the frame is skipped");
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const double dt = s.has_time ? std::clamp(time_s - s.time_s, 0.0, s.desc.foam.max_step_s) : 0.0;
+  switch (s.path) {
+    case OceanSimPath::gpu_compute:
+      detail::gpu_update(s, time_s, dt);
+      break;
+    case OceanSimPath::cpu_upload:
+      detail::cpu_update(s, time_s, dt);
+      break;
+    case OceanSimPath::automatic:
+    case OceanSimPath::flat:
+      break;
+  }
+  s.timers.end_frame();
+  auto gpu_ms = [&](int stage) { return s.timers.available() ? s.timers.ms(stage) : -1.0; };
+  if (s.path == OceanSimPath::gpu_compute) {
+    s.timings.evolve_ms = gpu_ms(detail::stage_evolve);
+    s.timings.fft_ms = gpu_ms(detail::stage_fft);
+    s.timings.foam_ms = gpu_ms(detail::stage_foam);
+    s.timings.pack_ms = gpu_ms(detail::stage_pack);
+    s.timings.mipmaps_ms = gpu_ms(detail::stage_mipmaps);
+  } else if (s.path == OceanSimPath::cpu_upload) {
+    s.timings.upload_ms = gpu_ms(detail::stage_upload);
+    s.timings.mipmaps_ms = gpu_ms(detail::stage_mipmaps);
+  }
+  s.time_s = time_s;
+  s.has_time = true;
+  s.timings.update_call_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double OceanSimulation::time_s() const { return impl_->time_s; }
+OceanSimPath OceanSimulation::path() const { return impl_->path; }
+const std::string& OceanSimulation::path_reason() const { return impl_->reason; }
+int OceanSimulation::resolution() const { return impl_->n; }
+int OceanSimulation::cascade_count() const { return impl_->cascades; }
+double OceanSimulation::patch_size_m(int cascade) const { return impl_->patch_m.at(static_cast<size_t>(cascade)); }
+double OceanSimulation::slope_variance(int cascade) const {
+  return impl_->path == OceanSimPath::flat ? 0.0 : impl_->slope_variance.at(static_cast<size_t>(cascade));
+}
+double OceanSimulation::height_variance_m2(int cascade) const {
+  return impl_->path == OceanSimPath::flat ? 0.0 : impl_->height_variance.at(static_cast<size_t>(cascade));
+}
+const GlObject& OceanSimulation::displacement() const { return impl_->displacement; }
+const GlObject& OceanSimulation::slope_foam() const { return impl_->slope_foam; }
+const OceanSimTimings& OceanSimulation::timings() const { return impl_->timings; }
+void OceanSimulation::set_foam(const FoamDesc& foam) { impl_->desc.foam = checked_foam(foam, impl_->log); }
+const FoamDesc& OceanSimulation::foam() const { return impl_->desc.foam; }
+void OceanSimulation::reset_foam() {
+  if (impl_->path == OceanSimPath::gpu_compute) detail::gpu_reset_foam(*impl_);
+  if (impl_->path == OceanSimPath::cpu_upload) detail::cpu_reset_foam(*impl_);
+}
+const Ocean* OceanSimulation::ocean() const { return impl_->ocean.get(); }
+Ocean* OceanSimulation::ocean() { return impl_->ocean.get(); }
+
+}  // namespace marea::gl

@@ -1,0 +1,82 @@
+// ocean_simulation_cpu.cpp -- the cpu_upload path of OceanSimulation: the
+// CPU core (marea::Ocean, the project's own FFT on its worker threads)
+// synthesises the fields, the foam is integrated here with the same step as
+// shaders/ocean_sim/foam.comp, and both textures are uploaded with one
+// glTextureSubImage3D each (all layers), then mipmapped.
+//
+// Staging: 2 x n*n*C RGBA floats (2 MiB per cascade at n = 256) + n*n*C
+// foam floats.
+#include <algorithm>
+#include <chrono>
+
+#include "ocean_simulation_impl.hpp"
+
+namespace marea::gl::detail {
+
+void cpu_init(OceanSimulation::Impl& s) {
+  s.cpu = std::make_unique<CpuSim>();
+  const size_t texels = static_cast<size_t>(s.n) * static_cast<size_t>(s.n) * static_cast<size_t>(s.cascades);
+  s.cpu->foam.assign(texels, 0.0f);
+  s.cpu->displacement.assign(texels * 4, 0.0f);
+  s.cpu->slope_foam.assign(texels * 4, 0.0f);
+}
+
+void cpu_reset_foam(OceanSimulation::Impl& s) { std::fill(s.cpu->foam.begin(), s.cpu->foam.end(), 0.0f); }
+
+void cpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s) {
+  CpuSim& cpu = *s.cpu;
+  const auto start = std::chrono::steady_clock::now();
+  // 1. The CPU synthesis of every cascade at t.
+  s.ocean->update(time_s);
+  // 2. Foam and interleaving into the texture layouts.
+  const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
+  const float threshold = static_cast<float>(s.desc.foam.jacobian_threshold);
+  const float inv_soft = static_cast<float>(1.0 / s.desc.foam.softness);
+  const size_t nn = static_cast<size_t>(s.n) * static_cast<size_t>(s.n);
+  for (int c = 0; c < s.cascades; ++c) {
+    const CascadeFields& f = s.ocean->fields(c);
+    const size_t base = nn * static_cast<size_t>(c);
+    float* d = cpu.displacement.data() + base * 4;
+    float* sf = cpu.slope_foam.data() + base * 4;
+    float* foam = cpu.foam.data() + base;
+    for (size_t i = 0; i < nn; ++i) {
+      const float J = f.jacobian[i];
+      const float coverage = std::clamp((threshold - J) * inv_soft, 0.0f, 1.0f);
+      foam[i] = std::min(1.0f, foam[i] * step.decay + step.gain * coverage);
+      d[4 * i + 0] = f.displacement_x[i];
+      d[4 * i + 1] = f.height[i];
+      d[4 * i + 2] = f.displacement_z[i];
+      d[4 * i + 3] = 0.0f;
+      sf[4 * i + 0] = f.slope_x[i];
+      sf[4 * i + 1] = f.slope_z[i];
+      sf[4 * i + 2] = J;
+      sf[4 * i + 3] = foam[i];
+    }
+  }
+  s.timings.cpu_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  // 3. Upload (level 0 of all layers) and mipmaps.
+  GLint unpack_buffer = 0, alignment = 4, row_length = 0, image_height = 0;
+  glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer);
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
+  glGetIntegerv(GL_UNPACK_IMAGE_HEIGHT, &image_height);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  s.timers.begin(stage_upload);
+  glTextureSubImage3D(s.displacement.id(), 0, 0, 0, 0, s.n, s.n, s.cascades, GL_RGBA, GL_FLOAT,
+                      cpu.displacement.data());
+  glTextureSubImage3D(s.slope_foam.id(), 0, 0, 0, 0, s.n, s.n, s.cascades, GL_RGBA, GL_FLOAT, cpu.slope_foam.data());
+  s.timers.begin(stage_mipmaps);
+  glGenerateTextureMipmap(s.displacement.id());
+  glGenerateTextureMipmap(s.slope_foam.id());
+  s.timers.end();
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, static_cast<GLuint>(unpack_buffer));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, row_length);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, image_height);
+}
+
+}  // namespace marea::gl::detail

@@ -1,0 +1,115 @@
+// ocean_simulation_impl.hpp (internal) -- the state behind
+// marea::gl::OceanSimulation, shared by ocean_simulation.cpp (creation, the
+// ladder, the flat path), ocean_simulation_gpu.cpp (compute passes),
+// ocean_simulation_cpu.cpp (CPU core + upload) and
+// ocean_simulation_path.cpp (capabilities and the choice of path).
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gpu_fft.hpp"
+#include "marea/gl/gpu_timer.hpp"
+#include "marea/gl/ocean_simulation.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/ocean.hpp"
+
+namespace marea::gl {
+
+namespace detail {
+
+// Timer stages (GpuStageTimers indices).
+enum SimStage : int { stage_evolve = 0, stage_fft, stage_foam, stage_pack, stage_mipmaps, stage_upload, stage_count };
+
+// What the current context can do, as far as the ladder cares.
+struct SimCaps {
+  bool compute = false;   // GL 4.3 or ARB_compute_shader
+  bool software = false;  // GL_RENDERER names a software rasteriser
+  std::string renderer;   // GL_RENDERER
+  int gl_version = 0;     // epoxy_gl_version(): 45 for 4.5
+};
+SimCaps query_sim_caps();
+// True for renderer strings of software rasterisers (llvmpipe, softpipe,
+// swrast, SWR, Apple/Microsoft software renderers). Case-insensitive.
+bool is_software_renderer(const std::string& renderer);
+
+struct PathChoice {
+  OceanSimPath path = OceanSimPath::flat;
+  std::string reason;
+  bool downgraded = false;  // the requested path could not be honoured
+};
+// The ladder as a pure function (tested without a GL context).
+//   ocean_ok: the CPU Ocean was built; ocean_error: why not.
+PathChoice choose_sim_path(OceanSimPath requested, const SimCaps& caps, bool ocean_ok, const std::string& ocean_error);
+
+// GPU-path resources.
+struct GpuSim {
+  Program evolve, foam, pack;
+  std::optional<GpuFft> fft;
+  GlObject spectrum;                              // RGBA32F n x n x C: (a, b)
+  GlObject waves;                                 // RG32F n x n x C: (f Hz, phi_ref cycles)
+  GlObject fft_a;                                 // RGBA32F n x n x 2C
+  GlObject fft_b;                                 // RGBA32F n x n x 2C (scratch)
+  GlObject foam_state;                            // R32F n x n x C
+  std::vector<std::vector<double>> cycles_per_s;  // per cascade, n*n, Hz
+  std::vector<float> dk;                          // per cascade, rad/m
+  double t_ref_s = 0;
+  bool have_ref = false;
+  double window_s = 16;  // rebase when t leaves [t_ref, t_ref + window)
+};
+
+// CPU-path buffers.
+struct CpuSim {
+  std::vector<float> foam;          // n*n*C
+  std::vector<float> displacement;  // RGBA n*n*C staging
+  std::vector<float> slope_foam;    // RGBA n*n*C staging
+};
+
+}  // namespace detail
+
+struct OceanSimulation::Impl {
+  Logger log;
+  OceanSimDesc desc;
+  OceanSimPath path = OceanSimPath::flat;
+  std::string reason = "empty simulation";
+  int n = 16;
+  int cascades = 1;
+  int levels = 1;
+  std::vector<double> patch_m, slope_variance, height_variance;
+  std::unique_ptr<Ocean> ocean;
+  GlObject displacement, slope_foam;
+  GLenum displacement_format = GL_RGBA32F, slope_format = GL_RGBA16F;
+  double time_s = 0;
+  bool has_time = false;
+  OceanSimTimings timings;
+  GpuStageTimers timers;
+  std::unique_ptr<detail::GpuSim> gpu;
+  std::unique_ptr<detail::CpuSim> cpu;
+};
+
+namespace detail {
+// ocean_simulation_gpu.cpp
+Result<void> gpu_init(OceanSimulation::Impl& s, const ShaderLibrary& shaders);
+void gpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s);
+void gpu_reset_foam(OceanSimulation::Impl& s);
+// ocean_simulation_cpu.cpp
+void cpu_init(OceanSimulation::Impl& s);
+void cpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s);
+void cpu_reset_foam(OceanSimulation::Impl& s);
+// ocean_simulation.cpp
+void fill_flat(OceanSimulation::Impl& s);
+// A 2D-array texture n x n x layers with `levels` levels; filtered and
+// repeating when levels > 1, nearest otherwise.
+GlObject make_texture_array(GLenum format, int n, int layers, int levels);
+// The foam step factors for dt: exp(-dt / tau) and rate * dt.
+struct FoamStep {
+  float decay = 1, gain = 0;
+};
+FoamStep foam_step(const FoamDesc& foam, double dt_s);
+}  // namespace detail
+
+}  // namespace marea::gl

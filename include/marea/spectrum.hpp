@@ -38,7 +38,9 @@
 // Preconditions: every function but validate() expects a desc that passed
 // validate(); an invalid one trips an assertion in debug builds.
 // Thread safety: all functions are pure and thread-safe (the swell's
-// normalisation table is built once, thread-safely, on first use).
+// normalisation table is built once, thread-safely, on first use; each
+// thread keeps the SpectrumEvaluator of the last desc it saw, so loops with
+// one desc do not recompute its constants).
 #pragma once
 
 #include <string>
@@ -162,10 +164,11 @@ double hasselmann_s(double omega_over_omega_p, double wind_over_peak_phase_speed
 double directional_spectrum_k(const SpectrumDesc& desc, double kx, double kz);
 
 // --- Many evaluations of one sea --------------------------------------------
-// The free functions above recompute alpha, omega_p and the normalisations
-// of the spreading and the swell on every call. A SpectrumEvaluator computes
-// them once, for filling an FFT grid of 512^2 modes or a quadrature; its
-// values are those of the free functions (which are built on it).
+// A SpectrumEvaluator computes alpha, omega_p and the normalisations of the
+// spreading and the swell once, for filling an FFT grid of 512^2 modes or a
+// quadrature; its values are those of the free functions, which are built on
+// it (through a per-thread cache of the last desc, so they cost a desc
+// comparison more).
 //
 // Usage:
 //   const marea::SpectrumEvaluator sea(desc);          // desc passed validate()

@@ -5,6 +5,9 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <type_traits>
 
 #include "marea/spectrum.hpp"
 #include "spectrum_internal.hpp"
@@ -117,19 +120,34 @@ double tma_depth_factor_thompson_vincent(double omega, double depth_m) {
   return 1.0;
 }
 
-// The free functions evaluate through a SpectrumEvaluator built per call.
-double wind_sea_peak_omega(const SpectrumDesc& d) { return SpectrumEvaluator(d).wind_sea_peak_omega(); }
+namespace detail {
+
+const SpectrumEvaluator& evaluator_for(const SpectrumDesc& d) {
+  // The free functions are called in loops over FFT grids with the same desc;
+  // keep the last evaluator of this thread and rebuild it when the desc
+  // differs. The byte comparison is conservative: equal bytes mean equal
+  // fields (no stale result); unequal padding bytes only cost a rebuild.
+  static_assert(std::is_trivially_copyable_v<SpectrumDesc>, "SpectrumDesc is compared bytewise");
+  thread_local std::optional<SpectrumEvaluator> last;
+  if (!last || std::memcmp(&last->desc(), &d, sizeof(SpectrumDesc)) != 0) last.emplace(d);
+  return *last;
+}
+
+}  // namespace detail
+
+// The free functions evaluate through this thread's cached SpectrumEvaluator.
+double wind_sea_peak_omega(const SpectrumDesc& d) { return detail::evaluator_for(d).wind_sea_peak_omega(); }
 double wind_sea_frequency_spectrum(const SpectrumDesc& d, double omega) {
-  return SpectrumEvaluator(d).wind_sea_frequency_spectrum(omega);
+  return detail::evaluator_for(d).wind_sea_frequency_spectrum(omega);
 }
 double swell_frequency_spectrum(const SpectrumDesc& d, double omega) {
-  return SpectrumEvaluator(d).swell_frequency_spectrum(omega);
+  return detail::evaluator_for(d).swell_frequency_spectrum(omega);
 }
 double frequency_spectrum(const SpectrumDesc& d, double omega) {
-  return SpectrumEvaluator(d).frequency_spectrum(omega);
+  return detail::evaluator_for(d).frequency_spectrum(omega);
 }
 double directional_spectrum_k(const SpectrumDesc& d, double kx, double kz) {
-  return SpectrumEvaluator(d).directional_spectrum_k(kx, kz);
+  return detail::evaluator_for(d).directional_spectrum_k(kx, kz);
 }
 
 }  // namespace marea

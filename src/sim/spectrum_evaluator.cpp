@@ -25,8 +25,8 @@ double shape(double x, double log_gamma) {
   return std::exp(-1.25 / x4 - 5.0 * std::log(x) + r * log_gamma);
 }
 
-// ln N(s) of cos-2s, N(s) = Gamma(s+1) / (2 sqrt(pi) Gamma(s+1/2)).
-double cos2s_log_norm(double s) { return std::lgamma(s + 1.0) - std::lgamma(s + 0.5) - std::log(2.0 * std::sqrt(kPi)); }
+using detail::cos2s_log_norm;
+
 double cos2s(double log_norm, double s, double theta) {
   const double c = std::abs(std::cos(0.5 * std::remainder(theta, 2.0 * kPi)));
   if (c == 0.0) return s == 0.0 ? std::exp(log_norm) : 0.0;

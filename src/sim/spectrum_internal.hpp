@@ -3,6 +3,8 @@
 
 #include <numbers>
 
+#include "marea/spectrum.hpp"
+
 namespace marea::detail {
 
 inline constexpr double kPi = std::numbers::pi;
@@ -26,5 +28,17 @@ inline constexpr double kJonswapFullyDevelopedFetch = (22.0 / 0.855) * (22.0 / 0
 double jonswap_shape(double x, double gamma);
 // Its integral over x in (0, inf), I(gamma); I(1) = 1/5. Tabulated once.
 double jonswap_shape_integral(double gamma);
+
+// ln Gamma(x) for x >= 0.5 by the Lanczos approximation (g = 7, 9 terms;
+// relative error ~1e-15). std::lgamma writes the global `signgam` in glibc,
+// a data race when spectra are filled from several threads.
+double log_gamma(double x);
+
+// ln N(s) of the cos-2s spreading, N(s) = Gamma(s+1) / (2 sqrt(pi) Gamma(s+1/2)).
+double cos2s_log_norm(double s);
+
+// This thread's evaluator for `d`, rebuilt only when `d` changes (the free
+// functions of spectrum.hpp use it).
+const SpectrumEvaluator& evaluator_for(const SpectrumDesc& d);
 
 }  // namespace marea::detail

@@ -17,13 +17,35 @@ double wrap_angle(double theta) { return std::remainder(theta, 2.0 * kPi); }
 
 }  // namespace
 
+namespace detail {
+
+double log_gamma(double x) {
+  assert(x >= 0.5 && "log_gamma: x >= 0.5 required");
+  // Lanczos (1964), coefficients for g = 7, n = 9 (as in Press et al.,
+  // Numerical Recipes, and Godfrey's table):
+  //   Gamma(x) = sqrt(2 pi) t^(x - 1/2) e^-t A(x),  t = x + g - 1/2.
+  static constexpr double kG = 7.0;
+  static constexpr double kCoeff[9] = {0.99999999999980993,  676.5203681218851,     -1259.1392167224028,
+                                       771.32342877765313,   -176.61502916214059,   12.507343278686905,
+                                       -0.13857109526572012, 9.9843695780195716e-6, 1.5056327351493116e-7};
+  const double z = x - 1.0;
+  double a = kCoeff[0];
+  for (int i = 1; i < 9; ++i) a += kCoeff[i] / (z + i);
+  const double t = z + kG + 0.5;
+  return 0.5 * std::log(2.0 * kPi) + (z + 0.5) * std::log(t) - t + std::log(a);
+}
+
+double cos2s_log_norm(double s) { return log_gamma(s + 1.0) - log_gamma(s + 0.5) - std::log(2.0 * std::sqrt(kPi)); }
+
+}  // namespace detail
+
 double spreading_cos2s(double s, double theta) {
   assert(s >= 0 && "spreading_cos2s: s >= 0 required");
   // Longuet-Higgins, Cartwright & Smith (1963): D = N(s) cos^{2s}(theta/2).
   // Normalisation: int_{-pi}^{pi} cos^{2s}(theta/2) dtheta
   //   = 2 int_{-pi/2}^{pi/2} cos^{2s}(u) du = 2 sqrt(pi) Gamma(s+1/2) / Gamma(s+1),
-  // evaluated through lgamma so that large s (narrow swell) cannot overflow.
-  const double log_norm = std::lgamma(s + 1.0) - std::lgamma(s + 0.5) - std::log(2.0 * std::sqrt(kPi));
+  // evaluated in logs so that large s (narrow swell) cannot overflow.
+  const double log_norm = detail::cos2s_log_norm(s);
   const double c = std::abs(std::cos(0.5 * wrap_angle(theta)));
   if (c == 0.0) return s == 0.0 ? std::exp(log_norm) : 0.0;
   return std::exp(log_norm + 2.0 * s * std::log(c));
@@ -65,11 +87,11 @@ double spreading_hasselmann(double r, double u_over_cp, double theta) {
 }
 
 double directional_spreading(const SpectrumDesc& desc, double omega, double theta) {
-  return SpectrumEvaluator(desc).directional_spreading(omega, theta);
+  return detail::evaluator_for(desc).directional_spreading(omega, theta);
 }
 
 double swell_spreading(const SpectrumDesc& desc, double theta) {
-  return SpectrumEvaluator(desc).swell_spreading(theta);
+  return detail::evaluator_for(desc).swell_spreading(theta);
 }
 
 }  // namespace marea

@@ -3,13 +3,16 @@
 // swell, the calm sea, and validate().
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "marea/spectrum.hpp"
+#include "sim/spectrum_internal.hpp"
 
 namespace {
 
@@ -57,6 +60,14 @@ TEST(Spreading, Cos2sIntegratesToOne) {
   EXPECT_GT(spreading_cos2s(10, 0), spreading_cos2s(10, 0.3));
   EXPECT_DOUBLE_EQ(spreading_cos2s(10, 0.3), spreading_cos2s(10, -0.3));
   EXPECT_NEAR(spreading_cos2s(10, kPi), 0.0, 1e-300);
+}
+
+TEST(Spreading, LogGammaMatchesTheLibrary) {
+  // Our thread-safe Lanczos ln Gamma against std::lgamma (single thread here).
+  for (double x : {0.5, 0.75, 1.0, 1.5, 2.0, 3.7, 10.5, 41.0, 170.5, 1000.5}) {
+    EXPECT_NEAR(marea::detail::log_gamma(x), std::lgamma(x), 1e-12 * std::max(1.0, std::abs(std::lgamma(x))))
+        << "x = " << x;
+  }
 }
 
 TEST(Spreading, DonelanBannerIntegratesToOne) {
@@ -180,6 +191,38 @@ TEST(DirectionalSpectrum, PointwiseIsSTimesDTimesJacobian) {
           EXPECT_EQ(got, directional_spectrum_k(d, k * std::cos(theta), k * std::sin(theta)));
         }
       }
+}
+
+TEST(DirectionalSpectrum, FreeFunctionsNeverReturnAStaleDesc) {
+  // The free functions cache this thread's last evaluator: alternating descs,
+  // or changing one field of the same object, must give fresh values.
+  SpectrumDesc a{.wind_speed_mps = 10};
+  const SpectrumDesc b{.wind_speed_mps = 12};
+  const double fa = SpectrumEvaluator(a).directional_spectrum_k(0.3, 0.1);
+  const double fb = SpectrumEvaluator(b).directional_spectrum_k(0.3, 0.1);
+  ASSERT_NE(fa, fb);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(directional_spectrum_k(a, 0.3, 0.1), fa);
+    EXPECT_EQ(directional_spectrum_k(b, 0.3, 0.1), fb);
+  }
+  a.spreading = Spreading::cos2s;
+  EXPECT_EQ(directional_spectrum_k(a, 0.3, 0.1), SpectrumEvaluator(a).directional_spectrum_k(0.3, 0.1));
+  EXPECT_NE(directional_spectrum_k(a, 0.3, 0.1), fa);
+  // Threads with different descs at once: each gets its own values.
+  std::vector<double> got(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&got, t] {
+      const SpectrumDesc d{.wind_speed_mps = 6.0 + t};
+      double last = 0;
+      for (int i = 0; i < 2000; ++i) last = directional_spectrum_k(d, 0.5, 0.05 * (i % 3));
+      got[static_cast<size_t>(t)] = last;
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) {
+    const SpectrumDesc d{.wind_speed_mps = 6.0 + t};
+    EXPECT_EQ(got[static_cast<size_t>(t)], SpectrumEvaluator(d).directional_spectrum_k(0.5, 0.05 * (1999 % 3)));
+  }
 }
 
 TEST(Jonswap, PeakEnhancementIsGamma) {

@@ -152,6 +152,9 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
   // after the first scan can only be the real EOI.
   size_t at = 2;
   std::optional<Probe> frame;
+  bool progressive = false;
+  bool huffman[2][4] = {}, quant[4] = {};  // tables defined so far: [DC/AC][id], [id]
+  std::vector<unsigned> frame_quant;       // each frame component's quantisation table
   while (true) {
     while (at < b.size() && b[at] != 0xFF) ++at;  // tolerate junk between segments
     while (at < b.size() && b[at] == 0xFF) ++at;  // fill bytes
@@ -170,11 +173,55 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
                         "JPEG segment at byte " + std::to_string(at - 2) + " needs " + std::to_string(length) +
                             " bytes, the file ends " + std::to_string(b.size() - at) + " bytes later");
     const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    const size_t end = at + length;
     if (sof) {
       if (length < 8) return make_error("texture.corrupt", path, "JPEG frame header too short");
       frame = Probe{be16(b, at + 5), be16(b, at + 3)};
+      progressive = marker == 0xC2 || marker == 0xC6 || marker == 0xCA || marker == 0xCE;
+      frame_quant.clear();
+      for (size_t c = at + 8; c + 3 <= end && frame_quant.size() < b[at + 7]; c += 3) frame_quant.push_back(b[c + 2]);
+    } else if (marker == 0xC4) {
+      // DHT (B.2.4.2): Tc/Th, 16 code counts, then the values.
+      for (size_t t = at + 2; t < end;) {
+        if (t + 17 > end) return make_error("texture.corrupt", path, "JPEG Huffman table cut short");
+        const unsigned cls = b[t] >> 4, id = b[t] & 15;
+        size_t n = 0;
+        for (size_t k = 1; k <= 16; ++k) n += b[t + k];
+        if (cls > 1 || id > 3 || n > 256 || t + 17 + n > end)
+          return make_error("texture.corrupt", path, "JPEG Huffman table is malformed");
+        huffman[cls][id] = true;
+        t += 17 + n;
+      }
+    } else if (marker == 0xDB) {
+      // DQT (B.2.4.1): Pq/Tq, then 64 entries of 8 or 16 bits.
+      for (size_t t = at + 2; t < end;) {
+        const unsigned precision = b[t] >> 4, id = b[t] & 15;
+        const size_t n = precision == 0 ? 64 : 128;
+        if (precision > 1 || id > 3 || t + 1 + n > end)
+          return make_error("texture.corrupt", path, "JPEG quantisation table is malformed");
+        quant[id] = true;
+        t += 1 + n;
+      }
+    } else if (marker == 0xDA && frame) {
+      // SOS (B.2.3): every table the first scan and the frame use must be
+      // defined. stb_image decodes with whatever an undefined table's
+      // memory holds, which makes a damaged file decode differently from
+      // run to run.
+      const size_t count = length >= 3 ? b[at + 2] : 0;
+      if (length < 6 + 2 * count) return make_error("texture.corrupt", path, "JPEG scan header too short");
+      const unsigned spectral_start = b[at + 3 + 2 * count];
+      for (size_t c = 0; c < count; ++c) {
+        const unsigned dc = b[at + 4 + 2 * c] >> 4, ac = b[at + 4 + 2 * c] & 15;
+        const bool needs_dc = !progressive || spectral_start == 0, needs_ac = !progressive || spectral_start != 0;
+        if ((needs_dc && (dc > 3 || !huffman[0][dc])) || (needs_ac && (ac > 3 || !huffman[1][ac])))
+          return make_error("texture.corrupt", path, "JPEG scan uses a Huffman table that is never defined");
+      }
+      for (unsigned q : frame_quant)
+        if (q > 3 || !quant[q])
+          return make_error("texture.corrupt", path,
+                            "JPEG frame uses quantisation table " + std::to_string(q) + ", which is never defined");
     }
-    at += length;
+    at = end;
     if (marker == 0xDA) break;  // start of scan: entropy-coded data follows
   }
   if (!frame) return make_error("texture.corrupt", path, "JPEG has a scan but no frame header");

@@ -36,7 +36,7 @@ struct RenderArgs {
   float ior = 1.333f;
   std::string fresnel = "schlick";
   std::string reflection = "dynamic";
-  float ripple = 1.0f;
+  float ripple = 0.6f;
   std::string env;
   std::string shaders;
   std::string camera;   // "x,y,z"

@@ -55,7 +55,7 @@ struct LakeSettings {
   // Water optics.
   float ior = 1.333f;  // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)
   FresnelModel fresnel = FresnelModel::schlick;
-  float ripple_strength = 1.0f;  // 0..4; 0 = a perfect mirror, 1 = light breeze capillary ripples
+  float ripple_strength = 0.6f;  // 0..4; 0 = a perfect mirror, 1 = RMS slope 0.1 (a light breeze)
   float water_clarity_m = 4.0f;  // 0.1..100, e-folding distance of light in the water (Beer-Lambert)
   // Reflection.
   ReflectionMode reflection = ReflectionMode::dynamic_cubemap;

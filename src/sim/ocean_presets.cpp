@@ -26,7 +26,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .choppiness = 0.8,
      .swell =
          {.enabled = true, .height_m = 0.6, .period_s = 11, .direction_deg = 35, .spreading_s = 60, .peak_gamma = 7},
-     .foam_jacobian_threshold = 0.5,
+     .foam_jacobian_threshold = 0.7,
      .foam_decay_s = 2.0},
     {.id = SeaPresetId::beaufort4,
      .name = "beaufort4",
@@ -37,7 +37,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 40,
      .choppiness = 1.0,
      .swell = {},
-     .foam_jacobian_threshold = 0.5,
+     .foam_jacobian_threshold = 0.7,
      .foam_decay_s = 2.0},
     {.id = SeaPresetId::beaufort6,
      .name = "beaufort6",
@@ -48,7 +48,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 130,
      .choppiness = 1.1,
      .swell = {},
-     .foam_jacobian_threshold = 0.5,
+     .foam_jacobian_threshold = 0.7,
      .foam_decay_s = 2.5},
     {.id = SeaPresetId::beaufort8,
      .name = "beaufort8",
@@ -59,21 +59,22 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 200,
      .choppiness = 1.2,
      .swell = {},
-     .foam_jacobian_threshold = 0.5,
+     .foam_jacobian_threshold = 0.7,
      .foam_decay_s = 3.5},
 }};
 
-// Sunrise in the east, sunset in the west, both low: long air mass, so a
-// higher turbidity and a brighter exposure. Overcast: a grey, diffuse sky
+// Sunrise in the east, sunset in the west, both low: the long air mass
+// reddens and dims the sun (Preetham's T = 5 would all but extinguish it at
+// 3 deg: 0.35 klux), so clear air and a brighter exposure. Overcast: a grey, diffuse sky
 // with the sun behind the cloud deck.
 const std::array<TimeOfDayPreset, 4> kTimeOfDayPresets = {{
     {.id = TimeOfDayId::sunrise,
      .name = "sunrise",
-     .description = "sun 4 deg above the eastern horizon, clear morning air",
-     .sun_elevation_deg = 4,
+     .description = "sun 5 deg above the eastern horizon, clear morning air",
+     .sun_elevation_deg = 5,
      .sun_azimuth_deg = 90,
-     .turbidity = 3.5,
-     .exposure = 2.2,
+     .turbidity = 2.5,
+     .exposure = 1.6,
      .overcast = 0},
     {.id = TimeOfDayId::noon,
      .name = "noon",
@@ -85,11 +86,11 @@ const std::array<TimeOfDayPreset, 4> kTimeOfDayPresets = {{
      .overcast = 0},
     {.id = TimeOfDayId::sunset,
      .name = "sunset",
-     .description = "sun 2.5 deg above the western horizon, hazy evening air",
-     .sun_elevation_deg = 2.5,
+     .description = "sun 3 deg above the western horizon, clear evening air",
+     .sun_elevation_deg = 3,
      .sun_azimuth_deg = 270,
-     .turbidity = 5,
-     .exposure = 2.8,
+     .turbidity = 2.6,
+     .exposure = 1.8,
      .overcast = 0},
     {.id = TimeOfDayId::overcast,
      .name = "overcast",

@@ -1,0 +1,158 @@
+// marea/gl/ocean_renderer.hpp -- the open ocean on screen: a camera-centred
+// LOD mesh to the horizon (marea/ocean_mesh.hpp) displaced by every cascade
+// of an OceanSimulation, shaded with sky reflection, the sun as a specular
+// lobe whose width follows the sea's slope statistics, exact or Schlick
+// Fresnel, a body colour from the water's scattering, light through thin
+// crests, foam from the simulation's Jacobian, and aerial perspective; the
+// sky (Preetham, or overcast) behind it. Drawn into whatever framebuffer is
+// bound: a window or an offscreen target, same code.
+//
+// What it does NOT do: it never updates the simulation (call
+// OceanSimulation::update(t) first), never creates a window or context,
+// never reads input, never prints. No underwater view (the camera is kept
+// above the surface's mean level), no objects, no shore. It owns GL
+// objects: construct and destroy it with the context current.
+//
+// Distance handling (docs/ocean_rendering.md):
+//   * geometry: each cascade is sampled in the vertex shader at the
+//     texture LOD of the local cell and faded out where its longest
+//     wavelength is under 4 cells (gone at 2);
+//   * normals: the fragment shader sums the slopes of all cascades with
+//     mip-mapped lookups (per-pixel detail the mesh cannot carry);
+//   * roughness: what a mip level averages away, per cascade
+//     sigma_c^2 * saturate(lod ln 2 / ln(k_hi / k_lo)) (equal slope variance
+//     per octave, a k^-4 saturation range), plus the Cox & Munk (1954)
+//     mean-square slope the cascades do not hold, widens a Beckmann lobe
+//     for the sun and the sky reflection's mip: the glitter keeps its width
+//     and the horizon does not shimmer.
+//
+// Usage (a viewer's frame loop):
+//   marea::gl::ShaderLibrary shaders(log);
+//   auto sim = marea::gl::OceanSimulation::create({.ocean = preset.ocean_desc()}, shaders, log);
+//   marea::gl::OceanRenderer ocean(shaders, log);             // {} = default mesh and sky
+//   marea::gl::OceanRenderSettings s;                         // defaults documented below
+//   s.sun_elevation_deg = 8; s.fresnel = marea::gl::FresnelModel::exact;
+//   each frame:
+//     sim.update(t);
+//     glBindFramebuffer(GL_FRAMEBUFFER, 0);                   // needs a depth buffer
+//     marea::gl::OceanFrameStats st = ocean.render(camera, s, sim, t, width, height);
+//     ocean.reload_shaders_if_changed();                       // hot reload
+//
+// Errors: shader failures fall back to visible programs (program.hpp) and
+// are logged; settings out of range (NaN, ior <= 0, ...) are clamped to the
+// documented ranges and logged once per field as "ocean.setting_clamped";
+// an empty viewport is "ocean.bad_viewport" (nothing drawn); a simulation
+// without textures (default-constructed) draws a flat sea.
+// Thread safety: GL thread only.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+
+#include "marea/gl/camera.hpp"
+#include "marea/gl/ocean_simulation.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/renderer.hpp"  // FresnelModel
+#include "marea/log.hpp"
+#include "marea/ocean_mesh.hpp"
+
+namespace marea::gl {
+
+// Everything a viewer may change from frame to frame. Every field has a
+// default; ranges in the comments (values outside are clamped and logged).
+struct OceanRenderSettings {
+  // Sun and sky (Preetham et al. 1999; CIE overcast sky, Moon & Spencer 1942).
+  float sun_elevation_deg = 62.0f;  // -10..90, above the horizon
+  float sun_azimuth_deg = 180.0f;   // clockwise from north (-Z) seen from above; 90 = east (+X)
+  float turbidity = 2.5f;           // 1.7..10
+  float overcast = 0.0f;            // 0..1: 0 clear, 1 closed cloud deck (sun hidden, grey diffuse sky)
+  float exposure = 1.0f;            // 0.01..100, multiplier of the base exposure (0.08 per kcd/m^2)
+  float visibility_m = 0.0f;        // 0 = from turbidity (75 km / T); else 100..1e6 m (Koschmieder)
+  // Water optics.
+  float ior = 1.333f;  // 1.0..3.0, refractive index (air n1 = 1)
+  FresnelModel fresnel = FresnelModel::schlick;
+  // Remote-sensing reflectance of the water body per channel (R, G, B ~
+  // 650, 550, 450 nm), 1/sr: the body colour, times the downwelling
+  // irradiance. Default: clear open ocean (case 1, low chlorophyll).
+  glm::vec3 body_reflectance_per_sr{0.0004f, 0.0026f, 0.0075f};  // each 0..0.1
+  // Absorption coefficient of sea water, 1/m (Pope & Fry 1997 at 650/550/450
+  // nm plus a little dissolved matter): colours the light through crests.
+  glm::vec3 absorption_per_m{0.35f, 0.07f, 0.03f};  // each 0..10
+  float subsurface = 1.0f;                          // 0..4, strength of the light through thin crests
+  // Foam: crests breaking now plus the simulation's accumulated foam
+  // channel (which builds and decays per its FoamDesc).
+  float foam_intensity = 1.0f;  // 0..4, multiplies the foam coverage
+  float foam_albedo = 0.75f;    // 0..1, Lambertian albedo of whitewater
+  // Crests break where the Jacobian of the summed displacement (to first
+  // order 1 + sum over cascades of (J_c - 1)) falls below the threshold;
+  // coverage ramps to 1 over `softness` below it. 0.62 puts the covered
+  // fraction near Monahan's whitecap law for Beaufort 4-8 (docs).
+  float foam_jacobian_threshold = 0.62f;  // -1..1
+  float foam_softness = 0.25f;            // 0.01..2
+  // Toggles (all on = the full model; each one off shows its contribution).
+  bool draw_sky = true;
+  bool sun_specular = true;  // the sun's lobe (glitter)
+  bool sky_reflection = true;
+  bool body_colour = true;
+  bool subsurface_scattering = true;
+  bool foam = true;
+  bool aerial_perspective = true;
+  bool pixel_normals = true;         // false: geometry normals only (the mesh's detail)
+  bool unresolved_roughness = true;  // false: no slope variance moved into the lobe (shows the shimmer)
+  bool wireframe = false;            // lines over the shaded surface (debug)
+};
+
+// Fixed for the renderer's life.
+struct OceanSceneDesc {
+  OceanMeshDesc mesh = {};  // invalid fields are replaced by defaults ("ocean.bad_parameter" logged)
+  int sky_face_size = 128;  // 16..1024, RGBA16F cube maps (Preetham and the ocean's sky)
+};
+
+struct OceanFrameStats {
+  double cpu_ms = 0;      // time in render() on the CPU (submission)
+  uint64_t vertices = 0;  // distinct mesh vertices submitted (levels + skirt)
+  uint64_t triangles = 0;
+  int levels = 0;        // LOD levels drawn
+  int finest_level = 0;  // l of the finest (altitude hand-over)
+  double finest_cell_m = 0;
+  double outer_extent_m = 0;   // half-size of the outermost ring
+  double sub_cascade_mss = 0;  // Cox & Munk slope variance not held by the cascades
+  double resolved_mss = 0;     // sum of the cascades' slope variance
+  bool sky_updated = false;    // sky cube maps re-rendered (sun, air or overcast changed)
+  uint64_t frame = 0;
+};
+
+class OceanRenderer {
+ public:
+  // Builds programs, sky and mesh. Never fails: bad shaders give visible
+  // fallbacks (logged), a bad mesh desc the default mesh.
+  OceanRenderer(const ShaderLibrary& shaders, const Logger& log, const OceanSceneDesc& desc = {});
+  ~OceanRenderer();
+  OceanRenderer(OceanRenderer&&) noexcept;
+  OceanRenderer& operator=(OceanRenderer&&) noexcept;
+
+  // Draws one frame into the bound draw framebuffer, viewport (0, 0, width,
+  // height), which must have a depth buffer; clears it first. Samples the
+  // simulation's textures as they are (call sim.update(t) before). The
+  // projection is the camera's field of view with its near plane and an
+  // infinite far plane (the sea reaches the horizon); camera.far_m is not
+  // used. A camera below the surface's mean level is drawn from 0.5 m above
+  // it. time_s animates the foam's texture. Leaves the framebuffer binding.
+  OceanFrameStats render(const Camera& camera, const OceanRenderSettings& settings, const OceanSimulation& simulation,
+                         double time_s, int width, int height);
+
+  // The projection render() uses (infinite far plane).
+  static glm::mat4 projection(const Camera& camera, float aspect);
+
+  const OceanSceneDesc& desc() const;
+  bool reload_shaders_if_changed();  // true when a program was rebuilt
+  bool shaders_ok() const;           // every program built without falling back
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace marea::gl

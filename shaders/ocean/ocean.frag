@@ -1,0 +1,166 @@
+// The ocean's fragment stage: per-pixel normals from the slopes of every
+// cascade (mip-mapped), the slope variance those mips average away moved
+// into the roughness of a Beckmann lobe (sun) and of the sky lookup, Fresnel
+// between the reflected sky and the water body's colour, light through thin
+// crests, foam from the simulation's Jacobian, and aerial perspective.
+// Radiance in kcd/m^2 (the sky model's unit), irradiance in klux.
+#include "surface.glsl"
+#include "../common/optics.glsl"
+#include "../common/tonemap.glsl"
+#include "../common/lighting.glsl"
+#include "../common/noise.glsl"
+
+in vec3 v_rel;
+in vec2 v_rest;
+in float v_height;
+in vec2 v_geo_slope;
+
+uniform float u_ior = 1.333;
+uniform int u_fresnel_exact = 0;
+uniform vec3 u_body_radiance;      // water-leaving radiance of the body, Rrs * E_d, kcd/m^2
+uniform vec3 u_absorption;         // 1/m
+uniform float u_subsurface = 1.0;  // strength of the light through crests
+uniform float u_sub_mss = 0.0;     // Cox & Munk slope variance below the finest cascade
+uniform float u_hs = 1.0;          // significant wave height of the cascades, m
+uniform vec3 u_sky_irradiance;     // sky irradiance on a horizontal surface, klux
+uniform float u_sky_face = 128.0;  // texels per face of u_sky's level 0
+uniform float u_sky_lods = 7.0;    // its last mip
+uniform float u_foam_intensity = 1.0;
+uniform float u_foam_albedo = 0.75;
+uniform float u_foam_threshold = 0.62;  // summed Jacobian below which crests break
+uniform float u_foam_softness = 0.25;
+uniform float u_time = 0.0;
+uniform int u_flags = 255;         // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
+uniform int u_wire = 0;            // 1: the wireframe overlay pass
+layout(location = 0) out vec4 o_colour;
+
+bool on(int bit) { return (u_flags & bit) != 0; }
+
+// Smith masking for the Beckmann distribution, Walter et al. 2007's
+// rational fit (Eq. 27), a = 1 / (alpha tan(theta)).
+float smith_g1(float cos_t, float alpha) {
+  float c = clamp(cos_t, 1e-4, 1.0);
+  float a = c / (alpha * sqrt(max(1.0 - c * c, 1e-8)));
+  if (a >= 1.6) return 1.0;
+  return (3.535 * a + 2.181 * a * a) / (1.0 + 2.276 * a + 2.577 * a * a);
+}
+
+void main() {
+  if (u_wire != 0) {
+    o_colour = vec4(0.05, 0.05, 0.05, 1.0);
+    return;
+  }
+  vec3 world = v_rel + u_eye;
+  vec3 v = normalize(-v_rel);  // toward the eye
+  // Footprint of the pixel on the rest plane, m: the mip the hardware picks
+  // for each cascade is log2(footprint / texel).
+  float footprint = max(length(dFdx(v_rest)), length(dFdy(v_rest)));
+
+  // Slopes of all cascades, and the slope variance their mips have averaged away.
+  vec2 slope = vec2(0.0);
+  float foam = 0.0;
+  float jacobian = 1.0;  // of the summed displacement, to first order 1 + sum (J_c - 1)
+  float var_lost = 0.0;
+  float mss_resolved = 0.0;
+  for (int c = 0; c < u_cascades; ++c) {
+    vec4 sf = texture(u_slope_foam, cascade_uv(v_rest, c));
+    slope += sf.xy;
+    foam += sf.w;
+    jacobian += sf.z - 1.0;
+    // Equal slope variance per octave of k (k^-4 saturation range): a mip
+    // level lod has lost the top lod ln 2 of the band's ln(k_hi / k_lo).
+    float lod = cascade_lod(c, footprint);
+    var_lost += u_slope_var[c] * clamp(lod * 0.693147 / max(u_log_band[c], 1e-3), 0.0, 1.0);
+    mss_resolved += u_slope_var[c];
+  }
+  if (!on(64)) {
+    // Geometry normals only: everything the mesh does not carry is missing.
+    slope = v_geo_slope;
+  }
+  float var_unresolved = on(128) ? var_lost + u_sub_mss : 0.0;
+  // Beckmann alpha^2 = mean-square slope (both axes); the floor keeps the
+  // sun's own 0.27 deg disc and avoids a singular lobe.
+  float alpha2 = max(var_unresolved, 2e-4);
+  float alpha = sqrt(alpha2);
+
+  vec3 n = normalize(vec3(-slope.x, 1.0, -slope.y));
+  // A normal tilted away from the eye would show the back of a wave.
+  float ndv = dot(n, v);
+  if (ndv < 0.02) {
+    n = normalize(n + (0.02 - ndv) * v);
+    ndv = dot(n, v);
+  }
+  ndv = max(ndv, 1e-3);
+  float fresnel = fresnel_term(ndv, 1.0, u_ior, u_fresnel_exact);
+
+  // Sky reflection along the reflected ray, blurred by the unresolved
+  // roughness: the lobe's cone is ~2 alpha wide after reflection; a level-0
+  // texel spans (pi / 2) / face radians.
+  vec3 l_sky = vec3(0.0);
+  if (on(2)) {
+    vec3 r = reflect(-v, n);
+    r.y = max(r.y, 0.01);  // a ray into the sea would see another wave's sky
+    float lod = clamp(log2(2.0 * alpha * u_sky_face / 1.5708), 0.0, u_sky_lods);
+    l_sky = textureLod(u_sky, normalize(r), lod).rgb;
+  }
+
+  // The sun: Cook-Torrance with the Beckmann distribution whose variance is
+  // the unresolved slope variance (Cox & Munk's glitter statistics).
+  vec3 l_sun = vec3(0.0);
+  if (on(1) && u_sun_dir.y > -0.01) {
+    vec3 h = normalize(u_sun_dir + v);
+    float ndl = dot(n, u_sun_dir), ndh = dot(n, h);
+    if (ndl > 0.0 && ndh > 0.0) {
+      float c2 = ndh * ndh;
+      float tan2 = (1.0 - c2) / c2;
+      float d = exp(-tan2 / alpha2) / (PI * alpha2 * c2 * c2);
+      float g = smith_g1(ndv, alpha) * smith_g1(ndl, alpha);
+      float f_sun = fresnel_term(max(dot(v, h), 0.0), 1.0, u_ior, u_fresnel_exact);
+      // L = E_sun BRDF cos = E_sun F D G / (4 n.v).
+      l_sun = u_sun_irradiance * (f_sun * d * g / (4.0 * ndv));
+    }
+  }
+
+  // Light from the water body (what is refracted back out), scaled by the
+  // transmission relative to nadir's.
+  vec3 l_body = on(4) ? u_body_radiance * (1.0 - fresnel) / 0.98 : vec3(0.0);
+
+  // Light through thin crests: tall parts of the wave seen against the sun
+  // (forward scattering through ~1-2 m of water, coloured by Beer-Lambert
+  // absorption), plus some on the crest faces turned toward the sun.
+  vec3 l_sss = vec3(0.0);
+  if (on(8)) {
+    float crest = clamp(v_height / max(0.35 * u_hs, 0.05), 0.0, 1.0);
+    vec3 sun_h = normalize(vec3(u_sun_dir.x, 0.0, u_sun_dir.z) + vec3(1e-5, 0.0, 0.0));
+    float toward_sun = pow(clamp(dot(-v, sun_h), 0.0, 1.0), 4.0);   // eye looks toward the sun
+    float facing = clamp(dot(normalize(vec3(n.x, 0.0, n.z) + vec3(1e-5, 0.0, 0.0)), sun_h), 0.0, 1.0);
+    float low_sun = 1.0 - clamp(u_sun_dir.y, 0.0, 1.0);           // grazing light crosses the crest
+    float path_m = mix(2.5, 1.0, crest);
+    vec3 transmit = exp(-u_absorption * path_m);
+    float w = crest * crest * (toward_sun * (0.6 + 0.4 * low_sun) + 0.25 * facing) * (1.0 - fresnel);
+    vec3 e_in = u_sun_irradiance * clamp(u_sun_dir.y + 0.15, 0.0, 1.0) + 0.3 * u_sky_irradiance;
+    l_sss = u_subsurface * 0.012 * w * transmit * e_in;
+  }
+
+  vec3 l = fresnel * l_sky + l_body + l_sss + l_sun;
+
+  // Foam: the simulation's accumulated coverage, broken into patches by
+  // two octaves of noise near the eye (faded to their mean where a pixel
+  // covers them), Lambertian whitewater lit by the sun and the sky.
+  if (on(16)) {
+    // Crests breaking now (the summed surface crowds: J below the threshold)
+    // plus what the simulation has accumulated and not yet decayed.
+    float crest = clamp((u_foam_threshold - jacobian) / u_foam_softness, 0.0, 1.0);
+    float coverage = clamp((foam + crest) * u_foam_intensity, 0.0, 1.0);
+    float detail = clamp(footprint / 0.5, 0.0, 1.0);
+    float pattern = mix(fbm3(v_rest * 1.3 + vec2(0.07, 0.03) * u_time), 0.5, detail);
+    float f = smoothstep(0.15, 0.85, coverage * (0.55 + 0.9 * pattern));
+    f = max(f, coverage * detail);  // far away: the mean coverage
+    vec3 n_foam = normalize(n + vec3(0.0, 1.0, 0.0));
+    vec3 l_foam = shade_lambert(vec3(u_foam_albedo), n_foam, 1.0);
+    l = mix(l, l_foam, clamp(f, 0.0, 1.0));
+  }
+
+  if (on(32)) l = aerial_perspective(l, world);
+  o_colour = encode_output(l);
+}

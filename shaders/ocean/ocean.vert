@@ -1,0 +1,57 @@
+// The ocean's vertex stage: a vertex of the LOD lattice (marea/ocean_mesh.hpp)
+// placed on its level, geomorphed toward the next coarser level with the
+// distance from the camera (the CPU twin is marea::morph_vertex, whose tests
+// prove the ring borders meet exactly), then displaced by every cascade
+// whose waves the local cell can carry: P = (x + lambda Dx, h, z + lambda Dz).
+#include "surface.glsl"
+layout(location = 0) in vec3 a_lattice;  // i, j (0..4M), far (1 = the skirt's far ring)
+
+uniform mat4 u_view_proj_rel;  // projection * view with the camera at the origin (camera-relative rendering)
+uniform vec3 u_eye;            // camera, world m
+uniform vec2 u_centre;         // the level's snapped centre, world m
+uniform float u_cell;          // the level's cell, m
+uniform float u_half2;         // 2M: lattice coordinate of the centre
+uniform float u_morph_start;   // m, Chebyshev distance where the morph starts
+uniform float u_morph_end;     // m, where the vertex has become the coarser level's
+uniform float u_alt_morph;     // floor on the morph (finest level at altitude), 0..1
+uniform float u_skirt_scale;   // far ring distance, in lattice half-extents
+
+out vec3 v_rel;        // displaced position relative to the eye, m
+out vec2 v_rest;       // rest position (x0, z0), world m: where the fragment stage samples
+out float v_height;    // displaced height h, m
+out vec2 v_geo_slope;  // slopes carried by the geometry (the cascades it keeps)
+
+void main() {
+  vec2 g = a_lattice.xy;
+  // Morph factor from the Chebyshev distance of the unmorphed rest position.
+  vec2 rest0 = u_centre + (g - u_half2) * u_cell;
+  vec2 dcam = abs(rest0 - u_eye.xz);
+  float m = clamp((max(dcam.x, dcam.y) - u_morph_start) / (u_morph_end - u_morph_start), 0.0, 1.0);
+  m = max(m, u_alt_morph);
+  // Odd lattice coordinates slide toward the even neighbour below.
+  vec2 gm = g - 2.0 * fract(g * 0.5) * m;
+  vec2 rest = u_centre + (gm - u_half2) * u_cell;
+  float cell = u_cell * (1.0 + m);  // continuous across level borders
+  if (a_lattice.z > 0.5) {
+    // The skirt's far ring: flat, far beyond the last ring (toward the horizon).
+    rest = u_centre + (g - u_half2) * (u_cell * u_skirt_scale);
+    cell = 1e9;
+  }
+  vec3 p = vec3(rest.x, 0.0, rest.y);
+  vec2 slope = vec2(0.0);
+  for (int c = 0; c < u_cascades; ++c) {
+    float w = geometry_weight(c, cell);
+    if (w <= 0.0) continue;
+    // Mip level of the local cell: the texture filters out waves shorter
+    // than the cell before the fade removes the whole cascade.
+    float lod = cascade_lod(c, cell);
+    vec3 uv = cascade_uv(rest, c);
+    p += w * textureLod(u_displacement, uv, lod).xyz;
+    slope += w * textureLod(u_slope_foam, uv, lod).xy;
+  }
+  v_rest = rest;
+  v_height = p.y;
+  v_geo_slope = slope;
+  v_rel = p - u_eye;
+  gl_Position = u_view_proj_rel * vec4(v_rel, 1.0);
+}

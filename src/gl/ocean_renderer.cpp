@@ -1,0 +1,295 @@
+// OceanRenderer: sky, then the LOD mesh displaced by the simulation's
+// cascades and shaded (shaders/ocean/*), into whatever framebuffer is bound.
+#include "marea/gl/ocean_renderer.hpp"
+
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "gl_util.hpp"
+#include "marea/gl/ocean_mesh.hpp"
+#include "marea/gl/sky.hpp"
+#include "marea/sky_model.hpp"
+#include "marea/spectrum.hpp"
+#include "ocean_renderer_sky.hpp"
+
+namespace marea::gl {
+namespace {
+
+// Display value per kcd/m^2 at exposure 1 (as the lake scene's).
+constexpr float kBaseExposure = 0.08f;
+constexpr float kMinEyeHeight = 0.5f;  // m above the mean level
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+struct OceanRenderer::Impl {
+  Logger log;
+  OceanSceneDesc desc;
+  Sky sky;
+  OceanSky ocean_sky;
+  OceanMeshBuffers mesh;
+  Program program;
+  uint64_t frame = 0;
+  std::set<std::string> clamp_logged;
+
+  Impl(const ShaderLibrary& shaders, const Logger& l, const OceanSceneDesc& d)
+      : log(l),
+        desc(sanitize(d, l)),
+        sky(shaders, l, desc.sky_face_size),
+        ocean_sky(shaders, l, desc.sky_face_size),
+        mesh(desc.mesh) {
+    program = Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}},
+                             shaders, l);
+  }
+
+  static OceanSceneDesc sanitize(OceanSceneDesc d, const Logger& l) {
+    if (const Result<void> ok = validate(d.mesh); !ok) {
+      l.error("ocean.bad_parameter", ok.error().message + "; using the default mesh");
+      d.mesh = OceanMeshDesc{};
+    }
+    d.sky_face_size = std::clamp(d.sky_face_size, 16, 1024);
+    return d;
+  }
+
+  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
+  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
+    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
+    if (c != v && clamp_logged.insert(field).second)
+      log.warning("ocean.setting_clamped", std::string("OceanRenderSettings::") + field + " = " + std::to_string(v) +
+                                               " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
+                                               "; using " + std::to_string(c));
+    return c;
+  }
+  glm::vec3 clamp_setting(const char* field, glm::vec3 v, float lo, float hi, glm::vec3 def) {
+    for (int i = 0; i < 3; ++i) v[i] = clamp_setting(field, v[i], lo, hi, def[i]);
+    return v;
+  }
+};
+
+OceanRenderer::OceanRenderer(const ShaderLibrary& shaders, const Logger& log, const OceanSceneDesc& desc)
+    : impl_(std::make_unique<Impl>(shaders, log, desc)) {}
+OceanRenderer::~OceanRenderer() = default;
+OceanRenderer::OceanRenderer(OceanRenderer&&) noexcept = default;
+OceanRenderer& OceanRenderer::operator=(OceanRenderer&&) noexcept = default;
+
+const OceanSceneDesc& OceanRenderer::desc() const { return impl_->desc; }
+
+bool OceanRenderer::reload_shaders_if_changed() {
+  bool any = impl_->sky.reload_if_changed();
+  if (any) impl_->ocean_sky.invalidate();
+  if (impl_->ocean_sky.reload_if_changed()) any = true;
+  if (impl_->program.reload_if_changed()) any = true;
+  return any;
+}
+
+bool OceanRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->ocean_sky.ok() && impl_->program.ok(); }
+
+glm::mat4 OceanRenderer::projection(const Camera& camera, float aspect) {
+  const float near_m = std::isfinite(camera.near_m) ? std::clamp(camera.near_m, 1e-3f, 100.0f) : 0.1f;
+  const float fov = std::isfinite(camera.fov_y_deg) ? std::clamp(camera.fov_y_deg, 1.0f, 170.0f) : 55.0f;
+  return glm::infinitePerspective(glm::radians(fov), aspect, near_m);
+}
+
+OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRenderSettings& in,
+                                      const OceanSimulation& sim, double time_s, int width, int height) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  OceanFrameStats stats;
+  stats.frame = ++s.frame;
+  if (width < 1 || height < 1) {
+    s.log.error("ocean.bad_viewport", "render() viewport " + std::to_string(width) + "x" + std::to_string(height) +
+                                          " is empty; nothing drawn");
+    return stats;
+  }
+  // Settings, clamped to their documented ranges.
+  OceanRenderSettings st = in;
+  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, 62);
+  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, 180);
+  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, 2.5f);
+  st.overcast = s.clamp_setting("overcast", in.overcast, 0, 1, 0);
+  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, 1);
+  if (in.visibility_m != 0.0f) st.visibility_m = s.clamp_setting("visibility_m", in.visibility_m, 100, 1e6f, 25000);
+  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, 1.333f);
+  st.body_reflectance_per_sr = s.clamp_setting("body_reflectance_per_sr", in.body_reflectance_per_sr, 0, 0.1f,
+                                               OceanRenderSettings{}.body_reflectance_per_sr);
+  st.absorption_per_m =
+      s.clamp_setting("absorption_per_m", in.absorption_per_m, 0, 10, OceanRenderSettings{}.absorption_per_m);
+  st.subsurface = s.clamp_setting("subsurface", in.subsurface, 0, 4, 1);
+  st.foam_intensity = s.clamp_setting("foam_intensity", in.foam_intensity, 0, 4, 1);
+  st.foam_albedo = s.clamp_setting("foam_albedo", in.foam_albedo, 0, 1, 0.75f);
+  st.foam_jacobian_threshold = s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, 0.62f);
+  st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, 0.25f);
+  if (!std::isfinite(time_s)) time_s = 0;
+  Camera camera = camera_in;
+  if (!std::isfinite(camera.position.x) || !std::isfinite(camera.position.y) || !std::isfinite(camera.position.z))
+    camera.position = glm::vec3(0, 10, 0);
+  camera.position.y = std::max(camera.position.y, kMinEyeHeight);
+
+  // Sky: Preetham cube map, then the ocean's (overcast blend, sea below the horizon).
+  const bool preetham_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
+                                              .sun_azimuth_deg = st.sun_azimuth_deg,
+                                              .turbidity = st.turbidity,
+                                              .ground_albedo = 0.2});
+  const PreethamSky& model = s.sky.model();
+  stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, preetham_updated) || preetham_updated;
+  const glm::dvec3 sun_dir = model.sun_direction();
+  const double clear = 1.0 - static_cast<double>(st.overcast);
+  // Light reaching the sea: the direct sun is cut by the cloud deck; the
+  // overcast sky's own light is what OceanSky put in the cube map.
+  const glm::dvec3 e_sun = model.sun_irradiance() * clear;
+  const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
+  const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
+
+  // Frame set-up.
+  glViewport(0, 0, width, height);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_FRAMEBUFFER_SRGB);          // shaders encode sRGB themselves
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
+  glClearColor(0, 0, 0, 1);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const glm::mat4 view = camera.view(), proj = projection(camera, aspect);
+  const float exposure = st.exposure * kBaseExposure;
+  // The sky pass inverts its projection at the far plane: give it a finite one.
+  Camera sky_camera = camera;
+  sky_camera.near_m = 0.1f;
+  sky_camera.far_m = 100.0f;
+  sky_camera.fov_y_deg = std::isfinite(camera.fov_y_deg) ? std::clamp(camera.fov_y_deg, 1.0f, 170.0f) : 55.0f;
+  const glm::mat4 sky_proj = sky_camera.projection(aspect);
+  if (st.draw_sky)
+    s.sky.draw(view, sky_proj,
+               {.environment = s.ocean_sky.cubemap(),
+                .environment_scale = 1.0f,
+                .sun_disc = st.overcast < 0.5f,
+                .display = true,
+                .exposure = exposure,
+                .sun_disc_radius_deg = 0.6f});
+
+  // Mesh layout for this camera.
+  const OceanMeshDesc& md = s.mesh.desc();
+  const OceanMeshLayout layout = ocean_mesh_layout(md, camera.position.x, camera.position.y, camera.position.z);
+  stats.vertices = layout.vertices;
+  stats.triangles = layout.triangles;
+  stats.levels = static_cast<int>(layout.levels.size());
+  stats.finest_level = layout.levels.front().level;
+  stats.finest_cell_m = layout.levels.front().cell_m;
+  stats.outer_extent_m = layout.outer_half_extent_m;
+
+  // Per-frame uniforms.
+  const Program& p = s.program;
+  p.use();
+  glm::mat4 view_rot = view;
+  view_rot[3] = glm::vec4(0, 0, 0, 1);  // camera-relative: positions arrive as P - eye
+  p.set("u_view_proj_rel", proj * view_rot);
+  p.set("u_eye", camera.position);
+  p.set("u_half2", 2.0f * static_cast<float>(md.ring_half_cells));
+  p.set("u_skirt_scale", static_cast<float>(md.skirt_scale));
+  const bool have_textures = sim.displacement().id() != 0 && sim.slope_foam().id() != 0;
+  const int cascades = have_textures ? std::min(sim.cascade_count(), 8) : 0;
+  const int n = std::max(sim.resolution(), 1);
+  p.set("u_cascades", cascades);
+  p.set("u_resolution", static_cast<float>(n));
+  p.set("u_max_lod", static_cast<float>(std::log2(static_cast<double>(n))));
+  double m0 = 0;
+  for (int c = 0; c < cascades; ++c) {
+    const double patch = sim.patch_size_m(c);
+    double k_lo = 2 * kPi / patch, k_hi = kPi * n / patch;
+    if (const Ocean* o = sim.ocean(); o && c < o->cascade_count()) {
+      k_lo = std::max(o->band(c).k_min_rad_per_m, 2 * kPi / patch);
+      k_hi = std::max(o->band(c).k_max_rad_per_m, k_lo * 1.0001);
+    }
+    auto element = [c](const char* array) {
+      char name[48];
+      std::snprintf(name, sizeof name, "%s[%d]", array, c);
+      return std::string(name);
+    };
+    p.set(element("u_inv_patch"), static_cast<float>(1.0 / patch));
+    p.set(element("u_texel_m"), static_cast<float>(patch / n));
+    p.set(element("u_longest_m"), static_cast<float>(2 * kPi / k_lo));
+    p.set(element("u_slope_var"), static_cast<float>(sim.slope_variance(c)));
+    p.set(element("u_log_band"), static_cast<float>(std::log(k_hi / k_lo)));
+    stats.resolved_mss += sim.slope_variance(c);
+    m0 += sim.height_variance_m2(c);
+  }
+  // Cox & Munk's clean-surface mean-square slope is the whole sea's; what
+  // the cascades do not hold is the sub-cascade (capillary) band.
+  const double wind = sim.ocean() ? sim.ocean()->desc().spectrum.wind_speed_mps : 0.0;
+  stats.sub_cascade_mss = std::max(cox_munk_mean_square_slope(wind) - stats.resolved_mss, 0.0);
+  p.set("u_sub_mss", static_cast<float>(stats.sub_cascade_mss));
+  p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
+  p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement().id());
+  p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam().id());
+  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
+  p.set("u_sky_face", static_cast<float>(s.ocean_sky.face_size()));
+  p.set("u_sky_lods", static_cast<float>(s.ocean_sky.mip_levels() - 1));
+  p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
+  p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
+  p.set("u_sun_dir", glm::vec3(sun_dir));
+  p.set("u_sun_irradiance", glm::vec3(e_sun));
+  p.set("u_sky_irradiance", glm::vec3(e_sky));
+  p.set("u_ior", st.ior);
+  p.set("u_fresnel_exact", st.fresnel == FresnelModel::exact ? 1 : 0);
+  // Water-leaving radiance L_w = Rrs E_d (the definition of the remote-sensing reflectance).
+  p.set("u_body_radiance", glm::vec3(glm::dvec3(st.body_reflectance_per_sr) * e_down));
+  p.set("u_absorption", st.absorption_per_m);
+  p.set("u_subsurface", st.subsurface);
+  p.set("u_foam_intensity", st.foam_intensity);
+  p.set("u_foam_albedo", st.foam_albedo);
+  p.set("u_foam_threshold", st.foam_jacobian_threshold);
+  p.set("u_foam_softness", st.foam_softness);
+  p.set("u_time", static_cast<float>(std::fmod(time_s, 3600.0)));
+  const int flags = (st.sun_specular ? 1 : 0) | (st.sky_reflection ? 2 : 0) | (st.body_colour ? 4 : 0) |
+                    (st.subsurface_scattering ? 8 : 0) | (st.foam ? 16 : 0) | (st.aerial_perspective ? 32 : 0) |
+                    (st.pixel_normals ? 64 : 0) | (st.unresolved_roughness ? 128 : 0);
+  p.set("u_flags", flags);
+  p.set("u_display", 1);
+  p.set("u_exposure", exposure);
+
+  // Draw every level, finest first (front to back for early depth rejection), then the skirt.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glBindVertexArray(s.mesh.vertex_array());
+  const OceanMeshGeometry& g = s.mesh.geometry();
+  auto draw_all = [&] {
+    for (const OceanMeshLevel& lv : layout.levels) {
+      p.set("u_centre", glm::vec2(static_cast<float>(lv.centre_x_m), static_cast<float>(lv.centre_z_m)));
+      p.set("u_cell", static_cast<float>(lv.cell_m));
+      p.set("u_morph_start", static_cast<float>(lv.morph_start_m));
+      p.set("u_morph_end", static_cast<float>(lv.morph_end_m));
+      p.set("u_alt_morph", static_cast<float>(lv.altitude_morph));
+      s.mesh.draw(lv.full ? g.full : g.ring[static_cast<size_t>(lv.parity)]);
+    }
+    s.mesh.draw(g.skirt);  // with the outermost level's uniforms
+  };
+  p.set("u_wire", 0);
+  draw_all();
+  if (st.wireframe) {
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);
+    p.set("u_wire", 1);
+    draw_all();
+    p.set("u_wire", 0);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  glBindVertexArray(0);
+  glDepthFunc(GL_LESS);
+
+  stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+}  // namespace marea::gl

@@ -1,0 +1,81 @@
+// The ocean scene's sky cube map: Preetham blended toward the CIE overcast
+// sky, the sea below the horizon (see ocean_renderer_sky.hpp).
+#include "ocean_renderer_sky.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "gl_util.hpp"
+
+namespace marea::gl {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// A closed stratus deck transmits roughly a quarter to a third of the clear
+// day's global illuminance (e.g. Kasten & Czeplak 1980: ~0.25-0.35 at 8/8
+// cloud for stratus/stratocumulus); we take 0.3.
+constexpr double kOvercastTransmittance = 0.3;
+// Overcast daylight is close to neutral, slightly blue; luminance ~1.
+const glm::vec3 kOvercastTint(0.96f, 1.0f, 1.08f);
+
+double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+
+}  // namespace
+
+OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_size) : log_(log) {
+  face_size_ = std::clamp(face_size, 16, 1024);
+  levels_ = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(face_size_))));
+  cubemap_ = detail::make_float_cubemap(face_size_, levels_);
+  GLuint id = 0;
+  glCreateFramebuffers(1, &id);
+  fbo_ = GlObject(id, GlObjectKind::framebuffer);
+  vao_ = detail::make_vertex_array();
+  program_ = Program::build(
+      {.name = "ocean_sky", .stages = {"sky/fullscreen.vert", "ocean/sky_capture.frag"}, .defines = {}}, shaders, log);
+}
+
+bool OceanSky::update(const Sky& sky, float overcast, bool force) {
+  if (valid_ && !force && overcast == overcast_) return false;
+  valid_ = true;
+  overcast_ = overcast;
+  // The overcast sky carries the daylight that gets through the deck:
+  // E = tau (E_sun sin(elevation) + E_sky), Lz = 9 E / (7 pi).
+  const PreethamSky& m = sky.model();
+  const glm::dvec3 e_clear = m.sun_irradiance() * std::max(m.sun_direction().y, 0.0) + m.sky_irradiance();
+  const double e = kOvercastTransmittance * luminance(e_clear);
+  const double lz = 9.0 * e / (7.0 * kPi);
+  overcast_irradiance_ = glm::dvec3(kOvercastTint) * e;
+
+  detail::FramebufferScope keep;
+  const GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glViewport(0, 0, face_size_, face_size_);
+  program_.use();
+  program_.set_texture("u_clear", 0, GL_TEXTURE_CUBE_MAP, sky.cubemap());
+  program_.set("u_overcast", overcast);
+  program_.set("u_overcast_zenith", static_cast<float>(lz));
+  program_.set("u_overcast_tint", kOvercastTint);
+  const auto views = detail::cube_face_views(glm::vec3(0));
+  const glm::mat4 proj = detail::cube_face_projection(0.1f, 10.0f);
+  glBindVertexArray(vao_.id());
+  for (int face = 0; face < 6; ++face) {
+    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, cubemap_.id(), 0, face);
+    program_.set("u_inv_view_proj", glm::inverse(proj * views[static_cast<size_t>(face)]));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  glBindVertexArray(0);
+  glGenerateTextureMipmap(cubemap_.id());
+  if (depth) glEnable(GL_DEPTH_TEST);
+  return true;
+}
+
+bool OceanSky::reload_if_changed() {
+  const bool r = program_.reload_if_changed();
+  if (r) valid_ = false;
+  return r;
+}
+
+}  // namespace marea::gl

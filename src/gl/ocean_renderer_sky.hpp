@@ -1,0 +1,44 @@
+// The ocean scene's sky cube map (internal to marea::gl): the Preetham cube
+// map of a Sky blended toward the CIE overcast sky by the cloud cover, the
+// lower hemisphere replaced by a dim horizon (the sea lies below it), with
+// mipmaps for rough reflections and ambient light (shaders/ocean/sky_capture.frag).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "marea/gl/gl_object.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/sky.hpp"
+#include "marea/log.hpp"
+
+namespace marea::gl {
+
+class OceanSky {
+ public:
+  OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_size);
+
+  // Re-renders when the overcast changed, `force` is set, or on the first
+  // call; returns true when it did. Leaves framebuffer state as found.
+  bool update(const Sky& sky, float overcast, bool force);
+  void invalidate() { valid_ = false; }
+  // Irradiance on a horizontal surface under the fully overcast sky, klux
+  // (7 pi / 9 Lz for the Moon & Spencer distribution), as last rendered.
+  glm::dvec3 overcast_irradiance() const { return overcast_irradiance_; }
+
+  unsigned cubemap() const { return cubemap_.id(); }
+  int face_size() const { return face_size_; }
+  int mip_levels() const { return levels_; }
+  bool reload_if_changed();
+  bool ok() const { return program_.ok(); }
+
+ private:
+  Logger log_;
+  int face_size_ = 128, levels_ = 1;
+  GlObject cubemap_, fbo_, vao_;
+  Program program_;
+  bool valid_ = false;
+  float overcast_ = -1;
+  glm::dvec3 overcast_irradiance_{0};
+};
+
+}  // namespace marea::gl

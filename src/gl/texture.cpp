@@ -182,7 +182,14 @@ Texture Texture::fallback_cubemap() {
 
 Texture Texture::from_image(const Image& image, const std::string& name, const Logger& log,
                             const TextureOptions& options) {
-  assert(image.width > 0 && image.height > 0 && "Texture::from_image of an empty image");
+  if (image.width <= 0 || image.height <= 0)
+    return failed(log,
+                  Error{"texture.zero_size", "image '" + name + "': size " + std::to_string(image.width) + "x" +
+                                                 std::to_string(image.height)},
+                  false);
+  assert((image.is_float ? image.rgba32f.size() : image.rgba8.size()) ==
+             size_t(image.width) * size_t(image.height) * 4 &&
+         "Texture::from_image: pixel vector does not hold width*height*4 values");
   const int max_size = gl_int(GL_MAX_TEXTURE_SIZE);
   if (image.width > max_size || image.height > max_size)
     return failed(log,
@@ -230,6 +237,10 @@ Texture Texture::cubemap_from_images(const std::array<Image, 6>& faces, const st
     const std::string who =
         std::string("cubemap face ") + kCubeFaceAxes[f] + " (" + kCubeFaceNames[f] + ") '" + names[f] + "'";
     const std::string size = std::to_string(face.width) + "x" + std::to_string(face.height);
+    if (face.width <= 0 || face.height <= 0)
+      return failed(log, Error{"texture.zero_size", who + ": size " + size}, true);
+    assert((face.is_float ? face.rgba32f.size() : face.rgba8.size()) == size_t(face.width) * size_t(face.height) * 4 &&
+           "Texture::cubemap_from_images: pixel vector does not hold width*height*4 values");
     if (face.width != face.height)
       return failed(
           log, Error{"texture.cube_face_not_square", who + ": not square (" + size + "); cube faces must be square"},
@@ -270,8 +281,8 @@ Texture Texture::cubemap_from_images(const std::array<Image, 6>& faces, const st
   }
   if (levels > 1) glGenerateTextureMipmap(tex.id());
   set_sampling(tex.id(), GL_TEXTURE_CUBE_MAP, levels, options);
-  log.debug("texture.loaded", "cubemap '" + names[0] + "'...: faces " + std::to_string(first.width) + "^2 " +
-                                  kind_of(first) + ", " + std::to_string(levels) + " mip levels");
+  log.debug("texture.loaded", "cubemap from '" + names[0] + "' and 5 more faces: " + std::to_string(first.width) +
+                                  "^2 " + kind_of(first) + ", " + std::to_string(levels) + " mip levels");
   return Texture(std::move(tex), GL_TEXTURE_CUBE_MAP, first.width, first.width, false, std::nullopt);
 }
 

@@ -337,6 +337,16 @@ TEST_F(TextureGLTest, BadCubeFaceCorruptNamesTheFace) {
              true);
 }
 
+TEST_F(TextureGLTest, BadGeneratedEmptyImages) {
+  expect_bad(Texture::from_image(Image{}, "generated", logger()), "texture.zero_size", "generated", "size 0x0");
+  captured.entries.clear();
+  std::array<Image, 6> faces;
+  for (auto& f : faces) f = solid_float(4, 4, 1, 1, 1);
+  faces[2] = Image{};
+  expect_bad(Texture::cubemap_from_images(faces, {"a", "b", "c", "d", "e", "f"}, logger()), "texture.zero_size",
+             "cubemap face +Y (py) 'c'", "size 0x0", true);
+}
+
 TEST_F(TextureGLTest, FallbackCubemapIsGreyMagenta) {
   Texture cube = Texture::fallback_cubemap();
   EXPECT_TRUE(cube.fallback());

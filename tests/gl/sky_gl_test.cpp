@@ -62,7 +62,7 @@ TEST_F(SkyGLTest, CubeMapMatchesTheCpuModelOnEveryTexel) {
         const float* p = &texels[((static_cast<size_t>(f) * n + j) * n + i) * 4];
         const glm::dvec3 want = cpu.radiance(texel_direction(f, i, j, n));
         for (int c = 0; c < 3; ++c) {
-          const double rel = std::abs(p[c] - want[c]) / std::max(want[c], 0.05);
+          const double rel = std::abs(static_cast<double>(p[c]) - want[c]) / std::max(want[c], 0.05);
           max_rel = std::max(max_rel, rel);
         }
       }

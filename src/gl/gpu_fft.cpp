@@ -41,6 +41,12 @@ Result<GpuFft> GpuFft::create(int n, const ShaderLibrary& shaders, const Logger&
   return fft;
 }
 
+bool GpuFft::reload_if_changed() {
+  const bool h = horizontal_.reload_if_changed();
+  const bool v = vertical_.reload_if_changed();
+  return h || v;
+}
+
 void GpuFft::inverse_2d(unsigned data, unsigned scratch, int layers) const {
   const GLuint groups_x = static_cast<GLuint>((n_ / 2 + 7) / 8);
   const GLuint groups_y = static_cast<GLuint>((n_ + 7) / 8);

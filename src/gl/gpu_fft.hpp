@@ -28,6 +28,9 @@ class GpuFft {
   // between stages and before returning.
   void inverse_2d(unsigned data, unsigned scratch, int layers) const;
 
+  // Hot reload of both stage programs; true when one was rebuilt.
+  bool reload_if_changed();
+
   int n() const { return n_; }
   int stages() const { return log2n_; }
 

@@ -226,6 +226,15 @@ void OceanSimulation::reset_foam() {
   if (impl_->path == OceanSimPath::gpu_compute) detail::gpu_reset_foam(*impl_);
   if (impl_->path == OceanSimPath::cpu_upload) detail::cpu_reset_foam(*impl_);
 }
+bool OceanSimulation::reload_shaders_if_changed() {
+  if (impl_->path != OceanSimPath::gpu_compute || !impl_->gpu) return false;
+  detail::GpuSim& g = *impl_->gpu;
+  bool any = false;
+  for (Program* p : {&g.evolve, &g.foam, &g.pack}) any = p->reload_if_changed() || any;
+  any = g.fft->reload_if_changed() || any;
+  return any;
+}
+
 const Ocean* OceanSimulation::ocean() const { return impl_->ocean.get(); }
 Ocean* OceanSimulation::ocean() { return impl_->ocean.get(); }
 

@@ -9,6 +9,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -342,6 +343,49 @@ TEST_F(OceanSimulationGLTest, BrokenComputeShaderFallsBackToCpuUpload) {
   const FieldErrors e = compare_with_cpu(sim, 1.0, 0);
   EXPECT_EQ(e.worst(), 0.0);
   std::filesystem::remove_all(dir);
+}
+
+TEST_F(OceanSimulationGLTest, ComputeShadersHotReloadAndKeepTheLastGoodProgram) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(MAREA_TEST_OUTPUT_DIR) / "ocean_sim_reload";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "ocean_sim");
+  const fs::path foam_file = dir / "ocean_sim" / "foam.comp";
+  fs::copy_file(fs::path(MAREA_SOURCE_DIR) / "shaders" / "ocean_sim" / "foam.comp", foam_file);
+  marea::gl::ShaderLibrary lib(logger());
+  lib.set_override_dir(dir);
+  OceanSimulation sim = OceanSimulation::create(exact_desc(OceanSimPath::gpu_compute), lib, logger());
+  ASSERT_EQ(sim.path(), OceanSimPath::gpu_compute) << captured.dump();
+  EXPECT_FALSE(sim.reload_shaders_if_changed());
+
+  auto rewrite = [&](const std::string& text) {
+    const auto before = fs::last_write_time(foam_file);
+    std::ofstream(foam_file, std::ios::trunc) << text;
+    fs::last_write_time(foam_file, before + std::chrono::seconds(2));
+  };
+  auto foam_values = [&] {
+    const std::vector<float> t = read_rgba(sim.slope_foam());
+    std::vector<float> a;
+    for (size_t i = 3; i < t.size(); i += 4) a.push_back(t[i]);
+    return a;
+  };
+  // A foam pass that paints 0.5 everywhere: visible after the reload.
+  rewrite(
+      "#include \"common.glsl\"\nlayout(local_size_x = 8, local_size_y = 8) in;\n"
+      "layout(r32f, binding = 1) uniform image2DArray u_foam;\nuniform int u_n;\n"
+      "void main() { ivec3 id = ivec3(gl_GlobalInvocationID); if (id.x >= u_n || id.y >= u_n) return;\n"
+      "  imageStore(u_foam, id, vec4(0.5)); }\n");
+  EXPECT_TRUE(sim.reload_shaders_if_changed()) << captured.dump();
+  sim.update(1.0);
+  for (float f : foam_values()) ASSERT_EQ(f, 0.5f);
+  // A broken edit: the reload fails, is logged, and the last good pass stays.
+  rewrite("void main() { this is not glsl }\n");
+  EXPECT_FALSE(sim.reload_shaders_if_changed());
+  EXPECT_TRUE(captured.has("shader.reload_failed")) << captured.dump();
+  sim.reset_foam();
+  sim.update(2.0);
+  for (float f : foam_values()) ASSERT_EQ(f, 0.5f);
+  fs::remove_all(dir);
 }
 
 // Foam against a CPU integration of the same rule from the CPU core's J.

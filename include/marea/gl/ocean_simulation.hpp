@@ -167,8 +167,15 @@ class OceanSimulation {
   // Foam parameters may change at any time (validated as in create()).
   void set_foam(const FoamDesc& foam);
   const FoamDesc& foam() const;
-  // Clears the accumulated foam.
+  // Clears the accumulated foam (seen from the next update()).
   void reset_foam();
+
+  // Development: rebuilds the compute programs whose files changed in the
+  // ShaderLibrary's override directory (Program::reload_if_changed); a
+  // failed rebuild keeps the last good program and is logged. True when a
+  // program was rebuilt. No-op (false) off the gpu_compute path.
+  // @thread_safety GL thread only.
+  bool reload_shaders_if_changed();
 
   // The CPU core with the same sea (null when the OceanDesc was invalid).
   // The cpu_upload path updates it in update(); on the other paths it stays

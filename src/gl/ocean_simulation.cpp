@@ -28,6 +28,13 @@ GlObject make_texture_array(GLenum format, int n, int layers, int levels) {
   return tex;
 }
 
+bool has_storage(const GlObject& tex) {
+  if (!tex) return false;
+  GLint immutable = GL_FALSE;
+  glGetTextureParameteriv(tex.id(), GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
+  return immutable == GL_TRUE;
+}
+
 void fill_flat(OceanSimulation::Impl& s) {
   // Still water: no displacement, no slope, J = 1 (no compression), no foam.
   const float zero[4] = {0, 0, 0, 0};
@@ -128,11 +135,18 @@ OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLi
   s->slope_format = desc.slope_foam_float32 ? GL_RGBA32F : GL_RGBA16F;
   s->displacement = detail::make_texture_array(s->displacement_format, s->n, s->cascades, s->levels);
   s->slope_foam = detail::make_texture_array(s->slope_format, s->n, s->cascades, s->levels);
-  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-    log.error("ocean.sim_gl_error", "ocean simulation: GL error " + gl_error_text(e) + " creating " +
-                                        std::to_string(s->n) + "x" + std::to_string(s->n) + "x" +
-                                        std::to_string(s->cascades) + " textures; using a flat sea");
-    choice = {OceanSimPath::flat, "GL error " + gl_error_text(e) + " creating the textures", true};
+  // Storage that failed (out of memory, absurd size) leaves the texture
+  // without an immutable format; asking it rather than glGetError() does not
+  // take the blame for the application's earlier errors.
+  if (!detail::has_storage(s->displacement) || !detail::has_storage(s->slope_foam)) {
+    const GLenum e = glGetError();
+    log.error("ocean.sim_gl_error", "ocean simulation: could not allocate " + std::to_string(s->n) + "x" +
+                                        std::to_string(s->n) + "x" + std::to_string(s->cascades) +
+                                        " textures (GL error " + gl_error_text(e) + "); using a flat sea");
+    choice = {OceanSimPath::flat, "could not allocate the textures (GL error " + gl_error_text(e) + ")", true};
+    // No textures at all (id 0) rather than ones without storage.
+    s->displacement.reset();
+    s->slope_foam.reset();
   }
   detail::fill_flat(*s);
   if (desc.timers) s->timers = GpuStageTimers(detail::stage_count, 4, caps.software);

@@ -126,8 +126,10 @@ Result<void> gpu_init(OceanSimulation::Impl& s, const ShaderLibrary& shaders) {
     rebase_phases(s, 0.0);
   }
   gpu_reset_foam(s);
-  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
-    return Error{"ocean.sim_gl_error", "GL error " + std::to_string(e) + " creating the compute path's images"};
+  for (const GlObject* t : {&g.spectrum, &g.waves, &g.fft_a, &g.fft_b, &g.foam_state})
+    if (!has_storage(*t))
+      return Error{"ocean.sim_gl_error",
+                   "could not allocate the compute path's " + std::to_string(n) + "x" + std::to_string(n) + " images"};
   return {};
 }
 

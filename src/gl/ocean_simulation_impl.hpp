@@ -105,6 +105,8 @@ void fill_flat(OceanSimulation::Impl& s);
 // A 2D-array texture n x n x layers with `levels` levels; filtered and
 // repeating when levels > 1, nearest otherwise.
 GlObject make_texture_array(GLenum format, int n, int layers, int levels);
+// True when glTextureStorage* succeeded for `tex`.
+bool has_storage(const GlObject& tex);
 // The foam step factors for dt: exp(-dt / tau) and rate * dt.
 struct FoamStep {
   float decay = 1, gain = 0;

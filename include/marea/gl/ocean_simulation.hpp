@@ -129,7 +129,8 @@ class OceanSimulation {
   //   "ocean.sim_fallback"    the requested path is unavailable (warning) or a
   //                           compute program failed to build (-> cpu_upload)
   //   "ocean.sim_path"        info: the path chosen and why
-  //   "ocean.sim_gl_error"    a GL error while creating textures (-> flat)
+  //   "ocean.sim_gl_error"    the textures could not be allocated (-> flat,
+  //                           and displacement()/slope_foam() are empty, id 0)
   // An invalid OceanDesc gives a flat sea of cascade_count clamped to
   // [1, kMaxCascades] and, if resolution is not a valid size, 16 texels.
   // @thread_safety GL thread only.

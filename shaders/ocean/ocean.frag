@@ -154,7 +154,7 @@ void main() {
     float coverage = clamp((foam + crest) * u_foam_intensity, 0.0, 1.0);
     float detail = clamp(footprint / 0.5, 0.0, 1.0);
     float pattern = mix(fbm3(v_rest * 1.3 + vec2(0.07, 0.03) * u_time), 0.5, detail);
-    float f = smoothstep(0.15, 0.85, coverage * (0.55 + 0.9 * pattern));
+    float f = smoothstep(0.3, 0.7, coverage * (0.4 + 1.2 * pattern));
     f = max(f, coverage * detail);  // far away: the mean coverage
     vec3 n_foam = normalize(n + vec3(0.0, 1.0, 0.0));
     vec3 l_foam = shade_lambert(vec3(u_foam_albedo), n_foam, 1.0);

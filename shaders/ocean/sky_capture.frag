@@ -26,6 +26,8 @@ void main() {
   } else {
     vec3 h = vec3(d.x, 0.0, d.z);
     h = dot(h, h) > 1e-8 ? normalize(h + vec3(0.0, 0.01, 0.0)) : vec3(0.0, 1.0, 0.0);
-    o_colour = vec4(u_below * sky(h), 1.0);
+    // Seen from the water, below the horizon lie other waves: mostly their
+    // reflection of the low sky, tinted by the blue water body.
+    o_colour = vec4(u_below * sky(h) * vec3(0.6, 0.85, 1.15), 1.0);
   }
 }

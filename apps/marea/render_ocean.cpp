@@ -1,0 +1,138 @@
+// `marea render --scene ocean` (see render_ocean.hpp).
+#include "render_ocean.hpp"
+
+#include <stb/stb_image_write.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "marea/gl/camera.hpp"
+#include "marea/gl/ocean_renderer.hpp"
+#include "marea/gl/ocean_simulation.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/render_target.hpp"
+#include "marea/ocean_presets.hpp"
+#include "platform/gl_debug.hpp"
+#include "platform/headless_context.hpp"
+
+namespace marea::app {
+namespace {
+
+int bad(const char* what) {
+  std::fprintf(stderr, "marea render --scene ocean: %s\n", what);
+  return 2;
+}
+
+}  // namespace
+
+int render_ocean(const OceanRenderArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Arguments the parser could not check.
+  const std::optional<SeaPreset> sea = find_sea_preset(a.preset);
+  if (!sea) return bad("--preset must be one of calm, beaufort4, beaufort6, beaufort8");
+  const std::optional<TimeOfDayPreset> tod = find_time_of_day(a.time_of_day);
+  if (!tod) return bad("--time-of-day must be one of sunrise, noon, sunset, overcast");
+  if (a.width < 16 || a.height < 16 || a.width > 8192 || a.height > 8192)
+    return bad("--size must be WxH with both in 16..8192");
+  if (!std::isfinite(a.time_s) || std::abs(a.time_s) > 1e7) return bad("--time must be finite seconds, |t| <= 1e7");
+  gl::OceanSimPath path = gl::OceanSimPath::automatic;
+  if (a.sim_path == "gpu")
+    path = gl::OceanSimPath::gpu_compute;
+  else if (a.sim_path == "cpu")
+    path = gl::OceanSimPath::cpu_upload;
+  else if (a.sim_path == "flat")
+    path = gl::OceanSimPath::flat;
+  else if (a.sim_path != "auto")
+    return bad("--sim must be auto, gpu, cpu or flat");
+  OceanMeshDesc mesh;
+  mesh.ring_half_cells = a.mesh_half_cells;
+  if (const Result<void> ok = validate(mesh); !ok) return bad(ok.error().message.c_str());
+  OceanDesc ocean = sea->ocean_desc(a.resolution, a.cascades, a.seed);
+  if (const Result<void> ok = validate(ocean); !ok) return bad(ok.error().message.c_str());
+
+  // Settings: the time of day, then the overrides.
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = a.sun_elevation_deg.value_or(static_cast<float>(tod->sun_elevation_deg));
+  s.sun_azimuth_deg = a.sun_azimuth_deg.value_or(static_cast<float>(tod->sun_azimuth_deg));
+  s.turbidity = a.turbidity.value_or(static_cast<float>(tod->turbidity));
+  s.exposure = a.exposure.value_or(static_cast<float>(tod->exposure));
+  s.overcast = a.overcast.value_or(static_cast<float>(tod->overcast));
+  s.fresnel = a.fresnel == "exact" ? gl::FresnelModel::exact : gl::FresnelModel::schlick;
+  s.wireframe = a.wireframe;
+
+  // Camera: 10 m up, looking 30 degrees to the right of the sun, slightly down.
+  gl::Camera camera;
+  camera.position = a.camera.value_or(glm::vec3(0.0f, 10.0f, 0.0f));
+  camera.yaw_deg = a.yaw_deg.value_or(-(s.sun_azimuth_deg + 30.0f));
+  camera.pitch_deg = a.pitch_deg.value_or(-8.0f);
+  camera.fov_y_deg = a.fov_deg;
+  if (a.look_at) {
+    if (*a.look_at == camera.position) return bad("--look-at must differ from --camera");
+    camera = gl::Camera::look_at(camera.position, *a.look_at, a.fov_deg);
+  }
+
+  const bool verbose = a.verbose;
+  Logger log([verbose](const LogMessage& m) {
+    if (m.level == LogLevel::debug && !verbose) return;
+    if (m.level == LogLevel::info && !verbose && m.id != "ocean.sim_path") return;
+    std::fprintf(stderr, "[%s] %.*s: %.*s\n", to_string(m.level), static_cast<int>(m.id.size()), m.id.data(),
+                 static_cast<int>(m.text.size()), m.text.data());
+  });
+  auto ctx = platform::HeadlessContext::create(log);
+  if (!ctx) {
+    std::fprintf(stderr, "marea render: no headless OpenGL 4.5 context: %s\n", ctx.error().message.c_str());
+    return 1;
+  }
+  auto debug = platform::install_gl_debug_output(log);
+  std::printf("marea render: GL renderer %s, %s\n", (*ctx)->renderer().c_str(), (*ctx)->version().c_str());
+
+  gl::ShaderLibrary shaders(log);
+  if (!a.shaders.empty()) shaders.set_override_dir(a.shaders);
+  auto target = gl::RenderTarget::create(a.width, a.height, log);
+  if (!target) {
+    std::fprintf(stderr, "marea render: %s\n", target.error().message.c_str());
+    return 1;
+  }
+  gl::OceanSimDesc sd;
+  sd.ocean = ocean;
+  sd.path = path;
+  sd.foam.jacobian_threshold = sea->foam_jacobian_threshold;
+  sd.foam.decay_s = sea->foam_decay_s;
+  sd.timers = false;
+  gl::OceanSimulation sim = gl::OceanSimulation::create(sd, shaders, log);
+  // Spin-up: fixed steps, so foam (which integrates over time) is the same
+  // on any machine for the same --time.
+  for (int k = 16; k >= 0; --k) sim.update(a.time_s - 0.25 * k);
+  gl::OceanSceneDesc scene;
+  scene.mesh = mesh;
+  gl::OceanRenderer renderer(shaders, log, scene);
+
+  target->bind();
+  const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s, a.width, a.height);
+  const std::vector<uint8_t> pixels = target->read_rgba8();  // waits for the GPU
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::filesystem::path out(a.out);
+  if (out.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out.parent_path(), ec);
+  }
+  if (!stbi_write_png(a.out.c_str(), a.width, a.height, 4, pixels.data(), a.width * 4)) {
+    std::fprintf(stderr, "marea render: cannot write '%s'\n", a.out.c_str());
+    return 1;
+  }
+  std::printf(
+      "marea render: wrote %s (%dx%d, scene ocean, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
+      "sim %s: %s) in %.0f ms; mesh %llu vertices, %llu triangles, %d levels from %.2f m cells to %.0f m\n",
+      a.out.c_str(), a.width, a.height, sea->name, tod->name, a.time_s, static_cast<double>(s.sun_elevation_deg),
+      static_cast<double>(s.sun_azimuth_deg), gl::to_string(s.fresnel), gl::to_string(sim.path()),
+      sim.path_reason().c_str(), ms, static_cast<unsigned long long>(st.vertices),
+      static_cast<unsigned long long>(st.triangles), st.levels, st.finest_cell_m, st.outer_extent_m);
+  if (!renderer.shaders_ok()) std::fprintf(stderr, "marea render: some shaders fell back (see the log above)\n");
+  return 0;
+}
+
+}  // namespace marea::app

@@ -1,0 +1,44 @@
+// `marea render --scene ocean`: a headless render of the open ocean to a
+// PNG. cmd_render.cpp parses the command line and calls render_ocean().
+// Deterministic: the same arguments give the same image on the same machine
+// (the simulation is spun up from t - 4 s to t in fixed 0.25 s steps so the
+// foam has built up, whatever the machine's speed).
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+
+namespace marea::app {
+
+struct OceanRenderArgs {
+  std::string preset = "beaufort6";  // calm, beaufort4, beaufort6, beaufort8 (or b6, 6)
+  std::string time_of_day = "noon";  // sunrise, noon, sunset, overcast
+  std::string out = "ocean.png";
+  int width = 960, height = 540;  // 16..8192
+  double time_s = 20.0;           // simulation time, s
+  // Overrides of the time-of-day preset (unset = the preset's).
+  std::optional<float> sun_elevation_deg, sun_azimuth_deg, turbidity, exposure, overcast;
+  std::string fresnel = "schlick";  // schlick, exact
+  // Camera: default 10 m above the sea looking 30 degrees beside the sun.
+  std::optional<glm::vec3> camera;   // position, m
+  std::optional<glm::vec3> look_at;  // point looked at, m
+  std::optional<float> yaw_deg, pitch_deg;
+  float fov_deg = 55.0f;
+  // Simulation.
+  int resolution = 256;  // texels per cascade side
+  int cascades = 4;
+  unsigned long long seed = 7;
+  std::string sim_path = "auto";  // auto, gpu, cpu, flat
+  int mesh_half_cells = 32;       // LOD ring size M (OceanMeshDesc::ring_half_cells)
+  std::string shaders;            // override directory
+  bool wireframe = false;
+  bool verbose = false;
+};
+
+// Renders and writes the PNG; returns the process exit code (0 ok, 1
+// runtime failure, 2 bad arguments), printing what it did or why not.
+int render_ocean(const OceanRenderArgs& args);
+
+}  // namespace marea::app

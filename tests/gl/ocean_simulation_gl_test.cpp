@@ -503,6 +503,59 @@ TEST_F(OceanSimulationGLTest, NonFiniteTimeIsIgnored) {
   EXPECT_LT(e.worst(), 1e-3);
 }
 
+TEST_F(OceanSimulationGLTest, UpdateRestoresTheApplicationsGlState) {
+  // An engine's state around update(): a bound program, a pixel-unpack
+  // buffer and odd unpack parameters must neither break the upload nor be
+  // changed by it.
+  OceanSimulation gpu = make(exact_desc(OceanSimPath::gpu_compute));
+  OceanSimulation cpu = make(exact_desc(OceanSimPath::cpu_upload));
+  marea::gl::Program app =
+      marea::gl::Program::build({.name = "app", .stages = {"fallback/fallback.comp"}, .defines = {}},
+                                marea::gl::ShaderLibrary(logger()), logger());
+  GLuint pbo = 0;
+  glCreateBuffers(1, &pbo);
+  glNamedBufferStorage(pbo, 64, nullptr, 0);
+  app.use();
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pbo);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 7);
+  gpu.update(1.5);
+  cpu.update(1.5);
+  GLint program = 0, buffer = 0, alignment = 0, row_length = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer);
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row_length);
+  EXPECT_EQ(static_cast<unsigned>(program), app.id());
+  EXPECT_EQ(static_cast<GLuint>(buffer), pbo);
+  EXPECT_EQ(alignment, 1);
+  EXPECT_EQ(row_length, 7);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glUseProgram(0);
+  glDeleteBuffers(1, &pbo);
+  EXPECT_EQ(compare_with_cpu(cpu, 1.5, 0).worst(), 0.0);
+  EXPECT_LT(compare_with_cpu(gpu, 1.5, 0).worst(), 1e-3);
+}
+
+TEST_F(OceanSimulationGLTest, DefaultAndMovedSimulationsAreSafe) {
+  OceanSimulation empty;
+  EXPECT_EQ(empty.path(), OceanSimPath::flat);
+  EXPECT_FALSE(empty.displacement());
+  empty.update(1.0);
+  EXPECT_FALSE(empty.reload_shaders_if_changed());
+  OceanSimulation a = make(exact_desc(OceanSimPath::gpu_compute));
+  const unsigned id = a.displacement().id();
+  OceanSimulation b = std::move(a);
+  EXPECT_EQ(b.displacement().id(), id);
+  b.update(2.0);
+  EXPECT_LT(compare_with_cpu(b, 2.0, 1).worst(), 1e-3);
+  a = std::move(b);
+  a.update(3.0);
+  EXPECT_LT(compare_with_cpu(a, 3.0, 0).worst(), 1e-3);
+}
+
 TEST_F(OceanSimulationGLTest, TimerQueriesReportEachStage) {
   OceanSimulation gpu = make(exact_desc(OceanSimPath::gpu_compute));
   OceanSimulation cpu = make(exact_desc(OceanSimPath::cpu_upload));

@@ -30,7 +30,19 @@ float fresnel_dielectric(float cos_i, float n1, float n2) {
   return 0.5 * (rs * rs + rp * rp);
 }
 
+// Schlick from the denser side: the cosine of the transmitted ray, and 1
+// beyond the critical angle (twin of optics::fresnel_schlick_tir).
+float fresnel_schlick_tir(float cos_i, float n1, float n2) {
+  float f0 = fresnel_f0(n1, n2);
+  if (n1 <= n2) return fresnel_schlick(cos_i, f0);
+  float eta = n1 / n2;
+  float c = clamp(cos_i, 0.0, 1.0);
+  float sin2_t = eta * eta * (1.0 - c * c);
+  if (sin2_t >= 1.0) return 1.0;
+  return fresnel_schlick(sqrt(1.0 - sin2_t), f0);
+}
+
 // The Fresnel model the renderer selects: u_fresnel_exact = 0 Schlick, 1 exact.
 float fresnel_term(float cos_i, float n1, float n2, int exact) {
-  return exact != 0 ? fresnel_dielectric(cos_i, n1, n2) : fresnel_schlick(cos_i, fresnel_f0(n1, n2));
+  return exact != 0 ? fresnel_dielectric(cos_i, n1, n2) : fresnel_schlick_tir(cos_i, n1, n2);
 }

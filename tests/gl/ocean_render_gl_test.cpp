@@ -120,6 +120,29 @@ TEST_F(OceanRenderGLTest, FoamCoverageGrowsWithWindAndIsAbsentWhenCalm) {
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
+TEST_F(OceanRenderGLTest, AccumulatedFoamAddsToTheBreakingCrests) {
+  // The same sea at the same time: once with 4 s of foam history, once
+  // fresh (the first update takes no foam step). The history can only add.
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer r(shaders, logger(), small_ocean_scene());
+  const SeaPreset& sea = sea_preset(SeaPresetId::beaufort8);
+  gl::OceanSimulation with_history = preset_simulation(sea, shaders, logger());
+  gl::OceanSimDesc d;
+  d.ocean = sea.ocean_desc(64, 4, 7);
+  d.path = gl::OceanSimPath::cpu_upload;
+  d.foam.jacobian_threshold = sea.foam_jacobian_threshold;
+  d.foam.decay_s = sea.foam_decay_s;
+  d.timers = false;
+  gl::OceanSimulation fresh = gl::OceanSimulation::create(d, shaders, logger());
+  fresh.update(20.0);
+  const double f_history = foam_fraction(r, with_history, logger(), "history");
+  const double f_fresh = foam_fraction(r, fresh, logger(), "fresh");
+  std::printf("Beaufort 8 foam pixels: %.4f with 4 s of accumulated foam, %.4f from the crests alone\n", f_history,
+              f_fresh);
+  EXPECT_GT(f_history, f_fresh * 1.05);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
 TEST_F(OceanRenderGLTest, VertexCountDoesNotDependOnAltitude) {
   gl::ShaderLibrary shaders(logger());
   gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::beaufort4), shaders, logger());
@@ -143,6 +166,34 @@ TEST_F(OceanRenderGLTest, VertexCountDoesNotDependOnAltitude) {
       EXPECT_GT(p[0] + p[1] + p[2], 0) << "a hole in the sea at altitude " << alt;
     }
   }
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+TEST_F(OceanRenderGLTest, NoCracksOnScreen) {
+  // Black behind the sea: any pixel below the horizon left black is a crack
+  // (or a hole) in the displaced mesh. Several camera positions, heights
+  // and headings, so ring borders cross the view at many parities.
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::beaufort8), shaders, logger());
+  gl::OceanRenderer r(shaders, logger(), small_ocean_scene());
+  auto s = settings_for(time_of_day_preset(TimeOfDayId::noon));
+  s.draw_sky = false;
+  s.aerial_perspective = false;
+  int holes = 0, checked = 0;
+  for (int k = 0; k < 6; ++k) {
+    gl::Camera c = camera(3.0f + 9.0f * static_cast<float>(k), -12.0f - 5.0f * static_cast<float>(k),
+                          37.0f * static_cast<float>(k));
+    c.position.x = 13.37f * static_cast<float>(k) - 20.0f;
+    c.position.z = -7.9f * static_cast<float>(k) + 3.1f;
+    const Rgba8Image img = render_ocean_image(r, c, s, sim, 20.0, kW, kH, logger());
+    const int h0 = static_cast<int>(std::ceil(horizon_row(c.pitch_deg, 55, kH))) + 3;
+    for (int y = std::max(h0, 0); y < kH; ++y)
+      for (int x = 0; x < kW; ++x, ++checked) {
+        const uint8_t* p = &img.pixels[(static_cast<size_t>(y) * kW + static_cast<size_t>(x)) * 4];
+        holes += p[0] + p[1] + p[2] == 0 ? 1 : 0;
+      }
+  }
+  EXPECT_EQ(holes, 0) << "of " << checked << " pixels below the horizon";
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -28,6 +28,9 @@ void main() {
     h = dot(h, h) > 1e-8 ? normalize(h + vec3(0.0, 0.01, 0.0)) : vec3(0.0, 1.0, 0.0);
     // Seen from the water, below the horizon lie other waves: mostly their
     // reflection of the low sky, tinted by the blue water body.
-    o_colour = vec4(u_below * sky(h) * vec3(0.6, 0.85, 1.15), 1.0);
+    // The first few degrees keep the horizon's radiance: bilinear lookups
+    // near the horizon (a texel spans ~90 / face degrees) must not darken it.
+    vec3 dim = u_below * vec3(0.6, 0.85, 1.15);
+    o_colour = vec4(sky(h) * mix(vec3(1.0), dim, smoothstep(0.0, 0.1, -d.y)), 1.0);
   }
 }

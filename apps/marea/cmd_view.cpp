@@ -1,5 +1,5 @@
 // marea view -- the interactive viewer: a GLFW window, a free camera, a Dear
-// ImGui panel with the lake's and sky's parameters, frame timings, shader
+// ImGui panel with the scene's parameters (lake or ocean), frame timings, shader
 // hot reload and screenshots (F12 or the panel's button).
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -21,10 +22,9 @@
 #include "commands.hpp"
 #include "fly_camera.hpp"
 #include "marea/gl/program.hpp"
-#include "marea/gl/renderer.hpp"
-#include "marea/gl/texture.hpp"
 #include "platform/gl_debug.hpp"
 #include "platform/window.hpp"
+#include "view_scene.hpp"
 
 namespace marea::app {
 namespace {
@@ -33,8 +33,11 @@ struct ViewOptions {
   std::string scene = "lake";
   std::string size = "1280x720";
   std::string env;
+  std::string preset = "beaufort4";
+  std::string time_of_day = "noon";
   std::string shader_dir;
   std::string screenshot;  // written after the last frame when --frames is given
+  bool screenshot_ui = false;  // that screenshot includes the ImGui panel
   int frames = 0;          // 0 = run until the window closes
 };
 
@@ -69,53 +72,31 @@ std::string screenshot_name() {
   return "marea-screenshot.png";
 }
 
-template <class E>
-bool combo(const char* label, E& value, const std::vector<std::pair<E, const char*>>& items) {
-  int current = 0;
-  for (size_t i = 0; i < items.size(); ++i)
-    if (items[i].first == value) current = static_cast<int>(i);
-  bool changed = false;
-  if (ImGui::BeginCombo(label, items[static_cast<size_t>(current)].second)) {
-    for (size_t i = 0; i < items.size(); ++i) {
-      if (ImGui::Selectable(items[i].second, static_cast<int>(i) == current)) {
-        value = items[i].first;
-        changed = true;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  return changed;
-}
-
 struct FrameTimes {
   std::array<float, 120> frame_ms{};
-  std::array<float, 120> render_cpu_ms{};
-  size_t next = 0;
-  void push(float frame, float cpu) {
+  size_t next = 0, filled = 0;
+  void push(float frame) {
     frame_ms[next] = frame;
-    render_cpu_ms[next] = cpu;
     next = (next + 1) % frame_ms.size();
+    filled = std::min(filled + 1, frame_ms.size());
   }
+  // Mean over the frames recorded so far (at most the last 120).
   float mean_frame_ms() const {
     float s = 0;
-    for (float v : frame_ms) s += v;
-    return s / static_cast<float>(frame_ms.size());
+    for (size_t i = 0; i < filled; ++i) s += frame_ms[i];
+    return filled ? s / static_cast<float>(filled) : 0.0f;
   }
 };
 
 int run_view(const ViewOptions& options) {
   AppLog app_log;
   const Logger log = app_log.logger();
-  if (options.scene != "lake") {
-    std::fprintf(stderr, "marea view: unknown scene '%s' (available: lake)\n", options.scene.c_str());
-    return 2;
-  }
   int width = 0, height = 0;
   if (!parse_size(options.size, width, height)) {
     std::fprintf(stderr, "marea view: --size '%s' is not WIDTHxHEIGHT with both in 1..16384\n", options.size.c_str());
     return 2;
   }
-  auto window = platform::Window::create(width, height, "marea - lake", log);
+  auto window = platform::Window::create(width, height, "marea - " + options.scene, log);
   if (!window) {
     std::fprintf(stderr, "marea view: %s\n  (no display? 'marea render' renders headless)\n",
                  window.error().message.c_str());
@@ -136,11 +117,9 @@ int run_view(const ViewOptions& options) {
     log.info("view.shader_dir", "shaders hot-reload from " + shader_dir);
   }
 
-  gl::LakeRenderer lake(shaders, log);
-  if (!options.env.empty()) {
-    if (!lake.set_environment(gl::Texture::load_environment(options.env, log)))
-      log.warning("view.env_fallback", "environment '" + options.env + "' not usable; using the procedural sky");
-  }
+  const ViewSceneArgs scene_args{options.env, options.preset, options.time_of_day};
+  std::unique_ptr<ViewScene> scene = options.scene == "ocean" ? make_ocean_view(shaders, log, scene_args)
+                                                              : make_lake_view(shaders, log, scene_args);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -149,8 +128,7 @@ int run_view(const ViewOptions& options) {
   ImGui_ImplGlfw_InitForOpenGL(handle, true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
 
-  gl::Camera camera = gl::Camera::look_at({0.0f, 3.0f, 95.0f}, {0.0f, 1.0f, 0.0f});
-  gl::LakeSettings settings;
+  gl::Camera camera = scene->initial_camera();
   FlyController fly;
   FrameTimes times;
   const auto* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -183,59 +161,34 @@ int run_view(const ViewOptions& options) {
     reload_timer += dt;
     if (reload_timer > 0.25) {
       reload_timer = 0;
-      if (lake.reload_shaders_if_changed()) log.info("view.shaders_reloaded", "shaders rebuilt");
+      if (scene->reload_shaders_if_changed()) log.info("view.shaders_reloaded", "shaders rebuilt");
     }
 
     int fb_w = 0, fb_h = 0;
     (*window)->framebuffer_size(fb_w, fb_h);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w, fb_h);
-    gl::FrameStats stats{};
-    if (fb_w > 0 && fb_h > 0) stats = lake.render(camera, settings, sim_time, fb_w, fb_h);
-    times.push(static_cast<float>(dt * 1000.0), static_cast<float>(stats.cpu_ms));
+    if (fb_w > 0 && fb_h > 0) scene->render(camera, sim_time, fb_w, fb_h);
+    times.push(static_cast<float>(dt * 1000.0));
 
     const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
-    if (want_screenshot || (last_frame && !options.screenshot.empty())) {
-      write_screenshot(last_frame && !options.screenshot.empty() ? options.screenshot : screenshot_name(), fb_w,
-                       fb_h, log);
+    const bool final_shot = last_frame && !options.screenshot.empty();
+    if (want_screenshot || (final_shot && !options.screenshot_ui)) {
+      write_screenshot(final_shot ? options.screenshot : screenshot_name(), fb_w, fb_h, log);
       want_screenshot = false;
     }
 
     // The panel.
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("marea");
     ImGui::Text("%s", renderer_name.c_str());
     const double mean_ms = static_cast<double>(times.mean_frame_ms());
-    ImGui::Text("frame %.2f ms (%.0f fps), render CPU %.2f ms", mean_ms, 1000.0 / std::max(0.001, mean_ms),
-                stats.cpu_ms);
+    ImGui::Text("frame %.2f ms (%.0f fps)", mean_ms, 1000.0 / std::max(0.001, mean_ms));
     ImGui::PlotLines("frame ms", times.frame_ms.data(), static_cast<int>(times.frame_ms.size()),
                      static_cast<int>(times.next), nullptr, 0.0f, 50.0f, ImVec2(0, 40));
-    ImGui::Text("shaders: %s", lake.shaders_ok() ? "ok" : "FALLBACK in use (see log)");
-    if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
-      ImGui::SliderFloat("elevation (deg)", &settings.sun_elevation_deg, -10.0f, 90.0f);
-      ImGui::SliderFloat("azimuth (deg)", &settings.sun_azimuth_deg, 0.0f, 360.0f);
-      ImGui::SliderFloat("turbidity", &settings.turbidity, 1.7f, 10.0f);
-      ImGui::SliderFloat("exposure", &settings.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-      if (lake.has_user_environment()) {
-        ImGui::Text("environment: %s", options.env.c_str());
-        if (ImGui::Button("use procedural sky")) lake.clear_environment();
-      }
-    }
-    if (ImGui::CollapsingHeader("Water", ImGuiTreeNodeFlags_DefaultOpen)) {
-      ImGui::SliderFloat("IOR n2/n1", &settings.ior, 1.0f, 2.0f, "%.3f");
-      combo("Fresnel", settings.fresnel,
-            {{gl::FresnelModel::schlick, "Schlick"}, {gl::FresnelModel::exact, "exact dielectric"}});
-      ImGui::SliderFloat("ripple strength", &settings.ripple_strength, 0.0f, 4.0f);
-      ImGui::SliderFloat("clarity (m)", &settings.water_clarity_m, 0.1f, 50.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-    }
-    if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
-      combo("technique", settings.reflection,
-            {{gl::ReflectionMode::dynamic_cubemap, "dynamic cube map (scene)"},
-             {gl::ReflectionMode::static_environment, "static environment (sky)"}});
-      ImGui::SliderInt("update every N frames", &settings.reflection_update_every, 1, 120);
-      ImGui::Text("reflection updated this frame: %s", stats.reflection_updated ? "yes" : "no");
-    }
+    ImGui::Text("shaders: %s", scene->shaders_ok() ? "ok" : "FALLBACK in use (see log)");
+    scene->panel();
     if (ImGui::CollapsingHeader("Time and camera")) {
       ImGui::Checkbox("pause", &paused);
       ImGui::SliderFloat("time scale", &time_scale, 0.0f, 4.0f);
@@ -257,6 +210,7 @@ int run_view(const ViewOptions& options) {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (final_shot && options.screenshot_ui) write_screenshot(options.screenshot, fb_w, fb_h, log);
     (*window)->swap_and_poll();
     ++frame;
     if (options.frames > 0 && frame >= options.frames) break;
@@ -273,14 +227,21 @@ int run_view(const ViewOptions& options) {
 void register_view(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* cmd = root.add_subcommand("view", "Open the interactive viewer (needs a display)");
-  cmd->add_option("--scene", options->scene, "Scene to show: lake")->capture_default_str();
+  cmd->add_option("--scene", options->scene, "Scene to show")
+      ->check(CLI::IsMember({"lake", "ocean"}))
+      ->capture_default_str();
+  cmd->add_option("--preset", options->preset, "Ocean: sea state calm, beaufort4, beaufort6, beaufort8")
+      ->capture_default_str();
+  cmd->add_option("--time-of-day", options->time_of_day, "Ocean: sunrise, noon, sunset, overcast")
+      ->capture_default_str();
   cmd->add_option("--size", options->size, "Window size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--env", options->env,
-                  "Environment replacing the procedural sky: an equirectangular panorama (HDR/PNG/JPG...) or a "
+                  "Lake: environment replacing the procedural sky: an equirectangular panorama (HDR/PNG/JPG...) or a "
                   "folder of six faces px nx py ny pz nz");
   cmd->add_option("--shaders", options->shader_dir, "Shader directory overriding the embedded shaders (hot reload)");
   cmd->add_option("--frames", options->frames, "Quit after N frames (0 = run until closed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--screenshot", options->screenshot, "With --frames: write the last frame to this PNG");
+  cmd->add_flag("--screenshot-ui", options->screenshot_ui, "Include the ImGui panel in the --screenshot");
   cmd->callback([options, &exit_code] { exit_code = run_view(*options); });
 }
 

@@ -1,0 +1,69 @@
+// The lake in the viewer: LakeRenderer plus its parameters in the panel.
+#include <imgui.h>
+
+#include "marea/gl/renderer.hpp"
+#include "marea/gl/texture.hpp"
+#include "view_scene.hpp"
+#include "view_widgets.hpp"
+
+namespace marea::app {
+namespace {
+
+class LakeView final : public ViewScene {
+ public:
+  LakeView(const gl::ShaderLibrary& shaders, const Logger& log, const ViewSceneArgs& args)
+      : lake_(shaders, log), env_(args.env) {
+    if (!env_.empty() && !lake_.set_environment(gl::Texture::load_environment(env_, log)))
+      log.warning("view.env_fallback", "environment '" + env_ + "' not usable; using the procedural sky");
+  }
+
+  gl::Camera initial_camera() const override { return gl::Camera::look_at({0.0f, 3.0f, 76.0f}, {0.0f, 1.0f, 0.0f}); }
+
+  void render(const gl::Camera& camera, double time_s, int width, int height) override {
+    stats_ = lake_.render(camera, settings_, time_s, width, height);
+  }
+
+  void panel() override {
+    ImGui::Text("render CPU %.2f ms, reflection updated: %s", stats_.cpu_ms, stats_.reflection_updated ? "yes" : "no");
+    if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
+      sun_and_sky_controls(settings_.sun_elevation_deg, settings_.sun_azimuth_deg, settings_.turbidity,
+                           settings_.exposure);
+      if (lake_.has_user_environment()) {
+        ImGui::Text("environment: %s", env_.c_str());
+        if (ImGui::Button("use the procedural sky")) lake_.clear_environment();
+      }
+    }
+    if (ImGui::CollapsingHeader("Water", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::SliderFloat("IOR n2/n1", &settings_.ior, 1.0f, 2.0f, "%.3f");
+      enum_combo("Fresnel", settings_.fresnel,
+                 {{gl::FresnelModel::schlick, "Schlick"}, {gl::FresnelModel::exact, "exact dielectric"}});
+      ImGui::SliderFloat("ripple strength", &settings_.ripple_strength, 0.0f, 4.0f);
+      ImGui::SliderFloat("clarity (m)", &settings_.water_clarity_m, 0.1f, 50.0f, "%.1f",
+                         ImGuiSliderFlags_Logarithmic);
+    }
+    if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
+      enum_combo("technique", settings_.reflection,
+                 {{gl::ReflectionMode::dynamic_cubemap, "dynamic cube map (scene)"},
+                  {gl::ReflectionMode::static_environment, "static environment (sky)"}});
+      ImGui::SliderInt("update every N frames", &settings_.reflection_update_every, 1, 120);
+    }
+  }
+
+  bool reload_shaders_if_changed() override { return lake_.reload_shaders_if_changed(); }
+  bool shaders_ok() const override { return lake_.shaders_ok(); }
+
+ private:
+  gl::LakeRenderer lake_;
+  gl::LakeSettings settings_;
+  gl::FrameStats stats_;
+  std::string env_;
+};
+
+}  // namespace
+
+std::unique_ptr<ViewScene> make_lake_view(const gl::ShaderLibrary& shaders, const Logger& log,
+                                          const ViewSceneArgs& args) {
+  return std::make_unique<LakeView>(shaders, log, args);
+}
+
+}  // namespace marea::app

@@ -14,34 +14,27 @@
 // directory or a file cannot be written.
 #include <CLI/CLI.hpp>
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "marea/bake.hpp"
+#include "spectrum_options.hpp"
 
 namespace marea::app {
 namespace {
 
 struct BakeOptions {
   BakeDesc bake;
-  std::string spectrum_name = "jonswap";
-  std::string spreading_name = "donelan-banner";
+  SpectrumFlags flags;
   std::vector<double> patches = {500.0};
   int cascades = 1;
   std::string format = "both";
   bool quiet = false;
 };
-
-std::string lower(std::string t) {
-  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return t;
-}
 
 }  // namespace
 
@@ -52,18 +45,7 @@ void register_bake(CLI::App& root, int& exit_code) {
   SpectrumDesc& s = b.ocean.spectrum;
   b.ocean.cascade_count = 1;
 
-  cmd->add_option("--spectrum", o->spectrum_name, "phillips | pierson-moskowitz (pm) | jonswap | tma")
-      ->check(CLI::IsMember({"phillips", "pierson-moskowitz", "pm", "jonswap", "tma"}, CLI::ignore_case))
-      ->default_val("jonswap");
-  cmd->add_option("--wind", s.wind_speed_mps, "wind speed 10 m above the sea U10, m/s")->default_val(10.0);
-  cmd->add_option("--direction", s.wind_direction_deg, "direction the wind blows toward, deg from +x toward +z")
-      ->default_val(0.0);
-  cmd->add_option("--fetch", s.fetch_km, "fetch, km (JONSWAP, TMA)")->default_val(100.0);
-  cmd->add_option("--depth", s.depth_m, "water depth, m (TMA and dispersion)")->default_val(1000.0);
-  cmd->add_option("--spreading", o->spreading_name, "cos2s | donelan-banner | hasselmann")
-      ->check(CLI::IsMember({"cos2s", "donelan-banner", "hasselmann"}, CLI::ignore_case))
-      ->default_val("donelan-banner");
-  cmd->add_option("--gamma", s.jonswap_gamma, "JONSWAP peak enhancement")->default_val(3.3);
+  add_spectrum_flags(*cmd, s, o->flags);
   cmd->add_option("--size", b.ocean.resolution, "texels per side: power of two, 16..2048")->default_val(256);
   cmd->add_option("--patch", o->patches, "patch side(s), m, largest first; one per cascade")->expected(1, 8);
   cmd->add_option("--cascades", o->cascades, "cascade count when a single --patch is given (1..8)")->default_val(1);
@@ -82,17 +64,8 @@ void register_bake(CLI::App& root, int& exit_code) {
 
   cmd->callback([o, &exit_code] {
     BakeDesc& d = o->bake;
-    const std::map<std::string, SpectrumType> spectra = {{"phillips", SpectrumType::phillips},
-                                                         {"pierson-moskowitz", SpectrumType::pierson_moskowitz},
-                                                         {"pm", SpectrumType::pierson_moskowitz},
-                                                         {"jonswap", SpectrumType::jonswap},
-                                                         {"tma", SpectrumType::tma}};
-    const std::map<std::string, Spreading> spreadings = {{"cos2s", Spreading::cos2s},
-                                                         {"donelan-banner", Spreading::donelan_banner},
-                                                         {"hasselmann", Spreading::hasselmann}};
-    d.ocean.spectrum.type = spectra.at(lower(o->spectrum_name));
-    d.ocean.spectrum.spreading = spreadings.at(lower(o->spreading_name));
-    const std::string format = lower(o->format);
+    resolve_spectrum_flags(o->flags, d.ocean.spectrum);
+    const std::string format = ascii_lower(o->format);
     d.write_exr = format != "npy";
     d.write_npy = format != "exr";
     // Patches: explicit list, or one patch and the default ratio below it.

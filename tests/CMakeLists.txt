@@ -58,3 +58,8 @@ if(MAREA_INSTALL)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
   set_tests_properties(install.find_package_consumer PROPERTIES LABELS install)
 endif()
+
+add_test(NAME install.sim_is_gl_free
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/sim_is_gl_free.cmake)
+set_tests_properties(install.sim_is_gl_free PROPERTIES LABELS install)

@@ -19,6 +19,7 @@
 #include "marea/gl/texture.hpp"
 #include "platform/gl_debug.hpp"
 #include "platform/headless_context.hpp"
+#include "render_ocean.hpp"
 #include "render_options.hpp"
 
 namespace marea::app {
@@ -43,9 +44,61 @@ struct RenderArgs {
   std::string look_at;  // "x,y,z"
   float fov_deg = 55.0f;
   bool verbose = false;
+  // --scene ocean (render_ocean.hpp); the sun options override the time of day only when given.
+  std::string preset = "beaufort6";
+  std::string time_of_day = "noon";
+  int resolution = 256;
+  std::string sim = "auto";
+  bool wireframe = false;
+  CLI::Option *sun_elevation_opt = nullptr, *sun_azimuth_opt = nullptr, *turbidity_opt = nullptr,
+              *exposure_opt = nullptr;
 };
 
+// --scene ocean: the same size, time, camera and Fresnel options, plus the presets.
+int run_render_ocean(const RenderArgs& a) {
+  OceanRenderArgs o;
+  o.preset = a.preset;
+  o.time_of_day = a.time_of_day;
+  o.out = a.out;
+  const auto size = parse_size(a.size);
+  if (!size) {
+    std::fprintf(stderr, "marea render: --size '%s' must be WxH with both in 16..8192 (e.g. 960x540)\n",
+                 a.size.c_str());
+    return 2;
+  }
+  o.width = size->width;
+  o.height = size->height;
+  o.time_s = a.time_s;
+  if (a.sun_elevation_opt->count()) o.sun_elevation_deg = a.sun_elevation_deg;
+  if (a.sun_azimuth_opt->count()) o.sun_azimuth_deg = a.sun_azimuth_deg;
+  if (a.turbidity_opt->count()) o.turbidity = a.turbidity;
+  if (a.exposure_opt->count()) o.exposure = a.exposure;
+  o.fresnel = a.fresnel;
+  if (!a.camera.empty()) {
+    o.camera = parse_vec3(a.camera);
+    if (!o.camera) {
+      std::fprintf(stderr, "marea render: --camera '%s' must be x,y,z in metres\n", a.camera.c_str());
+      return 2;
+    }
+  }
+  if (!a.look_at.empty()) {
+    o.look_at = parse_vec3(a.look_at);
+    if (!o.look_at) {
+      std::fprintf(stderr, "marea render: --look-at '%s' must be x,y,z in metres\n", a.look_at.c_str());
+      return 2;
+    }
+  }
+  o.fov_deg = a.fov_deg;
+  o.resolution = a.resolution;
+  o.sim_path = a.sim;
+  o.wireframe = a.wireframe;
+  o.shaders = a.shaders;
+  o.verbose = a.verbose;
+  return render_ocean(o);
+}
+
 int run_render(const RenderArgs& a) {
+  if (a.scene == "ocean") return run_render_ocean(a);
   const auto t0 = std::chrono::steady_clock::now();
   // Validate what the parser could not.
   const auto size = parse_size(a.size);
@@ -152,23 +205,27 @@ int run_render(const RenderArgs& a) {
 
 void register_render(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = root.add_subcommand("render", "Render the lake scene headless (EGL) to a PNG");
-  cmd->add_option("--scene", args->scene, "Scene to render")->check(CLI::IsMember({"lake"}))->capture_default_str();
+  CLI::App* cmd = root.add_subcommand("render", "Render the lake or the ocean scene headless (EGL) to a PNG");
+  cmd->add_option("--scene", args->scene, "Scene to render")
+      ->check(CLI::IsMember({"lake", "ocean"}))
+      ->capture_default_str();
   cmd->add_option("--out,-o", args->out, "Output PNG path")->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WxH, 16..8192 each")->capture_default_str();
   cmd->add_option("--time,-t", args->time_s, "Time in seconds (drives the ripples)")->capture_default_str();
-  cmd->add_option("--sun-elevation", args->sun_elevation_deg, "Sun elevation above the horizon, degrees")
-      ->check(CLI::Range(-10.0f, 90.0f))
-      ->capture_default_str();
-  cmd->add_option("--sun-azimuth", args->sun_azimuth_deg, "Sun azimuth, degrees clockwise from north (-Z)")
-      ->check(CLI::Range(-360.0f, 720.0f))
-      ->capture_default_str();
-  cmd->add_option("--turbidity", args->turbidity, "Atmospheric turbidity (Preetham), 1.7..10")
-      ->check(CLI::Range(1.7f, 10.0f))
-      ->capture_default_str();
-  cmd->add_option("--exposure", args->exposure, "Exposure multiplier, 0.01..100")
-      ->check(CLI::Range(0.01f, 100.0f))
-      ->capture_default_str();
+  args->sun_elevation_opt =
+      cmd->add_option("--sun-elevation", args->sun_elevation_deg, "Sun elevation above the horizon, degrees")
+          ->check(CLI::Range(-10.0f, 90.0f))
+          ->capture_default_str();
+  args->sun_azimuth_opt =
+      cmd->add_option("--sun-azimuth", args->sun_azimuth_deg, "Sun azimuth, degrees clockwise from north (-Z)")
+          ->check(CLI::Range(-360.0f, 720.0f))
+          ->capture_default_str();
+  args->turbidity_opt = cmd->add_option("--turbidity", args->turbidity, "Atmospheric turbidity (Preetham), 1.7..10")
+                            ->check(CLI::Range(1.7f, 10.0f))
+                            ->capture_default_str();
+  args->exposure_opt = cmd->add_option("--exposure", args->exposure, "Exposure multiplier, 0.01..100")
+                           ->check(CLI::Range(0.01f, 100.0f))
+                           ->capture_default_str();
   cmd->add_option("--ior", args->ior, "Refractive index of the water, 1..3")
       ->check(CLI::Range(1.0f, 3.0f))
       ->capture_default_str();
@@ -190,6 +247,14 @@ void register_render(CLI::App& root, int& exit_code) {
   cmd->add_option("--fov", args->fov_deg, "Vertical field of view, degrees")
       ->check(CLI::Range(5.0f, 150.0f))
       ->capture_default_str();
+  cmd->add_option("--preset", args->preset, "Ocean sea state: calm, beaufort4, beaufort6, beaufort8")
+      ->capture_default_str();
+  cmd->add_option("--time-of-day", args->time_of_day, "Ocean sky: sunrise, noon, sunset, overcast")
+      ->capture_default_str();
+  cmd->add_option("--resolution", args->resolution, "Ocean cascade texels per side (power of two, 16..2048)")
+      ->capture_default_str();
+  cmd->add_option("--sim", args->sim, "Ocean simulation path: auto, gpu, cpu, flat")->capture_default_str();
+  cmd->add_flag("--wireframe", args->wireframe, "Ocean: draw the LOD mesh's edges over the surface");
   cmd->add_flag("--verbose,-v", args->verbose, "Also print debug messages");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }

@@ -41,7 +41,7 @@ if(NOT hx STREQUAL hy)
 endif()
 
 # Bad arguments: non-zero exit and a message naming the problem.
-foreach(bad "--size;12x9000" "--size;banana" "--fresnel;fancy" "--ior;-1" "--scene;ocean" "--camera;1,2")
+foreach(bad "--size;12x9000" "--size;banana" "--fresnel;fancy" "--ior;-1" "--scene;desert" "--camera;1,2")
   execute_process(COMMAND ${MAREA} render ${bad} --out ${OUT}/bad.png
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(rc EQUAL 0)

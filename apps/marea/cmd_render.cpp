@@ -1,24 +1,20 @@
 // marea render -- a headless render of the lake scene to a PNG (EGL,
 // surfaceless; Mesa llvmpipe where there is no GPU). Deterministic: the
 // same arguments give the same image on the same machine.
-#include <stb/stb_image_write.h>
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
 #include "marea/gl/program.hpp"
-#include "marea/gl/render_target.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
-#include "platform/gl_debug.hpp"
-#include "platform/headless_context.hpp"
+#include "headless_session.hpp"
 #include "render_ocean.hpp"
 #include "render_options.hpp"
 
@@ -131,29 +127,11 @@ int run_render(const RenderArgs& a) {
   }
   camera.fov_y_deg = a.fov_deg;
 
-  // Everything the library says goes to stderr (debug only with --verbose).
-  const bool verbose = a.verbose;
-  Logger log([verbose](const LogMessage& m) {
-    if (m.level == LogLevel::debug && !verbose) return;
-    std::fprintf(stderr, "[%s] %.*s: %.*s\n", to_string(m.level), static_cast<int>(m.id.size()), m.id.data(),
-                 static_cast<int>(m.text.size()), m.text.data());
-  });
-  auto ctx = platform::HeadlessContext::create(log);
-  if (!ctx) {
-    std::fprintf(stderr, "marea render: no headless OpenGL 4.5 context: %s\n", ctx.error().message.c_str());
-    return 1;
-  }
-  auto debug = platform::install_gl_debug_output(log);
-  std::printf("marea render: GL renderer %s, %s\n", (*ctx)->renderer().c_str(), (*ctx)->version().c_str());
-
-  gl::ShaderLibrary shaders(log);
-  if (!a.shaders.empty()) shaders.set_override_dir(a.shaders);
-  auto target = gl::RenderTarget::create(size->width, size->height, log);
-  if (!target) {
-    std::fprintf(stderr, "marea render: %s\n", target.error().message.c_str());
-    return 1;
-  }
-  gl::LakeRenderer renderer(shaders, log);
+  auto session = HeadlessSession::open({.width = size->width, .height = size->height, .shader_dir = a.shaders,
+                                        .verbose = a.verbose, .always_show = {}});
+  if (!session) return 1;
+  const Logger& log = session->log();
+  gl::LakeRenderer renderer(session->shaders(), log);
   if (!a.env.empty()) {
     // A bad environment falls back to the procedural sky, saying why.
     gl::Texture env = gl::Texture::load_environment(a.env, log);
@@ -176,20 +154,10 @@ int run_render(const RenderArgs& a) {
       a.reflection == "static" ? gl::ReflectionMode::static_environment : gl::ReflectionMode::dynamic_cubemap;
   s.ripple_strength = a.ripple;
 
-  target->bind();
+  session->bind_target();
   const gl::FrameStats st = renderer.render(camera, s, a.time_s, size->width, size->height);
-  const std::vector<uint8_t> pixels = target->read_rgba8();  // waits for the GPU
+  if (!session->write_png(a.out)) return 1;  // reading back waits for the GPU
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  const std::filesystem::path out(a.out);
-  if (out.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out.parent_path(), ec);
-  }
-  if (!stbi_write_png(a.out.c_str(), size->width, size->height, 4, pixels.data(), size->width * 4)) {
-    std::fprintf(stderr, "marea render: cannot write '%s'\n", a.out.c_str());
-    return 1;
-  }
   std::printf(
       "marea render: wrote %s (%dx%d, scene %s, t=%.3f s, sun %.1f/%.1f deg, ior %.3f, %s Fresnel, %s "
       "reflection, ripple %.2f%s) in %.0f ms (frame submit %.1f ms)\n",

@@ -1,22 +1,17 @@
 // `marea render --scene ocean` (see render_ocean.hpp).
 #include "render_ocean.hpp"
 
-#include <stb/stb_image_write.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include "marea/gl/camera.hpp"
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
-#include "marea/gl/render_target.hpp"
 #include "marea/ocean_presets.hpp"
-#include "platform/gl_debug.hpp"
-#include "platform/headless_context.hpp"
+#include "headless_session.hpp"
 
 namespace marea::app {
 namespace {
@@ -74,28 +69,11 @@ int render_ocean(const OceanRenderArgs& a) {
     camera = gl::Camera::look_at(camera.position, *a.look_at, a.fov_deg);
   }
 
-  const bool verbose = a.verbose;
-  Logger log([verbose](const LogMessage& m) {
-    if (m.level == LogLevel::debug && !verbose) return;
-    if (m.level == LogLevel::info && !verbose && m.id != "ocean.sim_path") return;
-    std::fprintf(stderr, "[%s] %.*s: %.*s\n", to_string(m.level), static_cast<int>(m.id.size()), m.id.data(),
-                 static_cast<int>(m.text.size()), m.text.data());
-  });
-  auto ctx = platform::HeadlessContext::create(log);
-  if (!ctx) {
-    std::fprintf(stderr, "marea render: no headless OpenGL 4.5 context: %s\n", ctx.error().message.c_str());
-    return 1;
-  }
-  auto debug = platform::install_gl_debug_output(log);
-  std::printf("marea render: GL renderer %s, %s\n", (*ctx)->renderer().c_str(), (*ctx)->version().c_str());
-
-  gl::ShaderLibrary shaders(log);
-  if (!a.shaders.empty()) shaders.set_override_dir(a.shaders);
-  auto target = gl::RenderTarget::create(a.width, a.height, log);
-  if (!target) {
-    std::fprintf(stderr, "marea render: %s\n", target.error().message.c_str());
-    return 1;
-  }
+  auto session = HeadlessSession::open({.width = a.width, .height = a.height, .shader_dir = a.shaders,
+                                        .verbose = a.verbose, .always_show = "ocean.sim_path"});
+  if (!session) return 1;
+  const Logger& log = session->log();
+  const gl::ShaderLibrary& shaders = session->shaders();
   gl::OceanSimDesc sd;
   sd.ocean = ocean;
   sd.path = path;
@@ -110,20 +88,10 @@ int render_ocean(const OceanRenderArgs& a) {
   scene.mesh = mesh;
   gl::OceanRenderer renderer(shaders, log, scene);
 
-  target->bind();
+  session->bind_target();
   const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s, a.width, a.height);
-  const std::vector<uint8_t> pixels = target->read_rgba8();  // waits for the GPU
+  if (!session->write_png(a.out)) return 1;  // reading back waits for the GPU
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  const std::filesystem::path out(a.out);
-  if (out.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out.parent_path(), ec);
-  }
-  if (!stbi_write_png(a.out.c_str(), a.width, a.height, 4, pixels.data(), a.width * 4)) {
-    std::fprintf(stderr, "marea render: cannot write '%s'\n", a.out.c_str());
-    return 1;
-  }
   std::printf(
       "marea render: wrote %s (%dx%d, scene ocean, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
       "sim %s: %s) in %.0f ms; mesh %llu vertices, %llu triangles, %d levels from %.2f m cells to %.0f m\n",

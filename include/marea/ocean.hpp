@@ -134,6 +134,8 @@ struct QueryPoint {
   double x_m = 0, z_m = 0;
 };
 
+struct CascadeSpectrumData;  // marea/ocean_export.hpp
+
 class Ocean {
  public:
   // Validates `desc`, draws the amplitudes and synthesises t = 0.
@@ -170,6 +172,8 @@ class Ocean {
   void query(std::span<const QueryPoint> points, std::span<SurfaceSample> out) const;
 
   struct Impl;  // opaque; public only so the library's own files can name it
+  // Reads the cascades' creation-time amplitudes (no recomputation).
+  friend CascadeSpectrumData cascade_spectrum(const Ocean& ocean, int cascade);
 
  private:
   explicit Ocean(std::unique_ptr<Impl> impl);

@@ -49,8 +49,8 @@ struct CascadeSpectrumData {
 // The spectrum of cascade `cascade` (0 <= cascade < ocean.cascade_count(),
 // asserted). The amplitudes equal those the Ocean evolves (the GL test and
 // tests/sim/ocean_export_test.cpp check that a + b reproduces the Ocean's
-// h~(k, 0) exactly). Cost: one pass over the n*n bins with the spectrum
-// evaluated per band bin (a few ms at n = 256).
+// h~(k, 0) exactly): they are copied from the Ocean's cascade, not drawn
+// again. Cost: a copy of the n*n arrays plus one pass forming b.
 // @thread_safety see the file comment.
 CascadeSpectrumData cascade_spectrum(const Ocean& ocean, int cascade);
 

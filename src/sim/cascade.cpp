@@ -2,6 +2,7 @@
 // random amplitudes, time evolution, packed inverse FFTs, unpacking.
 #include "cascade.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -31,6 +32,7 @@ Cascade::Cascade(const CascadeSetup& setup, Fft2d fft) : setup_(setup), n_(setup
   a_.assign(nn, {});
   cycles_per_s_.assign(nn, 0.0);
   inv_k_.assign(nn, 0.0f);
+  in_band_.assign(nn, 0);
   const int packed_count = setup_.velocity ? 5 : 4;
   for (int f = 0; f < packed_count; ++f) packed_[f].assign(nn, {});
   if (setup_.velocity) half_vz_.assign(static_cast<size_t>(n_ / 2 + 1) * static_cast<size_t>(n_), {});
@@ -75,11 +77,15 @@ void Cascade::init_amplitudes() {
       if (si == -n / 2 || sj == -n / 2) continue;
       if (k == 0.0 || k < setup_.k_lo || k >= setup_.k_hi) continue;
       ++bins;
-      const double F = directional_spectrum_k(setup_.spectrum, kx, kz);  // m^4
-      const double amp = 0.5 * std::sqrt(std::max(F, 0.0)) * dk;
+      in_band_[idx] = 1;
+      const double F = std::max(directional_spectrum_k(setup_.spectrum, kx, kz), 0.0);  // m^4
+      const double amp = 0.5 * std::sqrt(F) * dk;
       const GaussianPair g = gaussian_pair(setup_.key, idx);
       a_[idx] = {static_cast<float>(g.a * amp), static_cast<float>(g.b * amp)};
       cycles_per_s_[idx] = dispersion_omega(k, d, setup_.spectrum.capillary) / (2.0 * std::numbers::pi);
+      // Var(h) = sum F dk^2; mean-square slope = sum k^2 F dk^2.
+      height_variance_m2_ += F * dk * dk;
+      slope_variance_ += k * k * F * dk * dk;
     }
   }
   band_.bins = bins;
@@ -87,13 +93,11 @@ void Cascade::init_amplitudes() {
 
 void Cascade::height_spectrum(double time_s, std::complex<float>* out) const {
   const size_t n = static_cast<size_t>(n_), nn = n * n;
-  // Bin -k of bin (i, j) is ((n - i) % n, (n - j) % n).
-  auto mirror_index = [n](size_t idx) { return ((n - idx / n) % n) * n + (n - idx % n) % n; };
   for (size_t idx = 0; idx < nn; ++idx) {
     float c, s;
     phasor(cycles_per_s_[idx], time_s, c, s);
     const std::complex<float> e{c, s};
-    out[idx] = a_[idx] * e + std::conj(a_[mirror_index(idx)]) * std::conj(e);
+    out[idx] = a_[idx] * e + std::conj(a_[mirror_bin(idx, n)]) * std::conj(e);
   }
 }
 

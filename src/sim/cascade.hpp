@@ -3,13 +3,15 @@
 // (evolve + packed inverse FFTs + unpacking). marea::Ocean owns several.
 //
 // Sizes: n = resolution. Per bin (n*n): a(k) as complex<float> (8 B), the
-// wave frequency w/(2 pi) as double (8 B), 1/|k| as float (4 B). Per
+// wave frequency w/(2 pi) as double (8 B), 1/|k| as float (4 B), the band
+// mask (1 B). Per
 // frame: 4 (or 5 with velocity) packed n*n complex<float> spectra plus one
 // (n/2+1)*n half spectrum for the last velocity field, transformed in place.
 #pragma once
 
 #include <complex>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "marea/fft.hpp"
@@ -29,6 +31,9 @@ struct CascadeSetup {
   bool velocity = true;
 };
 
+// Bin -k of FFT bin idx = j * n + i: ((n - i) % n, (n - j) % n).
+inline size_t mirror_bin(size_t idx, size_t n) { return ((n - idx / n) % n) * n + (n - idx % n) % n; }
+
 class Cascade {
  public:
   static Result<Cascade> create(const CascadeSetup& setup, const Logger& log);
@@ -44,6 +49,17 @@ class Cascade {
   const CascadeBand& band() const { return band_; }
   int size() const { return n_; }
   double patch_m() const { return setup_.patch_m; }
+  double lambda() const { return setup_.lambda; }
+
+  // Creation-time data, n*n each in FFT order, read by cascade_spectrum()
+  // (ocean_export.cpp) so the GPU path uploads the very numbers evolved here.
+  std::span<const std::complex<float>> amplitudes() const { return a_; }  // a(k), m
+  std::span<const double> cycles_per_s() const { return cycles_per_s_; }  // Hz, 0 outside
+  std::span<const uint8_t> in_band() const { return in_band_; }           // 1 where kept
+  // Band statistics over the kept bins: m0 = sum F dk^2 (m^2) and the
+  // mean-square slope sum k^2 F dk^2 (dimensionless).
+  double height_variance_m2() const { return height_variance_m2_; }
+  double slope_variance() const { return slope_variance_; }
 
  private:
   Cascade(const CascadeSetup& setup, Fft2d fft);
@@ -58,6 +74,9 @@ class Cascade {
   std::vector<std::complex<float>> a_;  // a(k)
   std::vector<double> cycles_per_s_;    // w(|k|) / (2 pi), Hz
   std::vector<float> inv_k_;            // 1 / |k|, 0 at k = 0
+  std::vector<uint8_t> in_band_;        // 1 where k_lo <= |k| < k_hi (no Nyquist)
+  double height_variance_m2_ = 0;
+  double slope_variance_ = 0;
   std::vector<std::complex<float>> packed_[5];
   std::vector<std::complex<float>> half_vz_;  // (n/2+1) * n
   CascadeFields fields_;

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "json_writer.hpp"
+#include "logged_error.hpp"
 #include "marea/bake.hpp"
 #include "marea/version.hpp"
 
@@ -15,24 +16,21 @@ namespace marea {
 
 namespace {
 
-Error fail(const Logger& log, const char* id, const std::string& text) {
-  Error e{id, text};
-  log.error(e.id, e.message);
-  return e;
-}
-
 // Creates `dir` if needed and proves it writable by creating a probe file.
 Result<void> prepare_dir(const std::string& dir, const Logger& log) {
-  if (dir.empty()) return fail(log, "bake.output_dir", "bake: no output directory given");
+  if (dir.empty()) return detail::logged_error(log, "bake.output_dir", "bake: no output directory given");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return fail(log, "bake.output_dir", "bake: cannot create output directory " + dir + ": " + ec.message());
+  if (ec)
+    return detail::logged_error(log, "bake.output_dir",
+                                "bake: cannot create output directory " + dir + ": " + ec.message());
   if (!std::filesystem::is_directory(dir, ec))
-    return fail(log, "bake.output_dir", "bake: output path " + dir + " is not a directory");
+    return detail::logged_error(log, "bake.output_dir", "bake: output path " + dir + " is not a directory");
   const std::string probe = (std::filesystem::path(dir) / ".marea_write_probe").string();
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f)
-    return fail(log, "bake.output_dir", "bake: output directory " + dir + " is not writable: " + std::strerror(errno));
+    return detail::logged_error(log, "bake.output_dir",
+                                "bake: output directory " + dir + " is not writable: " + std::strerror(errno));
   std::fclose(f);
   std::filesystem::remove(probe, ec);
   return {};
@@ -93,13 +91,16 @@ void write_spectrum(detail::JsonWriter& j, const SpectrumDesc& s) {
 Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
   // Validate everything before touching the disk.
   if (desc.frames < 1 || desc.frames > 100000)
-    return fail(log, "bake.bad_parameter", "bake: frames = " + std::to_string(desc.frames) + " must be in [1, 100000]");
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: frames = " + std::to_string(desc.frames) + " must be in [1, 100000]");
   if (!std::isfinite(desc.dt_s) || desc.dt_s <= 0.0 || desc.dt_s > 1e6)
-    return fail(log, "bake.bad_parameter", "bake: dt_s = " + std::to_string(desc.dt_s) + " must be in (0, 1e6] s");
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: dt_s = " + std::to_string(desc.dt_s) + " must be in (0, 1e6] s");
   if (!std::isfinite(desc.start_s))
-    return fail(log, "bake.bad_parameter", "bake: start_s = " + std::to_string(desc.start_s) + " must be finite");
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: start_s = " + std::to_string(desc.start_s) + " must be finite");
   if (!desc.write_exr && !desc.write_npy)
-    return fail(log, "bake.bad_parameter", "bake: neither EXR nor NPY output is enabled");
+    return detail::logged_error(log, "bake.bad_parameter", "bake: neither EXR nor NPY output is enabled");
   auto ocean = Ocean::create(desc.ocean, log);
   if (!ocean) return ocean.error();
   if (auto ok = prepare_dir(desc.out_dir, log); !ok) return ok.error();
@@ -224,10 +225,12 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
   j.end_object();
   const std::string json_path = (std::filesystem::path(desc.out_dir) / "bake.json").string();
   std::FILE* f = std::fopen(json_path.c_str(), "wb");
-  if (!f) return fail(log, "bake.write_failed", "cannot open " + json_path + ": " + std::strerror(errno));
+  if (!f)
+    return detail::logged_error(log, "bake.write_failed", "cannot open " + json_path + ": " + std::strerror(errno));
   const std::string& text = j.str();
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) return fail(log, "bake.write_failed", "writing " + json_path + " failed");
+  if (std::fclose(f) != 0 || !ok)
+    return detail::logged_error(log, "bake.write_failed", "writing " + json_path + " failed");
   summary.files.push_back(json_path);
   log.info("bake.done", "baked " + std::to_string(summary.frames_written) + " frames into " + desc.out_dir);
   return summary;

@@ -7,22 +7,20 @@
 #include <numeric>
 #include <vector>
 
+#include "logged_error.hpp"
 #include "marea/bake.hpp"
 
 namespace marea {
 
 Result<void> write_exr(const std::string& path, int width, int height, std::span<const ExrChannel> channels,
                        const Logger& log) {
-  auto fail = [&](const char* id, const std::string& text) -> Error {
-    Error e{id, text};
-    log.error(e.id, e.message);
-    return e;
-  };
   if (width <= 0 || height <= 0 || channels.empty() || channels.size() > 16)
-    return fail("bake.bad_shape", "write_exr " + path + ": need a positive size and 1..16 channels");
+    return detail::logged_error(log, "bake.bad_shape",
+                                "write_exr " + path + ": need a positive size and 1..16 channels");
   for (const auto& c : channels) {
     if (!c.data || c.name.empty() || c.name.size() > 255)
-      return fail("bake.bad_shape", "write_exr " + path + ": channel without data or with a bad name");
+      return detail::logged_error(log, "bake.bad_shape",
+                                  "write_exr " + path + ": channel without data or with a bad name");
   }
   // OpenEXR stores the channel list sorted by name; readers rely on it.
   std::vector<size_t> order(channels.size());
@@ -57,7 +55,7 @@ Result<void> write_exr(const std::string& path, int width, int height, std::span
   if (rc != TINYEXR_SUCCESS) {
     std::string why = err ? err : "tinyexr error " + std::to_string(rc);
     if (err) FreeEXRErrorMessage(err);
-    return fail("bake.write_failed", "cannot write EXR " + path + ": " + why);
+    return detail::logged_error(log, "bake.write_failed", "cannot write EXR " + path + ": " + why);
   }
   return {};
 }

@@ -8,17 +8,12 @@
 #include <cstring>
 #include <memory>
 
+#include "logged_error.hpp"
 #include "marea/bake.hpp"
 
 namespace marea {
 
 namespace {
-
-Error fail(const Logger& log, const char* id, const std::string& text) {
-  Error e{id, text};
-  log.error(e.id, e.message);
-  return e;
-}
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -28,12 +23,12 @@ struct FileCloser {
 
 Result<void> write_npy(const std::string& path, const float* data, std::span<const size_t> shape, const Logger& log) {
   if (shape.empty() || shape.size() > 4 || data == nullptr)
-    return fail(log, "bake.bad_shape", "write_npy " + path + ": need 1..4 dimensions and data");
+    return detail::logged_error(log, "bake.bad_shape", "write_npy " + path + ": need 1..4 dimensions and data");
   // Header dict, e.g. {'descr': '<f4', 'fortran_order': False, 'shape': (64, 64, 3), }
   std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (";
   size_t count = 1;
   for (size_t d : shape) {
-    if (d == 0) return fail(log, "bake.bad_shape", "write_npy " + path + ": zero-length dimension");
+    if (d == 0) return detail::logged_error(log, "bake.bad_shape", "write_npy " + path + ": zero-length dimension");
     dict += std::to_string(d) + ", ";
     count *= d;
   }
@@ -48,7 +43,9 @@ Result<void> write_npy(const std::string& path, const float* data, std::span<con
   const auto header_len = static_cast<uint16_t>(dict.size());
 
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) return fail(log, "bake.write_failed", "cannot open " + path + " for writing: " + std::strerror(errno));
+  if (!f)
+    return detail::logged_error(log, "bake.write_failed",
+                                "cannot open " + path + " for writing: " + std::strerror(errno));
   const unsigned char head[10] = {0x93,
                                   'N',
                                   'U',
@@ -71,7 +68,8 @@ Result<void> write_npy(const std::string& path, const float* data, std::span<con
     }
   }
   if (std::fclose(f.release()) != 0) ok = false;
-  if (!ok) return fail(log, "bake.write_failed", "writing " + path + " failed: " + std::strerror(errno));
+  if (!ok)
+    return detail::logged_error(log, "bake.write_failed", "writing " + path + " failed: " + std::strerror(errno));
   return {};
 }
 

@@ -1,10 +1,18 @@
 // ocean_sim/foam.comp -- stage 3: foam accumulation, per texel in rest
-// coordinates, from the Jacobian of the choppy displacement (Tessendorf
-// 2001, sec. 4.6: J < 1 where crests crowd, < 0 where they fold).
-//   coverage c = saturate((J_threshold - J) / softness)
+// coordinates, from the Jacobian of the SUMMED choppy displacement
+// (Tessendorf 2001, sec. 4.6: J < 1 where crests crowd, < 0 where they fold).
+// The cascades add their displacements, so to first order in the
+// displacement gradients the Jacobian of the sum is
+//   J_sum(x) = 1 + sum_c' (J_c'(x) - 1),
+// each J_c' sampled at the same world rest position x (bilinear, periodic:
+// texel (i, j) of cascade c is x = (i, j) L_c / n, i.e. texel coordinates
+// (i, j) L_c / L_c' in cascade c'). The same J_sum is what
+// shaders/ocean/ocean.frag uses for "crests breaking now".
+//   coverage c = saturate((J_threshold - J_sum) / softness)
 //   foam <- min(1, foam * exp(-dt / tau) + rate * c * dt)
 // (an explicit step of dfoam/dt = -foam / tau + rate c; the CPU computes
-// u_decay = exp(-dt / tau) and u_gain = rate * dt in double).
+// u_decay = exp(-dt / tau) and u_gain = rate * dt in double). The CPU path
+// (src/gl/ocean_simulation_cpu.cpp, summed_jacobian) does the same sums.
 // Dispatch: (n/8, n/8, cascades).
 #include "common.glsl"
 
@@ -14,15 +22,35 @@ layout(rgba32f, binding = 0) readonly uniform image2DArray u_fft;
 layout(r32f, binding = 1) uniform image2DArray u_foam;
 
 uniform int u_n;
+uniform int u_cascades;
+uniform float u_patch_m[MAX_CASCADES];  // L_c, metres
 uniform float u_decay;      // exp(-dt / tau)
 uniform float u_gain;       // rate * dt
-uniform float u_threshold;  // J below which foam forms
+uniform float u_threshold;  // J_sum below which foam forms
 uniform float u_softness;   // width of the coverage ramp in J
+
+float jacobian_texel(ivec2 i, int c) { return jacobian_of(imageLoad(u_fft, ivec3(i, 2 * c + 1))); }
+
+// J of cascade c at texel coordinates p >= 0: bilinear, periodic.
+float jacobian_bilinear(vec2 p, int c) {
+  const vec2 p0 = floor(p);
+  const vec2 f = p - p0;
+  const ivec2 i0 = ivec2(p0) % u_n;
+  const ivec2 i1 = (i0 + 1) % u_n;
+  const float a = mix(jacobian_texel(i0, c), jacobian_texel(ivec2(i1.x, i0.y), c), f.x);
+  const float b = mix(jacobian_texel(ivec2(i0.x, i1.y), c), jacobian_texel(i1, c), f.x);
+  return mix(a, b, f.y);
+}
 
 void main() {
   const ivec3 id = ivec3(gl_GlobalInvocationID);
   if (id.x >= u_n || id.y >= u_n) return;
-  const float J = jacobian_of(imageLoad(u_fft, ivec3(id.xy, 2 * id.z + 1)));
+  float J = 1.0;
+  for (int c = 0; c < u_cascades; ++c) {
+    // The texel's own cascade lands exactly on the texel (ratio 1, f = 0).
+    const float ratio = u_patch_m[id.z] / u_patch_m[c];
+    J += (c == id.z ? jacobian_texel(id.xy, c) : jacobian_bilinear(vec2(id.xy) * ratio, c)) - 1.0;
+  }
   const float coverage = clamp((u_threshold - J) / u_softness, 0.0, 1.0);
   const float foam = imageLoad(u_foam, id).x;
   imageStore(u_foam, id, vec4(min(1.0, foam * u_decay + u_gain * coverage), 0.0, 0.0, 0.0));

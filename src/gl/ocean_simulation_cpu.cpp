@@ -1,13 +1,16 @@
 // ocean_simulation_cpu.cpp -- the cpu_upload path of OceanSimulation: the
 // CPU core (marea::Ocean, the project's own FFT on its worker threads)
-// synthesises the fields, the foam is integrated here with the same step as
-// shaders/ocean_sim/foam.comp, and both textures are uploaded with one
-// glTextureSubImage3D each (all layers), then mipmapped.
+// synthesises the fields, the foam is integrated here with the same rule and
+// step as shaders/ocean_sim/foam.comp (coverage from the summed Jacobian
+// J_sum = 1 + sum_c (J_c - 1) at the texel's world position), and both
+// textures are uploaded with one glTextureSubImage3D each (all layers), then
+// mipmapped.
 //
 // Staging: 2 x n*n*C RGBA floats (2 MiB per cascade at n = 256) + n*n*C
-// foam floats.
+// foam floats + n*n J_sum floats.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "ocean_simulation_impl.hpp"
 
@@ -20,6 +23,43 @@ void cpu_init(OceanSimulation::Impl& s) {
   s.cpu->displacement.assign(texels * 4, 0.0f);
   s.cpu->slope_foam.assign(texels * 4, 0.0f);
 }
+
+namespace {
+
+// J_sum over cascade c's texels (row-major, texel (i, j) at world rest
+// position (i, j) L_c / n): 1 + sum_c' (J_c'(x) - 1), the first-order
+// Jacobian of the summed displacement, each J_c' bilinear and periodic at
+// texel coordinates (i, j) L_c / L_c' -- the arithmetic of foam.comp.
+void summed_jacobian(const OceanSimulation::Impl& s, int c, std::vector<float>& out) {
+  const int n = s.n;
+  const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
+  out.assign(nn, 1.0f);
+  for (int c2 = 0; c2 < s.cascades; ++c2) {
+    const std::vector<float>& J = s.ocean->fields(c2).jacobian;
+    if (c2 == c) {
+      for (size_t i = 0; i < nn; ++i) out[i] += J[i] - 1.0f;
+      continue;
+    }
+    const float ratio =
+        static_cast<float>(s.patch_m[static_cast<size_t>(c)]) / static_cast<float>(s.patch_m[static_cast<size_t>(c2)]);
+    auto at = [&](int x, int y) { return J[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)]; };
+    for (int y = 0; y < n; ++y) {
+      const float py = static_cast<float>(y) * ratio;
+      const float fy = py - std::floor(py);
+      const int y0 = static_cast<int>(std::floor(py)) % n, y1 = (y0 + 1) % n;
+      for (int x = 0; x < n; ++x) {
+        const float px = static_cast<float>(x) * ratio;
+        const float fx = px - std::floor(px);
+        const int x0 = static_cast<int>(std::floor(px)) % n, x1 = (x0 + 1) % n;
+        const float a = at(x0, y0) + (at(x1, y0) - at(x0, y0)) * fx;
+        const float b = at(x0, y1) + (at(x1, y1) - at(x0, y1)) * fx;
+        out[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)] += a + (b - a) * fy - 1.0f;
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void cpu_reset_foam(OceanSimulation::Impl& s) { std::fill(s.cpu->foam.begin(), s.cpu->foam.end(), 0.0f); }
 
@@ -39,9 +79,10 @@ void cpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s) {
     float* d = cpu.displacement.data() + base * 4;
     float* sf = cpu.slope_foam.data() + base * 4;
     float* foam = cpu.foam.data() + base;
+    summed_jacobian(s, c, cpu.jacobian_sum);
     for (size_t i = 0; i < nn; ++i) {
       const float J = f.jacobian[i];
-      const float coverage = std::clamp((threshold - J) * inv_soft, 0.0f, 1.0f);
+      const float coverage = std::clamp((threshold - cpu.jacobian_sum[i]) * inv_soft, 0.0f, 1.0f);
       foam[i] = std::min(1.0f, foam[i] * step.decay + step.gain * coverage);
       d[4 * i + 0] = f.displacement_x[i];
       d[4 * i + 1] = f.height[i];

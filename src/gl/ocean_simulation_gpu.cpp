@@ -2,7 +2,7 @@
 // upload of the CPU core's spectrum, then per frame
 //   evolve (h~ and derivative spectra, packed)  shaders/ocean_sim/evolve.comp
 //   inverse FFTs, 2 log2(n) Stockham stages     shaders/ocean_sim/fft_*.comp
-//   foam accumulation from the Jacobian         shaders/ocean_sim/foam.comp
+//   foam accumulation from the summed Jacobian  shaders/ocean_sim/foam.comp
 //   packing into displacement / slope_foam      shaders/ocean_sim/pack.comp
 //   glGenerateTextureMipmap
 //
@@ -167,11 +167,15 @@ void gpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s) {
   s.timers.begin(stage_fft);
   g.fft->inverse_2d(g.fft_a.id(), g.fft_b.id(), 2 * s.cascades);
 
-  // 3. Foam from the Jacobian.
+  // 3. Foam from the summed Jacobian of all cascades at each texel's world
+  //    position (every layer of fft_a is written before this dispatch).
   s.timers.begin(stage_foam);
   const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
   g.foam.use();
   g.foam.set("u_n", s.n);
+  g.foam.set("u_cascades", s.cascades);
+  for (int c = 0; c < s.cascades; ++c)
+    g.foam.set("u_patch_m[" + std::to_string(c) + "]", static_cast<float>(s.patch_m[static_cast<size_t>(c)]));
   g.foam.set("u_decay", step.decay);
   g.foam.set("u_gain", step.gain);
   g.foam.set("u_threshold", static_cast<float>(s.desc.foam.jacobian_threshold));

@@ -67,6 +67,7 @@ struct CpuSim {
   std::vector<float> foam;          // n*n*C
   std::vector<float> displacement;  // RGBA n*n*C staging
   std::vector<float> slope_foam;    // RGBA n*n*C staging
+  std::vector<float> jacobian_sum;  // n*n: J_sum of the cascade being packed
 };
 
 }  // namespace detail

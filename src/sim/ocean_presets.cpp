@@ -26,7 +26,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .choppiness = 0.8,
      .swell =
          {.enabled = true, .height_m = 0.6, .period_s = 11, .direction_deg = 35, .spreading_s = 60, .peak_gamma = 7},
-     .foam_jacobian_threshold = 0.7,
+     .foam_jacobian_threshold = 0.5,
      .foam_decay_s = 2.0},
     {.id = SeaPresetId::beaufort4,
      .name = "beaufort4",
@@ -37,7 +37,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 40,
      .choppiness = 1.0,
      .swell = {},
-     .foam_jacobian_threshold = 0.7,
+     .foam_jacobian_threshold = 0.53,
      .foam_decay_s = 2.0},
     {.id = SeaPresetId::beaufort6,
      .name = "beaufort6",
@@ -48,7 +48,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 130,
      .choppiness = 1.1,
      .swell = {},
-     .foam_jacobian_threshold = 0.7,
+     .foam_jacobian_threshold = 0.46,
      .foam_decay_s = 2.5},
     {.id = SeaPresetId::beaufort8,
      .name = "beaufort8",
@@ -59,7 +59,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 200,
      .choppiness = 1.2,
      .swell = {},
-     .foam_jacobian_threshold = 0.7,
+     .foam_jacobian_threshold = 0.41,
      .foam_decay_s = 3.5},
 }};
 

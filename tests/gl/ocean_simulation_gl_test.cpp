@@ -21,6 +21,7 @@
 #include "gl/ocean_simulation_impl.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/ocean_export.hpp"
+#include "marea/ocean_presets.hpp"
 
 namespace {
 
@@ -388,7 +389,53 @@ TEST_F(OceanSimulationGLTest, ComputeShadersHotReloadAndKeepTheLastGoodProgram) 
   fs::remove_all(dir);
 }
 
-// Foam against a CPU integration of the same rule from the CPU core's J.
+// The summed Jacobian J_sum = 1 + sum_c' (J_c'(x) - 1) over cascade c's
+// texels (texel (i, j) at world rest position x = (i, j) L_c / n), each J_c'
+// bilinear and periodic at x, in double from the CPU core's fields: the rule
+// of foam.comp, written again independently of the library's CPU path.
+std::vector<double> summed_jacobian_ref(const marea::Ocean& ocean, int c) {
+  const int n = ocean.desc().resolution;
+  const int cascades = static_cast<int>(ocean.desc().cascade_count);
+  const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
+  std::vector<double> out(nn, 1.0);
+  for (int c2 = 0; c2 < cascades; ++c2) {
+    const std::vector<float>& J = ocean.fields(c2).jacobian;
+    const double ratio = ocean.band(c).patch_size_m / ocean.band(c2).patch_size_m;
+    auto at = [&](int x, int y) {
+      return static_cast<double>(J[static_cast<size_t>(y % n) * static_cast<size_t>(n) + static_cast<size_t>(x % n)]);
+    };
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double px = x * ratio, py = y * ratio;
+        const int x0 = static_cast<int>(std::floor(px)), y0 = static_cast<int>(std::floor(py));
+        const double fx = px - x0, fy = py - y0;
+        const double j = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+                         fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+        out[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)] += j - 1.0;
+      }
+  }
+  return out;
+}
+
+// One explicit foam step of every texel of `foam` (n*n*C) from the driving
+// Jacobians `J` (per cascade, n*n), foam <- min(1, foam e^(-dt/tau) + rate c dt).
+void foam_step_ref(std::vector<float>& foam, const std::vector<std::vector<double>>& J, const marea::gl::FoamDesc& fd,
+                   double dt) {
+  const size_t nn = J[0].size();
+  const double decay = std::exp(-dt / fd.decay_s), gain = fd.rate_per_s * dt;
+  for (size_t c = 0; c < J.size(); ++c)
+    for (size_t i = 0; i < nn; ++i) {
+      const double cov = std::clamp((fd.jacobian_threshold - J[c][i]) / fd.softness, 0.0, 1.0);
+      float& f = foam[nn * c + i];
+      f = static_cast<float>(std::min(1.0, static_cast<double>(f) * decay + gain * cov));
+    }
+}
+
+// Foam against a CPU integration of the summed-Jacobian rule from the CPU
+// core's J. Each path vs that reference: max |foam - reference| < 1e-3
+// (foam is in [0, 1]; the GPU's J differs from the CPU core's by < 1e-3 of
+// RMS(J - 1), amplified by 1 / softness in the coverage ramp; measured
+// 1.4e-5 gpu_compute, 1.7e-6 cpu_upload), so the two paths agree within 2e-3.
 void check_foam(OceanSimulation& sim, const char* what) {
   const marea::gl::FoamDesc fd = sim.foam();
   const size_t nn = static_cast<size_t>(kN) * kN;
@@ -396,25 +443,17 @@ void check_foam(OceanSimulation& sim, const char* what) {
   double t = 10.0;
   const double dt = 0.1;
   sim.update(t);  // dt from create()'s t = 0 is clamped to max_step_s
-  marea::gl::detail::FoamStep step = marea::gl::detail::foam_step(fd, fd.max_step_s);
-  auto advance_ref = [&](double time) {
+  auto advance_ref = [&](double time, double step_s) {
     sim.ocean()->update(time);
-    for (int c = 0; c < kCascades; ++c) {
-      const auto& J = sim.ocean()->fields(c).jacobian;
-      for (size_t i = 0; i < nn; ++i) {
-        const float cov = std::clamp(
-            (static_cast<float>(fd.jacobian_threshold) - J[i]) * static_cast<float>(1.0 / fd.softness), 0.0f, 1.0f);
-        float& f = ref[nn * static_cast<size_t>(c) + i];
-        f = std::min(1.0f, f * step.decay + step.gain * cov);
-      }
-    }
+    std::vector<std::vector<double>> J;
+    for (int c = 0; c < kCascades; ++c) J.push_back(summed_jacobian_ref(*sim.ocean(), c));
+    foam_step_ref(ref, J, fd, step_s);
   };
-  advance_ref(t);
-  step = marea::gl::detail::foam_step(fd, dt);
+  advance_ref(t, fd.max_step_s);
   for (int k = 0; k < 20; ++k) {
     t += dt;
     sim.update(t);
-    advance_ref(t);
+    advance_ref(t, dt);
   }
   std::vector<float> tex = read_rgba(sim.slope_foam());
   double mx = 0, total = 0;
@@ -427,7 +466,7 @@ void check_foam(OceanSimulation& sim, const char* what) {
   std::cout << what << ": foam after 2 s, mean " << total / static_cast<double>(ref.size()) << ", "
             << 100.0 * static_cast<double>(foamy) / static_cast<double>(ref.size())
             << "% of texels > 0.05, max |gpu - reference| " << mx << "\n";
-  EXPECT_LT(mx, 2e-3) << what;
+  EXPECT_LT(mx, 1e-3) << what;
   EXPECT_GT(foamy, ref.size() / 100) << what << ": the test sea should break somewhere";
   EXPECT_LT(foamy, ref.size() * 6 / 10) << what;
   // Where J stayed above the threshold throughout, no foam formed: the
@@ -461,17 +500,19 @@ void check_foam(OceanSimulation& sim, const char* what) {
 TEST_F(OceanSimulationGLTest, FoamRisesOnBreakingCrestsAndDecaysWhenStopped) {
   for (OceanSimPath p : {OceanSimPath::gpu_compute, OceanSimPath::cpu_upload}) {
     OceanSimDesc desc = exact_desc(p);
-    // Threshold at the 10th percentile of J over both cascades at t = 10 s,
-    // so that a known share of the sea breaks whatever the spectrum.
+    // Threshold at the 10th percentile of J_sum over both cascades at
+    // t = 10 s, so that a known share of the sea breaks whatever the spectrum.
     {
       auto probe = marea::Ocean::create(desc.ocean);
       ASSERT_TRUE(probe.ok());
       probe->update(10.0);
-      std::vector<float> all;
-      for (int c = 0; c < kCascades; ++c)
-        all.insert(all.end(), probe->fields(c).jacobian.begin(), probe->fields(c).jacobian.end());
+      std::vector<double> all;
+      for (int c = 0; c < kCascades; ++c) {
+        const std::vector<double> j = summed_jacobian_ref(*probe, c);
+        all.insert(all.end(), j.begin(), j.end());
+      }
       std::nth_element(all.begin(), all.begin() + static_cast<long>(all.size() / 10), all.end());
-      desc.foam.jacobian_threshold = static_cast<double>(all[all.size() / 10]);
+      desc.foam.jacobian_threshold = all[all.size() / 10];
       desc.foam.softness = 0.05;
       std::cout << "foam test: J threshold " << desc.foam.jacobian_threshold << "\n";
     }
@@ -479,6 +520,52 @@ TEST_F(OceanSimulationGLTest, FoamRisesOnBreakingCrestsAndDecaysWhenStopped) {
     ASSERT_EQ(sim.path(), p);
     check_foam(sim, to_string(p));
   }
+}
+
+// The summed Jacobian folds where the cascades' crests coincide, which no
+// single cascade's J_c shows: a Beaufort-8 sea (preset wind, fetch,
+// choppiness; n = 64, 4 cascades) with the physical threshold J = 0.5 makes
+// clearly more foam under the summed rule (the simulation) than under the
+// per-cascade rule (integrated here from the same J_c) after 3 s.
+TEST_F(OceanSimulationGLTest, SummedJacobianMakesMoreFoamThanPerCascadeOnABeaufort8Sea) {
+  const marea::SeaPreset& sea = marea::sea_preset(marea::SeaPresetId::beaufort8);
+  OceanSimDesc desc{.ocean = sea.ocean_desc(kN, 4), .path = OceanSimPath::gpu_compute};
+  desc.foam.jacobian_threshold = 0.5;
+  desc.foam.decay_s = sea.foam_decay_s;
+  OceanSimulation sim = make(desc);
+  ASSERT_EQ(sim.path(), OceanSimPath::gpu_compute);
+  const marea::gl::FoamDesc fd = sim.foam();
+  const int cascades = sim.ocean()->desc().cascade_count;
+  const size_t nn = static_cast<size_t>(kN) * kN;
+  std::vector<float> per_cascade(nn * static_cast<size_t>(cascades), 0.0f);
+  const double dt = 0.1;
+  double t = 20.0;
+  sim.update(t);  // starts with a max_step_s step
+  for (int k = 0; k <= 30; ++k) {
+    if (k > 0) {
+      t += dt;
+      sim.update(t);
+    }
+    sim.ocean()->update(t);
+    std::vector<std::vector<double>> J;
+    for (int c = 0; c < cascades; ++c) {
+      const std::vector<float>& j = sim.ocean()->fields(c).jacobian;
+      J.emplace_back(j.begin(), j.end());
+    }
+    foam_step_ref(per_cascade, J, fd, k == 0 ? fd.max_step_s : dt);
+  }
+  const std::vector<float> tex = read_rgba(sim.slope_foam());
+  double summed = 0, single = 0;
+  for (size_t i = 0; i < per_cascade.size(); ++i) {
+    summed += static_cast<double>(tex[i * 4 + 3]);
+    single += static_cast<double>(per_cascade[i]);
+  }
+  summed /= static_cast<double>(per_cascade.size());
+  single /= static_cast<double>(per_cascade.size());
+  std::cout << "beaufort8 n=" << kN << " x" << cascades << ", J threshold 0.5, mean foam after 3 s: summed J " << summed
+            << ", per-cascade J " << single << " (x" << (single > 0 ? summed / single : 0.0) << ")\n";
+  EXPECT_GT(summed, 0.01) << "a Beaufort-8 sea should make foam at J = 0.5";
+  EXPECT_GT(summed, 2.0 * single) << "the summed Jacobian should fold far more often than any one cascade's";
 }
 
 TEST_F(OceanSimulationGLTest, BadFoamParametersAreReportedAndReplaced) {

@@ -2,6 +2,7 @@
 # file with valid NPY/EXR headers and a JSON sidecar whose sea state and
 # measured Hs are consistent; bad arguments exit non-zero with a message.
 # Run by ctest with -DMAREA=<exe> -DOUT=<dir> -DDATA=<dir> -DSOURCE_DIR=<repo>.
+include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
@@ -26,12 +27,6 @@ function(run_bake name expect_rc)
   set(err "${err}" PARENT_SCOPE)
 endfunction()
 
-function(expect_between what value lo hi)
-  if(NOT (value GREATER_EQUAL lo AND value LESS_EQUAL hi))
-    message(FATAL_ERROR "${what} = ${value}, expected in [${lo}, ${hi}]")
-  endif()
-  message(STATUS "${what} = ${value} in [${lo}, ${hi}]")
-endfunction()
 
 # 1. The issue's command, small: 64^2, 3 frames.
 set(dir "${OUT}/jonswap")

@@ -2,6 +2,7 @@
 # asked size, byte-identical for the same arguments, different for another
 # preset, and bad presets / times of day rejected with a message.
 # Variables: MAREA (the executable), OUT (scratch dir), DATA, SOURCE_DIR.
+include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 
@@ -20,14 +21,7 @@ render(a --preset beaufort6 --time-of-day sunset --time 12.5 --resolution 64)
 render(b --preset beaufort6 --time-of-day sunset --time 12.5 --resolution 64)
 render(c --preset calm --time-of-day sunset --time 12.5 --resolution 64)
 
-file(READ ${OUT}/a.png header LIMIT 24 HEX)
-string(SUBSTRING "${header}" 32 8 width_hex)
-string(SUBSTRING "${header}" 40 8 height_hex)
-math(EXPR width "0x${width_hex}")
-math(EXPR height "0x${height_hex}")
-if(NOT width EQUAL 160 OR NOT height EQUAL 90)
-  message(FATAL_ERROR "${OUT}/a.png is ${width}x${height}, expected 160x90")
-endif()
+expect_png_size(${OUT}/a.png 160 90)
 file(SHA256 ${OUT}/a.png ha)
 file(SHA256 ${OUT}/b.png hb)
 file(SHA256 ${OUT}/c.png hc)

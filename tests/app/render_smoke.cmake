@@ -1,6 +1,7 @@
 # Smoke run of `marea render` (headless EGL): it writes a PNG of the asked
 # size, and a bad argument exits non-zero with a message.
 # Variables: MAREA (the executable), OUT (scratch dir), DATA, SOURCE_DIR.
+include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 
@@ -16,20 +17,7 @@ if(NOT out MATCHES "GL renderer")
   message(FATAL_ERROR "marea render did not print the GL renderer:\n${out}")
 endif()
 
-# PNG: 8-byte signature, then the IHDR chunk (length, "IHDR", width, height
-# as big-endian 32-bit integers) -- bytes 16..23.
-file(READ ${OUT}/x.png header LIMIT 24 HEX)
-string(SUBSTRING "${header}" 0 16 signature)
-if(NOT signature STREQUAL "89504e470d0a1a0a")
-  message(FATAL_ERROR "${OUT}/x.png is not a PNG (signature ${signature})")
-endif()
-string(SUBSTRING "${header}" 32 8 width_hex)
-string(SUBSTRING "${header}" 40 8 height_hex)
-math(EXPR width "0x${width_hex}")
-math(EXPR height "0x${height_hex}")
-if(NOT width EQUAL 160 OR NOT height EQUAL 90)
-  message(FATAL_ERROR "${OUT}/x.png is ${width}x${height}, expected 160x90")
-endif()
+expect_png_size(${OUT}/x.png 160 90)
 
 # Same arguments, same image (deterministic).
 execute_process(COMMAND ${MAREA} render --size 160x90 --out ${OUT}/y.png --time 1.5

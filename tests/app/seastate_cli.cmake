@@ -1,6 +1,7 @@
 # Smoke test of `marea seastate`: numbers in its output against the
 # relations the spectra were fitted to, and non-zero exits on bad arguments.
 # Run by ctest with -DMAREA=<exe> -DOUT=<dir> -DDATA=<dir> -DSOURCE_DIR=<repo>.
+include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 file(MAKE_DIRECTORY "${OUT}")
 
@@ -18,12 +19,6 @@ function(run_marea name expect_ok)
   set(err "${err}" PARENT_SCOPE)
 endfunction()
 
-function(expect_between what value lo hi)
-  if(NOT (value GREATER_EQUAL lo AND value LESS_EQUAL hi))
-    message(FATAL_ERROR "${what} = ${value}, expected in [${lo}, ${hi}]")
-  endif()
-  message(STATUS "${what} = ${value} in [${lo}, ${hi}]")
-endfunction()
 
 # 1. Fully developed Pierson-Moskowitz sea, U10 = 10 m/s, as JSON.
 #    Hs = 0.21 U19.5^2 / g (PM 1964; U19.5 = 1.026 U10) = 2.253 m, +-5%;

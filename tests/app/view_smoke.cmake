@@ -1,6 +1,7 @@
 # ctest script: the viewer opens a real window under Xvfb, draws a few
 # frames with its ImGui panel, writes a screenshot of the scene, and exits 0;
 # a bad --size exits non-zero. The same renderer code as the headless path.
+include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
@@ -13,15 +14,7 @@ endif()
 if(NOT EXISTS ${OUT}/view.png)
   message(FATAL_ERROR "marea view wrote no screenshot:\n${err}")
 endif()
-# PNG IHDR: width and height are big-endian 32-bit at byte offsets 16 and 20.
-file(READ ${OUT}/view.png header LIMIT 24 HEX)
-string(SUBSTRING "${header}" 32 8 w_hex)
-string(SUBSTRING "${header}" 40 8 h_hex)
-math(EXPR w "0x${w_hex}")
-math(EXPR h "0x${h_hex}")
-if(NOT w EQUAL 320 OR NOT h EQUAL 180)
-  message(FATAL_ERROR "screenshot is ${w}x${h}, expected 320x180")
-endif()
+expect_png_size(${OUT}/view.png 320 180)
 if(err MATCHES "fallback_used")
   message(FATAL_ERROR "the viewer fell back to a fallback shader:\n${err}")
 endif()
@@ -32,6 +25,7 @@ execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${MAREA} view 
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/view_ocean.png)
   message(FATAL_ERROR "marea view --scene ocean failed (${rc}):\n${out}\n${err}")
 endif()
+expect_png_size(${OUT}/view_ocean.png 320 180)
 if(err MATCHES "fallback_used")
   message(FATAL_ERROR "the ocean viewer fell back to a fallback shader:\n${err}")
 endif()
@@ -46,4 +40,4 @@ execute_process(COMMAND ${MAREA} view --size 0x-3 RESULT_VARIABLE rc ERROR_VARIA
 if(rc EQUAL 0)
   message(FATAL_ERROR "marea view --size 0x-3 exited 0")
 endif()
-message(STATUS "viewer screenshot ${w}x${h}")
+message(STATUS "viewer screenshots written and checked")

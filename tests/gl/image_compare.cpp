@@ -25,6 +25,14 @@ Rgba8Image read_framebuffer(int width, int height) {
   return img;
 }
 
+Rgba8Image read_render_target(const gl::RenderTarget& target) {
+  Rgba8Image img;
+  img.width = target.width();
+  img.height = target.height();
+  img.pixels = target.read_rgba8();
+  return img;
+}
+
 bool write_png(const std::string& path, const Rgba8Image& image) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   return stbi_write_png(path.c_str(), image.width, image.height, 4, image.pixels.data(), image.width * 4) != 0;

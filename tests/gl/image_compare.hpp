@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "marea/gl/render_target.hpp"
+
 namespace marea::test {
 
 struct Rgba8Image {
@@ -26,6 +28,8 @@ struct ImageDiff {
 // Reads back the currently bound read framebuffer (bottom-up in GL) into a
 // top-to-bottom RGBA8 image.
 Rgba8Image read_framebuffer(int width, int height);
+// The colour buffer of an offscreen target as an image (top row first).
+Rgba8Image read_render_target(const gl::RenderTarget& target);
 bool write_png(const std::string& path, const Rgba8Image& image);
 bool read_png(const std::string& path, Rgba8Image& image);
 

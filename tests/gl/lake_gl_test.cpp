@@ -53,10 +53,7 @@ class LakeGLTest : public GLTest {
     rt->bind();
     const gl::FrameStats st = renderer().render(cam, s, t, w, h);
     if (stats) *stats = st;
-    Rgba8Image img;
-    img.width = w;
-    img.height = h;
-    img.pixels = rt->read_rgba8();
+    Rgba8Image img = read_render_target(*rt);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return img;
   }

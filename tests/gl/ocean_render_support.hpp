@@ -58,10 +58,7 @@ inline Rgba8Image render_ocean_image(gl::OceanRenderer& r, const gl::Camera& cam
   rt->bind();
   const gl::OceanFrameStats st = r.render(cam, s, sim, t, w, h);
   if (stats) *stats = st;
-  Rgba8Image img;
-  img.width = w;
-  img.height = h;
-  img.pixels = rt->read_rgba8();
+  Rgba8Image img = read_render_target(*rt);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return img;
 }

@@ -83,10 +83,7 @@ TEST_F(SkyGLTest, SkyboxShowsABlueZenithAHazyHorizonAndTheSunDisc) {
     const gl::Camera cam = gl::Camera::look_at({0, 0, 0}, dir, 20.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     sky.draw(cam.view(), cam.projection(1.0f), {.exposure = exposure});
-    Rgba8Image img;
-    img.width = img.height = 96;
-    img.pixels = rt->read_rgba8();
-    return img;
+    return read_render_target(*rt);
   };
   auto centre = [](const Rgba8Image& img) {
     const uint8_t* p = &img.pixels[(48 * 96 + 48) * 4];

@@ -8,7 +8,7 @@ export DEBIAN_FRONTEND=noninteractive
 PACKAGES=(
   build-essential cmake pkg-config ninja-build
   libglfw3-dev libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libglm-dev libstb-dev libimgui-dev libtinyexr-dev libcli11-dev
+  libglm-dev libstb-dev libimgui-dev libtinyexr-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev
   xvfb xauth glslang-tools clang-format
 )

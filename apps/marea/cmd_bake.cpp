@@ -9,11 +9,18 @@
 // default non-commensurate ratio (e^(5/3)) below it; several --patch values
 // set each cascade's patch.
 //
+// A bake is a unit (include/marea/bake.hpp): frames are staged in
+// DIR/.bake-partial/ and bake.json, the manifest, is written last. A
+// non-empty DIR needs --overwrite (removes only the previous bake's files);
+// an interrupted bake is continued with --resume.
+//
 // Exit status: 0 on success; CLI11's code for a malformed command line; 2
-// for a value out of range (the message names it); 3 when the output
-// directory or a file cannot be written.
+// for a value out of range (the message names it), a non-empty directory
+// or nothing to resume; 3 when the output directory or a file cannot be
+// written; 4 with --strict when the library warned.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -34,6 +41,7 @@ struct BakeOptions {
   int cascades = 1;
   std::string format = "both";
   bool quiet = false;
+  bool strict = false;
 };
 
 }  // namespace
@@ -60,7 +68,12 @@ void register_bake(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"exr", "npy", "both"}, CLI::ignore_case))
       ->default_val("both");
   cmd->add_option("--out", b.out_dir, "output directory (created if missing)")->required();
+  cmd->add_flag("--overwrite", b.overwrite,
+                "replace the bake in --out (removes only the files its bake.json lists)");
+  cmd->add_flag("--resume", b.resume, "continue the interrupted bake in --out (same parameters)")
+      ->excludes("--overwrite");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("--strict", o->strict, "exit 4 when the library warned (e.g. a clamped value)");
 
   cmd->callback([o, &exit_code] {
     BakeDesc& d = o->bake;
@@ -84,27 +97,43 @@ void register_bake(CLI::App& root, int& exit_code) {
       for (int c = 0; c < o->cascades; ++c)
         d.ocean.patch_sizes_m.push_back(o->patches[0] * def[static_cast<size_t>(c)] / def[0]);
     }
-    const Logger log{[quiet = o->quiet](const LogMessage& m) {
+    auto warned = std::make_shared<bool>(false);
+    const Logger log{[quiet = o->quiet, warned](const LogMessage& m) {
+      if (m.level == LogLevel::warning) *warned = true;
       if (m.level == LogLevel::error) {
         std::fprintf(stderr, "marea bake: %s: %s\n", std::string(m.id).c_str(), std::string(m.text).c_str());
       } else if (!quiet && m.level == LogLevel::warning) {
         std::fprintf(stderr, "marea bake: warning: %s\n", std::string(m.text).c_str());
       }
     }};
+    // Progress on long bakes, about every tenth of the frames.
+    if (!o->quiet && d.frames >= 20) {
+      d.progress = [step = std::max(1, d.frames / 10)](int done, int total) {
+        if (done % step == 0 || done == total) std::fprintf(stderr, "marea bake: frame %d/%d\n", done, total);
+        return true;
+      };
+    }
     const Result<BakeSummary> r = bake(d, log);
     if (!r) {
       const std::string& id = r.error().id;
-      exit_code = (id == "bake.output_dir" || id == "bake.write_failed") ? 3 : 2;
+      exit_code = (id == "bake.output_dir" || id == "bake.write_failed" || id.rfind("output.", 0) == 0) ? 3 : 2;
       return;
     }
     if (!o->quiet) {
-      std::printf("baked %d frames, %zu files into %s\n", r->frames_written, r->files.size(), d.out_dir.c_str());
+      std::printf("baked %d frames, %zu files into %s", r->frames_written + r->frames_resumed, r->files.size(),
+                  d.out_dir.c_str());
+      if (r->frames_resumed) std::printf(" (%d made by the interrupted run)", r->frames_resumed);
+      std::printf("\n");
       std::printf(
           "  Hs measured on the fields %.3f m, spectrum over the band %.3f m; Tp %.2f s; mss %.4f (fields %.4f)\n",
           r->hs_measured_m, r->sea_state.hs_m, r->sea_state.peak_period_s, r->sea_state.mean_square_slope,
           r->mss_measured);
     }
     exit_code = 0;
+    if (o->strict && *warned) {
+      std::fprintf(stderr, "marea bake: --strict: the library warned (see above)\n");
+      exit_code = 4;
+    }
   });
 }
 

@@ -1,13 +1,14 @@
 // bake.cpp -- marea::bake: run the ocean over frames and write its fields as
-// EXR and NPY plus a JSON sidecar (layout in marea/bake.hpp).
-#include <cerrno>
+// EXR and NPY plus a JSON manifest (layout in marea/bake.hpp; staging,
+// resume and commit in bake_staging.hpp).
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <system_error>
 
-#include "json_writer.hpp"
+#include "bake_formats.hpp"
+#include "bake_staging.hpp"
 #include "logged_error.hpp"
 #include "marea/bake.hpp"
 #include "marea/version.hpp"
@@ -16,30 +17,12 @@ namespace marea {
 
 namespace {
 
-// Creates `dir` if needed and proves it writable by creating a probe file.
-Result<void> prepare_dir(const std::string& dir, const Logger& log) {
-  if (dir.empty()) return detail::logged_error(log, "bake.output_dir", "bake: no output directory given");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec)
-    return detail::logged_error(log, "bake.output_dir",
-                                "bake: cannot create output directory " + dir + ": " + ec.message());
-  if (!std::filesystem::is_directory(dir, ec))
-    return detail::logged_error(log, "bake.output_dir", "bake: output path " + dir + " is not a directory");
-  const std::string probe = (std::filesystem::path(dir) / ".marea_write_probe").string();
-  std::FILE* f = std::fopen(probe.c_str(), "wb");
-  if (!f)
-    return detail::logged_error(log, "bake.output_dir",
-                                "bake: output directory " + dir + " is not writable: " + std::strerror(errno));
-  std::fclose(f);
-  std::filesystem::remove(probe, ec);
-  return {};
-}
+using nlohmann::ordered_json;
 
-std::string frame_name(const std::string& dir, const char* field, int cascade, int frame, const char* ext) {
+std::string frame_name(const char* field, int cascade, int frame, const char* ext) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s.c%d.%04d.%s", field, cascade, frame, ext);
-  return (std::filesystem::path(dir) / buf).string();
+  return buf;
 }
 
 double variance(const std::vector<float>& v) {
@@ -60,50 +43,85 @@ double mean_square_slope(const CascadeFields& f) {
   return s / static_cast<double>(f.slope_x.size());
 }
 
-void write_spectrum(detail::JsonWriter& j, const SpectrumDesc& s) {
-  j.begin_object("spectrum")
-      .value("type", to_string(s.type))
-      .value("wind_speed_mps", s.wind_speed_mps)
-      .value("wind_direction_deg", s.wind_direction_deg)
-      .value("fetch_km", s.fetch_km)
-      .value("depth_m", s.depth_m)
-      .value("spreading", to_string(s.spreading))
-      .value("spreading_s", s.spreading_s)
-      .value("jonswap_gamma", s.jonswap_gamma)
-      .value("capillary", s.capillary);
+ordered_json spectrum_json(const SpectrumDesc& s) {
+  ordered_json j{{"type", to_string(s.type)},
+                 {"wind_speed_mps", s.wind_speed_mps},
+                 {"wind_direction_deg", s.wind_direction_deg},
+                 {"fetch_km", s.fetch_km},
+                 {"depth_m", s.depth_m},
+                 {"spreading", to_string(s.spreading)},
+                 {"spreading_s", s.spreading_s},
+                 {"jonswap_gamma", s.jonswap_gamma},
+                 {"capillary", s.capillary}};
   if (s.type == SpectrumType::phillips) {
-    j.value("phillips_amplitude", s.phillips_amplitude)
-        .value("small_wave_cutoff_m", s.small_wave_cutoff_m)
-        .value("against_wind_factor", s.against_wind_factor);
+    j["phillips_amplitude"] = s.phillips_amplitude;
+    j["small_wave_cutoff_m"] = s.small_wave_cutoff_m;
+    j["against_wind_factor"] = s.against_wind_factor;
   }
-  j.begin_object("swell")
-      .value("enabled", s.swell.enabled)
-      .value("height_m", s.swell.height_m)
-      .value("period_s", s.swell.period_s)
-      .value("direction_deg", s.swell.direction_deg)
-      .value("spreading_s", s.swell.spreading_s)
-      .end_object();
-  j.end_object();
+  j["swell"] = ordered_json{{"enabled", s.swell.enabled},
+                            {"height_m", s.swell.height_m},
+                            {"period_s", s.swell.period_s},
+                            {"direction_deg", s.swell.direction_deg},
+                            {"spreading_s", s.swell.spreading_s},
+                            {"peak_gamma", s.swell.peak_gamma}};
+  return j;
+}
+
+// Everything that determines the bake's files: what a resume must match.
+ordered_json params_json(const BakeDesc& desc, const Ocean& ocean) {
+  const int n = ocean.resolution();
+  ordered_json cascades = ordered_json::array();
+  for (int c = 0; c < ocean.cascade_count(); ++c) {
+    const CascadeBand& b = ocean.band(c);
+    cascades.push_back({{"patch_size_m", b.patch_size_m},
+                        {"texel_size_m", b.patch_size_m / n},
+                        {"k_min_rad_per_m", b.k_min_rad_per_m},
+                        {"k_max_rad_per_m", b.k_max_rad_per_m},
+                        {"bins", b.bins}});
+  }
+  return ordered_json{{"generator", "marea bake"},
+                      {"version", version_string()},
+                      {"spectrum", spectrum_json(desc.ocean.spectrum)},
+                      {"ocean",
+                       {{"resolution", n},
+                        {"cascade_count", ocean.cascade_count()},
+                        {"choppiness", desc.ocean.choppiness},
+                        {"seed", std::to_string(desc.ocean.seed)},
+                        {"cascades", cascades}}},
+                      {"time", {{"frames", desc.frames}, {"dt_s", desc.dt_s}, {"start_s", desc.start_s}}},
+                      {"formats", {{"exr", desc.write_exr}, {"npy", desc.write_npy}}}};
+}
+
+Result<void> validate_bake(const BakeDesc& desc, const Logger& log) {
+  if (desc.frames < 1 || desc.frames > 100000)
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: frames = " + std::to_string(desc.frames) + " must be in [1, 100000]");
+  if (!std::isfinite(desc.dt_s) || desc.dt_s < 1e-6 || desc.dt_s > 1e6)
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: dt_s = " + std::to_string(desc.dt_s) + " must be in [1e-6, 1e6] s");
+  const double last_s = desc.start_s + (desc.frames - 1) * desc.dt_s;
+  if (!std::isfinite(desc.start_s) || std::abs(desc.start_s) > kMaxBakeTime_s || std::abs(last_s) > kMaxBakeTime_s)
+    return detail::logged_error(log, "bake.bad_parameter",
+                                "bake: start_s = " + std::to_string(desc.start_s) + " with " +
+                                    std::to_string(desc.frames) + " frames of " + std::to_string(desc.dt_s) +
+                                    " s must keep every frame time within |t| <= 1e7 s (the precision range)");
+  if (!desc.write_exr && !desc.write_npy)
+    return detail::logged_error(log, "bake.bad_parameter", "bake: neither EXR nor NPY output is enabled");
+  if (desc.overwrite && desc.resume)
+    return detail::logged_error(log, "bake.bad_parameter", "bake: overwrite and resume exclude each other");
+  return {};
 }
 
 }  // namespace
 
 Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
   // Validate everything before touching the disk.
-  if (desc.frames < 1 || desc.frames > 100000)
-    return detail::logged_error(log, "bake.bad_parameter",
-                                "bake: frames = " + std::to_string(desc.frames) + " must be in [1, 100000]");
-  if (!std::isfinite(desc.dt_s) || desc.dt_s <= 0.0 || desc.dt_s > 1e6)
-    return detail::logged_error(log, "bake.bad_parameter",
-                                "bake: dt_s = " + std::to_string(desc.dt_s) + " must be in (0, 1e6] s");
-  if (!std::isfinite(desc.start_s))
-    return detail::logged_error(log, "bake.bad_parameter",
-                                "bake: start_s = " + std::to_string(desc.start_s) + " must be finite");
-  if (!desc.write_exr && !desc.write_npy)
-    return detail::logged_error(log, "bake.bad_parameter", "bake: neither EXR nor NPY output is enabled");
+  if (auto ok = validate_bake(desc, log); !ok) return ok.error();
   auto ocean = Ocean::create(desc.ocean, log);
   if (!ocean) return ocean.error();
-  if (auto ok = prepare_dir(desc.out_dir, log); !ok) return ok.error();
+  const ordered_json params = params_json(desc, *ocean);
+  auto staging = detail::BakeStaging::open(desc.out_dir, params.dump(2), desc.overwrite, desc.resume, log);
+  if (!staging) return staging.error();
 
   const int n = ocean->resolution();
   const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
@@ -111,17 +129,26 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
   BakeSummary summary;
   const double k_max = ocean->band(ocean->cascade_count() - 1).k_max_rad_per_m;
   summary.sea_state = sea_state(desc.ocean.spectrum, k_max);
-  std::vector<double> hs_frames;
+  summary.frames_resumed = static_cast<int>(staging->done().size());
   std::vector<float> rgb(3 * nn), rg(2 * nn);
 
-  for (int frame = 0; frame < desc.frames; ++frame) {
+  for (int frame = summary.frames_resumed; frame < desc.frames; ++frame) {
     const double t = desc.start_s + frame * desc.dt_s;
     ocean->update(t);
-    double var_sum = 0, mss_sum = 0;
+    detail::FrameRecord record;
+    record.frame = frame;
+    double var_sum = 0;
+    auto stage = [&](const std::string& name, Result<std::vector<unsigned char>> bytes) -> Result<void> {
+      if (!bytes) return bytes.error();
+      auto file = staging->write(name, *bytes);
+      if (!file) return file.error();
+      record.files.push_back(*file);
+      return {};
+    };
     for (int c = 0; c < ocean->cascade_count(); ++c) {
       const CascadeFields& f = ocean->fields(c);
       var_sum += variance(f.height);
-      mss_sum += mean_square_slope(f);
+      record.mss += mean_square_slope(f);
       if (desc.write_exr) {
         const ExrChannel height[] = {{"Y", f.height.data()}};
         const ExrChannel disp[] = {
@@ -130,10 +157,9 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
         const ExrChannel jac[] = {{"Y", f.jacobian.data()}};
         const std::pair<const char*, std::span<const ExrChannel>> files[] = {
             {"height", height}, {"displacement", disp}, {"slope", slope}, {"jacobian", jac}};
-        for (const auto& [name, channels] : files) {
-          const std::string path = frame_name(desc.out_dir, name, c, frame, "exr");
-          if (auto ok = write_exr(path, n, n, channels, log); !ok) return ok.error();
-          summary.files.push_back(path);
+        for (const auto& [field, channels] : files) {
+          const std::string name = frame_name(field, c, frame, "exr");
+          if (auto ok = stage(name, detail::encode_exr(name, n, n, channels, log)); !ok) return ok.error();
         }
       }
       if (desc.write_npy) {
@@ -147,7 +173,7 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
         }
         const size_t s2[] = {un, un}, s3[] = {un, un, 3}, s2v[] = {un, un, 2};
         struct Item {
-          const char* name;
+          const char* field;
           const float* data;
           std::span<const size_t> shape;
         };
@@ -156,83 +182,59 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
                               {"slope", rg.data(), s2v},
                               {"jacobian", f.jacobian.data(), s2}};
         for (const auto& item : items) {
-          const std::string path = frame_name(desc.out_dir, item.name, c, frame, "npy");
-          if (auto ok = write_npy(path, item.data, item.shape, log); !ok) return ok.error();
-          summary.files.push_back(path);
+          const std::string name = frame_name(item.field, c, frame, "npy");
+          if (auto ok = stage(name, detail::encode_npy(name, item.data, item.shape, log)); !ok) return ok.error();
         }
       }
     }
-    hs_frames.push_back(4.0 * std::sqrt(var_sum));
-    summary.mss_measured += mss_sum / desc.frames;
+    record.hs_m = 4.0 * std::sqrt(var_sum);
+    if (auto ok = staging->frame_done(record); !ok) return ok.error();
     ++summary.frames_written;
+    if (desc.progress && !desc.progress(frame + 1, desc.frames))
+      return detail::logged_error(log, "bake.cancelled",
+                                  "bake: cancelled after frame " + std::to_string(frame) + "; the interrupted bake in " +
+                                      desc.out_dir + " can be resumed");
   }
-  for (double h : hs_frames) summary.hs_measured_m += h / static_cast<double>(hs_frames.size());
 
-  // The JSON sidecar.
-  detail::JsonWriter j;
-  j.begin_object().value("generator", "marea bake").value("version", version_string());
-  write_spectrum(j, desc.ocean.spectrum);
-  j.begin_object("ocean")
-      .value("resolution", n)
-      .value("cascade_count", ocean->cascade_count())
-      .value("choppiness", desc.ocean.choppiness)
-      .value("seed", std::to_string(desc.ocean.seed));
-  j.begin_array("cascades");
-  for (int c = 0; c < ocean->cascade_count(); ++c) {
-    const CascadeBand& b = ocean->band(c);
-    j.begin_object()
-        .value("patch_size_m", b.patch_size_m)
-        .value("texel_size_m", b.patch_size_m / n)
-        .value("k_min_rad_per_m", b.k_min_rad_per_m)
-        .value("k_max_rad_per_m", b.k_max_rad_per_m)
-        .value("bins", b.bins)
-        .end_object();
+  // Measured sea state over all frames, in frame order (the same sums
+  // whether or not the bake was resumed).
+  std::vector<BakeFile> files;
+  ordered_json hs_per_frame = ordered_json::array();
+  for (const detail::FrameRecord& r : staging->done()) {
+    summary.hs_measured_m += r.hs_m / desc.frames;
+    summary.mss_measured += r.mss / desc.frames;
+    hs_per_frame.push_back(r.hs_m);
+    files.insert(files.end(), r.files.begin(), r.files.end());
   }
-  j.end_array().end_object();
-  j.begin_object("time")
-      .value("frames", desc.frames)
-      .value("dt_s", desc.dt_s)
-      .value("start_s", desc.start_s)
-      .end_object();
-  j.begin_object("sea_state")
-      .value("source", "marea::sea_state over the resolved band")
-      .value("hs_m", summary.sea_state.hs_m)
-      .value("peak_period_s", summary.sea_state.peak_period_s)
-      .value("peak_wavelength_m", summary.sea_state.peak_wavelength_m)
-      .value("mean_period_s", summary.sea_state.mean_period_s)
-      .value("mean_square_slope", summary.sea_state.mean_square_slope)
-      .value("m0_m2", summary.sea_state.m0_m2)
-      .value("k_max_rad_per_m", k_max)
-      .end_object();
-  j.begin_object("measured")
-      .value("source", "the baked height and slope fields, summed over cascades")
-      .value("hs_m", summary.hs_measured_m)
-      .value("mean_square_slope", summary.mss_measured);
-  j.begin_array("hs_per_frame_m");
-  for (double h : hs_frames) j.value(nullptr, h);
-  j.end_array().end_object();
-  j.begin_object("files")
-      .value("layout", "row-major, element [j][i] = texel (i, j) at rest position (i, j) * patch / n")
-      .value("names", "<field>.c<cascade>.<frame:04d>.<exr|npy>")
-      .value("height", "EXR Y; NPY (n, n): h in m")
-      .value("displacement", "EXR R,G,B; NPY (n, n, 3): (lambda Dx, h, lambda Dz) in m")
-      .value("slope", "EXR R,G; NPY (n, n, 2): (dh/dx0, dh/dz0)")
-      .value("jacobian", "EXR Y; NPY (n, n): J of the displaced grid, < 0 where it folds")
-      .value("exr", desc.write_exr)
-      .value("npy", desc.write_npy)
-      .value("count", static_cast<long long>(summary.files.size()))
-      .end_object();
-  j.end_object();
-  const std::string json_path = (std::filesystem::path(desc.out_dir) / "bake.json").string();
-  std::FILE* f = std::fopen(json_path.c_str(), "wb");
-  if (!f)
-    return detail::logged_error(log, "bake.write_failed", "cannot open " + json_path + ": " + std::strerror(errno));
-  const std::string& text = j.str();
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok)
-    return detail::logged_error(log, "bake.write_failed", "writing " + json_path + " failed");
-  summary.files.push_back(json_path);
-  log.info("bake.done", "baked " + std::to_string(summary.frames_written) + " frames into " + desc.out_dir);
+
+  // The manifest: parameters, sea states, files.
+  ordered_json j = params;
+  j["sea_state"] = {{"source", "marea::sea_state over the resolved band"},
+                    {"hs_m", summary.sea_state.hs_m},
+                    {"peak_period_s", summary.sea_state.peak_period_s},
+                    {"peak_wavelength_m", summary.sea_state.peak_wavelength_m},
+                    {"mean_period_s", summary.sea_state.mean_period_s},
+                    {"mean_square_slope", summary.sea_state.mean_square_slope},
+                    {"m0_m2", summary.sea_state.m0_m2},
+                    {"k_max_rad_per_m", k_max}};
+  j["measured"] = {{"source", "the baked height and slope fields, summed over cascades"},
+                   {"hs_m", summary.hs_measured_m},
+                   {"mean_square_slope", summary.mss_measured},
+                   {"hs_per_frame_m", hs_per_frame}};
+  j["files"] = {{"layout", "row-major, element [j][i] = texel (i, j) at rest position (i, j) * patch / n"},
+                {"names", "<field>.c<cascade>.<frame:04d>.<exr|npy>"},
+                {"height", "EXR Y; NPY (n, n): h in m"},
+                {"displacement", "EXR R,G,B; NPY (n, n, 3): (lambda Dx, h, lambda Dz) in m"},
+                {"slope", "EXR R,G; NPY (n, n, 2): (dh/dx0, dh/dz0)"},
+                {"jacobian", "EXR Y; NPY (n, n): J of the displaced grid, < 0 where it folds"},
+                {"exr", desc.write_exr},
+                {"npy", desc.write_npy},
+                {"count", files.size()}};
+  if (auto ok = staging->commit(files, std::move(j)); !ok) return ok.error();
+  for (const BakeFile& f : files) summary.files.push_back((std::filesystem::path(desc.out_dir) / f.name).string());
+  summary.files.push_back((std::filesystem::path(desc.out_dir) / "bake.json").string());
+  log.info("bake.done", "baked " + std::to_string(desc.frames) + " frames into " + desc.out_dir +
+                            (summary.frames_resumed ? " (" + std::to_string(summary.frames_resumed) + " resumed)" : ""));
   return summary;
 }
 

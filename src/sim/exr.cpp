@@ -3,17 +3,22 @@
 #include <tinyexr.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <vector>
 
 #include "logged_error.hpp"
+#include "bake_formats.hpp"
 #include "marea/bake.hpp"
+#include "marea/output_file.hpp"
 
 namespace marea {
 
-Result<void> write_exr(const std::string& path, int width, int height, std::span<const ExrChannel> channels,
-                       const Logger& log) {
+namespace detail {
+
+Result<std::vector<unsigned char>> encode_exr(const std::string& path, int width, int height,
+                                              std::span<const ExrChannel> channels, const Logger& log) {
   if (width <= 0 || height <= 0 || channels.empty() || channels.size() > 16)
     return detail::logged_error(log, "bake.bad_shape",
                                 "write_exr " + path + ": need a positive size and 1..16 channels");
@@ -50,14 +55,28 @@ Result<void> write_exr(const std::string& path, int width, int height, std::span
   image.images = images.data();
   image.width = width;
   image.height = height;
+  // Encode in memory (write_exr then writes it atomically).
+  unsigned char* memory = nullptr;
   const char* err = nullptr;
-  const int rc = SaveEXRImageToFile(&image, &header, path.c_str(), &err);
-  if (rc != TINYEXR_SUCCESS) {
-    std::string why = err ? err : "tinyexr error " + std::to_string(rc);
+  const size_t size = SaveEXRImageToMemory(&image, &header, &memory, &err);
+  if (size == 0 || memory == nullptr) {
+    std::string why = err ? err : "tinyexr could not encode the image";
     if (err) FreeEXRErrorMessage(err);
-    return detail::logged_error(log, "bake.write_failed", "cannot write EXR " + path + ": " + why);
+    std::free(memory);
+    return detail::logged_error(log, "bake.write_failed", "cannot encode EXR " + path + ": " + why);
   }
-  return {};
+  std::vector<unsigned char> bytes(memory, memory + size);
+  std::free(memory);
+  return bytes;
+}
+
+}  // namespace detail
+
+Result<void> write_exr(const std::string& path, int width, int height, std::span<const ExrChannel> channels,
+                       const Logger& log) {
+  auto bytes = detail::encode_exr(path, width, height, channels, log);
+  if (!bytes) return bytes.error();
+  return write_file_atomic(path, *bytes, {}, log);
 }
 
 }  // namespace marea

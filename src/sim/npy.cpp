@@ -2,26 +2,23 @@
 // "A Simple File Format for NumPy Arrays", NEP 1): magic "\x93NUMPY", version
 // 1.0, a little-endian uint16 header length, then an ASCII dict padded with
 // spaces and ending in '\n' so that the data start on a 64-byte boundary.
+// Encoded in memory, written by marea::write_file_atomic.
 #include <bit>
-#include <cerrno>
-#include <cstdio>
+#include <cstdint>
 #include <cstring>
-#include <memory>
+#include <vector>
 
 #include "logged_error.hpp"
+#include "bake_formats.hpp"
 #include "marea/bake.hpp"
+#include "marea/output_file.hpp"
 
 namespace marea {
 
-namespace {
+namespace detail {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
-}  // namespace
-
-Result<void> write_npy(const std::string& path, const float* data, std::span<const size_t> shape, const Logger& log) {
+Result<std::vector<unsigned char>> encode_npy(const std::string& path, const float* data,
+                                              std::span<const size_t> shape, const Logger& log) {
   if (shape.empty() || shape.size() > 4 || data == nullptr)
     return detail::logged_error(log, "bake.bad_shape", "write_npy " + path + ": need 1..4 dimensions and data");
   // Header dict, e.g. {'descr': '<f4', 'fortran_order': False, 'shape': (64, 64, 3), }
@@ -42,35 +39,32 @@ Result<void> write_npy(const std::string& path, const float* data, std::span<con
   dict += '\n';
   const auto header_len = static_cast<uint16_t>(dict.size());
 
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f)
-    return detail::logged_error(log, "bake.write_failed",
-                                "cannot open " + path + " for writing: " + std::strerror(errno));
-  const unsigned char head[10] = {0x93,
-                                  'N',
-                                  'U',
-                                  'M',
-                                  'P',
-                                  'Y',
-                                  1,
-                                  0,
-                                  static_cast<unsigned char>(header_len & 0xff),
+  // The whole file in memory, then one atomic write (marea/output_file.hpp).
+  std::vector<unsigned char> bytes;
+  bytes.reserve(10 + dict.size() + count * sizeof(float));
+  const unsigned char head[10] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<unsigned char>(header_len & 0xff),
                                   static_cast<unsigned char>(header_len >> 8)};
-  bool ok = std::fwrite(head, 1, sizeof head, f.get()) == sizeof head;
-  ok = ok && std::fwrite(dict.data(), 1, dict.size(), f.get()) == dict.size();
+  bytes.insert(bytes.end(), head, head + sizeof head);
+  bytes.insert(bytes.end(), dict.begin(), dict.end());
+  const size_t at = bytes.size();
+  bytes.resize(at + count * sizeof(float));
   if constexpr (std::endian::native == std::endian::little) {
-    ok = ok && std::fwrite(data, sizeof(float), count, f.get()) == count;
+    std::memcpy(bytes.data() + at, data, count * sizeof(float));
   } else {
-    for (size_t i = 0; ok && i < count; ++i) {
+    for (size_t i = 0; i < count; ++i) {  // stored little-endian whatever the host
       const uint32_t u = std::bit_cast<uint32_t>(data[i]);
-      const uint32_t v = (u >> 24) | ((u >> 8) & 0xff00u) | ((u << 8) & 0xff0000u) | (u << 24);
-      ok = std::fwrite(&v, 4, 1, f.get()) == 1;
+      for (size_t b = 0; b < 4; ++b) bytes[at + 4 * i + b] = static_cast<unsigned char>(u >> (8 * b));
     }
   }
-  if (std::fclose(f.release()) != 0) ok = false;
-  if (!ok)
-    return detail::logged_error(log, "bake.write_failed", "writing " + path + " failed: " + std::strerror(errno));
-  return {};
+  return bytes;
+}
+
+}  // namespace detail
+
+Result<void> write_npy(const std::string& path, const float* data, std::span<const size_t> shape, const Logger& log) {
+  auto bytes = detail::encode_npy(path, data, shape, log);
+  if (!bytes) return bytes.error();
+  return write_file_atomic(path, *bytes, {}, log);
 }
 
 }  // namespace marea

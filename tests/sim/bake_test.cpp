@@ -129,10 +129,12 @@ TEST(BakeNpy, HeaderIsNpy10AndDataReadBackExactly) {
   auto bad = marea::write_npy(dir + "/c.npy", data.data(), zero);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().id, "bake.bad_shape");
-  auto nowhere = marea::write_npy(dir + "/no/such/dir/d.npy", data.data(), shape);
+  // Missing parent directories are made; a parent that is a file is an error.
+  ASSERT_TRUE(marea::write_npy(dir + "/new/sub/d.npy", data.data(), shape).ok());
+  auto nowhere = marea::write_npy(dir + "/a.npy/d.npy", data.data(), shape);
   ASSERT_FALSE(nowhere.ok());
-  EXPECT_EQ(nowhere.error().id, "bake.write_failed");
-  EXPECT_NE(nowhere.error().message.find("no/such/dir"), std::string::npos);
+  EXPECT_EQ(nowhere.error().id, "output.bad_path");
+  EXPECT_NE(nowhere.error().message.find("a.npy/d.npy"), std::string::npos) << nowhere.error().message;
 }
 
 TEST(BakeExr, MultiChannelFloatReadBackExactly) {

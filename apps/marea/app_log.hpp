@@ -26,10 +26,16 @@ class AppLog {
     return Logger([state = state_](const LogMessage& m) {
       std::string line = std::string(m.id) + ": " + std::string(m.text);
       std::lock_guard lock(state->mutex);
+      if (m.level >= LogLevel::warning) state->warned = true;
       if (m.level >= state->min_level) std::fprintf(stderr, "[%s] %s\n", to_string(m.level), line.c_str());
       state->lines.push_back({m.level, std::move(line)});
       if (state->lines.size() > 200) state->lines.pop_front();
     });
+  }
+  // Whether a warning or an error (a fallback) was logged so far.
+  bool warned() const {
+    std::lock_guard lock(state_->mutex);
+    return state_->warned;
   }
   std::deque<Line> lines() const {
     std::lock_guard lock(state_->mutex);
@@ -41,6 +47,7 @@ class AppLog {
     std::mutex mutex;
     std::deque<Line> lines;
     LogLevel min_level = LogLevel::info;
+    bool warned = false;
   };
   std::shared_ptr<State> state_;
 };

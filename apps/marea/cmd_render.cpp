@@ -10,10 +10,12 @@
 #include <memory>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/output_file.hpp"
 #include "headless_session.hpp"
 #include "render_ocean.hpp"
 #include "render_options.hpp"
@@ -46,6 +48,8 @@ struct RenderArgs {
   int resolution = 256;
   std::string sim = "auto";
   bool wireframe = false;
+  bool strict = false;
+  bool follow_symlinks = false;
   CLI::Option *sun_elevation_opt = nullptr, *sun_azimuth_opt = nullptr, *turbidity_opt = nullptr,
               *exposure_opt = nullptr;
 };
@@ -53,6 +57,8 @@ struct RenderArgs {
 // --scene ocean: the same size, time, camera and Fresnel options, plus the presets.
 int run_render_ocean(const RenderArgs& a) {
   OceanRenderArgs o;
+  o.strict = a.strict;
+  o.output = {.follow_symlinks = a.follow_symlinks};
   o.preset = a.preset;
   o.time_of_day = a.time_of_day;
   o.out = a.out;
@@ -93,7 +99,25 @@ int run_render_ocean(const RenderArgs& a) {
   return render_ocean(o);
 }
 
-int run_render(const RenderArgs& a) {
+// Exit 3 naming the path and the reason when `out` cannot be written: checked
+// before any work, so a long render does not fail at its end.
+int check_out(const std::string& out, const OutputOptions& options) {
+  const Logger log([](const LogMessage& m) {
+    std::fprintf(stderr, "marea render: %.*s\n", static_cast<int>(m.text.size()), m.text.data());
+  });
+  return check_output_path(out, options, log) ? 0 : 3;
+}
+
+int run_render(const RenderArgs& a, const CLI::App& cmd) {
+  // Flags of the other scene are errors, not silently ignored.
+  if (a.scene == "ocean") {
+    if (int rc = reject_flags_for_scene(cmd, a.scene, {"--env", "--ior", "--reflection", "--ripple"})) return rc;
+  } else if (int rc = reject_flags_for_scene(cmd, a.scene,
+                                             {"--preset", "--time-of-day", "--resolution", "--sim", "--wireframe"})) {
+    return rc;
+  }
+  const OutputOptions output{.follow_symlinks = a.follow_symlinks};
+  if (int rc = check_out(a.out, output)) return rc;
   if (a.scene == "ocean") return run_render_ocean(a);
   const auto t0 = std::chrono::steady_clock::now();
   // Validate what the parser could not.
@@ -156,7 +180,7 @@ int run_render(const RenderArgs& a) {
 
   session->bind_target();
   const gl::FrameStats st = renderer.render(camera, s, a.time_s, size->width, size->height);
-  if (!session->write_png(a.out)) return 1;  // reading back waits for the GPU
+  if (!session->write_png(a.out, output)) return 3;  // reading back waits for the GPU
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "marea render: wrote %s (%dx%d, scene %s, t=%.3f s, sun %.1f/%.1f deg, ior %.3f, %s Fresnel, %s "
@@ -166,6 +190,10 @@ int run_render(const RenderArgs& a) {
       gl::to_string(s.reflection), static_cast<double>(s.ripple_strength),
       renderer.has_user_environment() ? ", user environment" : "", render_ms, st.cpu_ms);
   if (!renderer.shaders_ok()) std::fprintf(stderr, "marea render: some shaders fell back (see the log above)\n");
+  if (a.strict && session->warned()) {
+    std::fprintf(stderr, "marea render: --strict: finished with a fallback or warning (see above)\n");
+    return 4;
+  }
   return 0;
 }
 
@@ -224,7 +252,11 @@ void register_render(CLI::App& root, int& exit_code) {
   cmd->add_option("--sim", args->sim, "Ocean simulation path: auto, gpu, cpu, flat")->capture_default_str();
   cmd->add_flag("--wireframe", args->wireframe, "Ocean: draw the LOD mesh's edges over the surface");
   cmd->add_flag("--verbose,-v", args->verbose, "Also print debug messages");
-  cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
+  cmd->add_flag("--strict", args->strict,
+                "Exit 4 after rendering when anything fell back (a bad --env or shader file) or warned");
+  cmd->add_flag("--follow-symlinks", args->follow_symlinks,
+                "Write through a symbolic link at --out (default: refuse it)");
+  cmd->callback([args, cmd, &exit_code] { exit_code = run_render(*args, *cmd); });
 }
 
 }  // namespace marea::app

@@ -104,6 +104,12 @@ void register_seastate(CLI::App& root, int& exit_code) {
       exit_code = 2;
       return;
     }
+    // The same physical check as bake and the renderer (Ocean::create).
+    if (const Result<void> ok = check_depth_limit(o->desc); !ok) {
+      std::fprintf(stderr, "marea seastate: %s: %s (flag --depth)\n", ok.error().id.c_str(), ok.error().message.c_str());
+      exit_code = 2;
+      return;
+    }
     if (!(o->min_wavelength_m >= 1e-4 && o->min_wavelength_m <= 1e4)) {
       std::fprintf(stderr, "marea seastate: --min-wavelength = %g: must be in [1e-4, 1e4] m\n", o->min_wavelength_m);
       exit_code = 2;

@@ -6,7 +6,6 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
-#include <stb/stb_image_write.h>
 
 #include <CLI/CLI.hpp>
 
@@ -19,11 +18,13 @@
 #include <vector>
 
 #include "app_log.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fly_camera.hpp"
 #include "marea/gl/program.hpp"
 #include "platform/gl_debug.hpp"
 #include "platform/window.hpp"
+#include "png_output.hpp"
 #include "view_scene.hpp"
 
 namespace marea::app {
@@ -39,6 +40,8 @@ struct ViewOptions {
   std::string screenshot;  // written after the last frame when --frames is given
   bool screenshot_ui = false;  // that screenshot includes the ImGui panel
   int frames = 0;          // 0 = run until the window closes
+  bool strict = false;     // exit 4 when the library warned or fell back
+  bool follow_symlinks = false;
 };
 
 bool parse_size(const std::string& text, int& w, int& h) {
@@ -49,17 +52,15 @@ bool parse_size(const std::string& text, int& w, int& h) {
 }
 
 // Reads the default framebuffer's back buffer (before the UI is drawn) and
-// writes it as PNG, top row first.
-bool write_screenshot(const std::string& path, int width, int height, const Logger& log) {
-  std::vector<unsigned char> rgba(static_cast<size_t>(width) * height * 4);
+// writes it as PNG through the atomic writer (png_output.hpp).
+bool write_screenshot(const std::string& path, int width, int height, const OutputOptions& output,
+                      const Logger& log) {
+  std::vector<unsigned char> rgba(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  stbi_flip_vertically_on_write(1);
-  const bool ok = stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4) != 0;
-  stbi_flip_vertically_on_write(0);
+  const bool ok = write_png_file(path, width, height, rgba, /*bottom_up=*/true, output, log);
   if (ok) log.info("view.screenshot", "wrote " + path);
-  else log.error("view.screenshot_failed", "cannot write screenshot " + path);
   return ok;
 }
 
@@ -88,9 +89,23 @@ struct FrameTimes {
   }
 };
 
-int run_view(const ViewOptions& options) {
+int run_view(const ViewOptions& options, const CLI::App& cmd) {
   AppLog app_log;
   const Logger log = app_log.logger();
+  if (options.scene == "ocean") {
+    if (int rc = reject_flags_for_scene(cmd, options.scene, {"--env"})) return rc;
+  } else if (int rc = reject_flags_for_scene(cmd, options.scene, {"--preset", "--time-of-day"})) {
+    return rc;
+  }
+  const OutputOptions output{.follow_symlinks = options.follow_symlinks};
+  if (!options.screenshot.empty()) {
+    if (options.frames <= 0) {
+      std::fprintf(stderr, "marea view: --screenshot needs --frames N (it is written after the last frame)\n");
+      return 2;
+    }
+    // Before the window opens, so a bad path fails at once.
+    if (!check_output_path(options.screenshot, output, log)) return 3;
+  }
   int width = 0, height = 0;
   if (!parse_size(options.size, width, height)) {
     std::fprintf(stderr, "marea view: --size '%s' is not WIDTHxHEIGHT with both in 1..16384\n", options.size.c_str());
@@ -139,6 +154,7 @@ int run_view(const ViewOptions& options) {
   double sim_time = 0, reload_timer = 0;
   float time_scale = 1.0f;
   bool paused = false, show_log = false, want_screenshot = false, f12_was_down = false;
+  bool final_shot_written = false;
   int frame = 0;
 
   while (!(*window)->should_close()) {
@@ -174,7 +190,8 @@ int run_view(const ViewOptions& options) {
     const bool last_frame = options.frames > 0 && frame + 1 >= options.frames;
     const bool final_shot = last_frame && !options.screenshot.empty();
     if (want_screenshot || (final_shot && !options.screenshot_ui)) {
-      write_screenshot(final_shot ? options.screenshot : screenshot_name(), fb_w, fb_h, log);
+      const bool ok = write_screenshot(final_shot ? options.screenshot : screenshot_name(), fb_w, fb_h, output, log);
+      if (final_shot) final_shot_written = ok;
       want_screenshot = false;
     }
 
@@ -210,7 +227,8 @@ int run_view(const ViewOptions& options) {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (final_shot && options.screenshot_ui) write_screenshot(options.screenshot, fb_w, fb_h, log);
+    if (final_shot && options.screenshot_ui)
+      final_shot_written = write_screenshot(options.screenshot, fb_w, fb_h, output, log);
     (*window)->swap_and_poll();
     ++frame;
     if (options.frames > 0 && frame >= options.frames) break;
@@ -219,6 +237,14 @@ int run_view(const ViewOptions& options) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  if (!options.screenshot.empty() && !final_shot_written) {
+    std::fprintf(stderr, "marea view: the screenshot %s was not written (see above)\n", options.screenshot.c_str());
+    return 3;
+  }
+  if (options.strict && app_log.warned()) {
+    std::fprintf(stderr, "marea view: --strict: a fallback or warning was logged (see above)\n");
+    return 4;
+  }
   return 0;
 }
 
@@ -242,7 +268,10 @@ void register_view(CLI::App& root, int& exit_code) {
   cmd->add_option("--frames", options->frames, "Quit after N frames (0 = run until closed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--screenshot", options->screenshot, "With --frames: write the last frame to this PNG");
   cmd->add_flag("--screenshot-ui", options->screenshot_ui, "Include the ImGui panel in the --screenshot");
-  cmd->callback([options, &exit_code] { exit_code = run_view(*options); });
+  cmd->add_flag("--strict", options->strict, "Exit 4 at the end when anything fell back or warned");
+  cmd->add_flag("--follow-symlinks", options->follow_symlinks,
+                "Write screenshots through a symbolic link (default: refuse it)");
+  cmd->callback([options, cmd, &exit_code] { exit_code = run_view(*options, *cmd); });
 }
 
 }  // namespace marea::app

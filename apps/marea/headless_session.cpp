@@ -1,12 +1,10 @@
 #include "headless_session.hpp"
 
-#include <stb/stb_image_write.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <vector>
 
 #include "platform/gl_debug.hpp"
+#include "png_output.hpp"
 
 namespace marea::app {
 
@@ -16,7 +14,9 @@ std::unique_ptr<HeadlessSession> HeadlessSession::open(const Options& options) {
   // --verbose (or the one id the caller always wants to see).
   const bool verbose = options.verbose;
   const std::string always(options.always_show);
-  s->log_ = Logger([verbose, always](const LogMessage& m) {
+  s->warned_ = std::make_shared<bool>(false);
+  s->log_ = Logger([verbose, always, warned = s->warned_](const LogMessage& m) {
+    if (m.level >= LogLevel::warning) *warned = true;
     if (!verbose && m.level <= LogLevel::info && !(m.level == LogLevel::info && !always.empty() && m.id == always))
       return;
     std::fprintf(stderr, "[%s] %.*s: %.*s\n", to_string(m.level), static_cast<int>(m.id.size()), m.id.data(),
@@ -46,19 +46,9 @@ HeadlessSession::~HeadlessSession() {
   target_ = gl::RenderTarget();
 }
 
-bool HeadlessSession::write_png(const std::string& path) const {
+bool HeadlessSession::write_png(const std::string& path, const OutputOptions& options) const {
   const std::vector<uint8_t> pixels = target_.read_rgba8();
-  const std::filesystem::path out(path);
-  if (out.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out.parent_path(), ec);
-  }
-  const int w = target_.width(), h = target_.height();
-  if (!stbi_write_png(path.c_str(), w, h, 4, pixels.data(), w * 4)) {
-    std::fprintf(stderr, "marea render: cannot write '%s'\n", path.c_str());
-    return false;
-  }
-  return true;
+  return write_png_file(path, target_.width(), target_.height(), pixels, /*bottom_up=*/false, options, log_);
 }
 
 }  // namespace marea::app

@@ -11,6 +11,7 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/render_target.hpp"
 #include "marea/log.hpp"
+#include "marea/output_file.hpp"
 #include "platform/headless_context.hpp"
 
 namespace marea::app {
@@ -29,16 +30,19 @@ class HeadlessSession {
   ~HeadlessSession();
 
   const Logger& log() const { return log_; }
+  // Whether the library logged a warning or an error (a fallback) so far.
+  bool warned() const { return *warned_; }
   const gl::ShaderLibrary& shaders() const { return shaders_; }
   // Binds the offscreen target for drawing (framebuffer + viewport).
   void bind_target() const { target_.bind(); }
-  // Reads the target back (waits for the GPU) and writes it as PNG, creating
-  // the parent directory; prints why and returns false on failure.
-  bool write_png(const std::string& path) const;
+  // Reads the target back (waits for the GPU) and writes it as PNG through
+  // the atomic writer (png_output.hpp); logs why and returns false on failure.
+  bool write_png(const std::string& path, const OutputOptions& options) const;
 
  private:
   HeadlessSession() = default;
   Logger log_;
+  std::shared_ptr<bool> warned_;
   // Declared first, destroyed last: every GL object below needs it current.
   std::unique_ptr<platform::HeadlessContext> context_;
   std::shared_ptr<void> debug_;

@@ -90,7 +90,7 @@ int render_ocean(const OceanRenderArgs& a) {
 
   session->bind_target();
   const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s, a.width, a.height);
-  if (!session->write_png(a.out)) return 1;  // reading back waits for the GPU
+  if (!session->write_png(a.out, a.output)) return 3;  // reading back waits for the GPU
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "marea render: wrote %s (%dx%d, scene ocean, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
@@ -100,6 +100,10 @@ int render_ocean(const OceanRenderArgs& a) {
       sim.path_reason().c_str(), ms, static_cast<unsigned long long>(st.vertices),
       static_cast<unsigned long long>(st.triangles), st.levels, st.finest_cell_m, st.outer_extent_m);
   if (!renderer.shaders_ok()) std::fprintf(stderr, "marea render: some shaders fell back (see the log above)\n");
+  if (a.strict && session->warned()) {
+    std::fprintf(stderr, "marea render: --strict: finished with a fallback or warning (see above)\n");
+    return 4;
+  }
   return 0;
 }
 

@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "marea/output_file.hpp"
+
 #include <optional>
 #include <string>
 
@@ -35,10 +37,13 @@ struct OceanRenderArgs {
   std::string shaders;            // override directory
   bool wireframe = false;
   bool verbose = false;
+  bool strict = false;           // exit 4 when the library warned or fell back
+  OutputOptions output = {};     // how `out` is written (marea/output_file.hpp)
 };
 
-// Renders and writes the PNG; returns the process exit code (0 ok, 1
-// runtime failure, 2 bad arguments), printing what it did or why not.
+// Renders and writes the PNG; returns the process exit code (0 ok, 1 no GL
+// context, 2 bad arguments, 3 output not written, 4 --strict and a
+// fallback), printing what it did or why not.
 int render_ocean(const OceanRenderArgs& args);
 
 }  // namespace marea::app

@@ -58,6 +58,8 @@
 namespace marea {
 
 inline constexpr int kMaxCascades = 8;
+// The finest texel a cascade may have (patch / resolution), m.
+inline constexpr double kMinTexelSize_m = 1e-4;
 
 // Default patch sizes: 1000 m divided by successive powers of e^(5/3)
 // (about 5.29), a transcendental ratio, so no two cascades ever tile with a

@@ -228,6 +228,17 @@ struct SeaState {
 // 0 uses 2 pi / 0.01 m. All zeros (but k_max) for a calm sea with no swell.
 SeaState sea_state(const SpectrumDesc& desc, double k_max_rad_per_m = 0);
 
+// Whether the sea can exist at its depth. Waves break when their height
+// reaches about 0.78 of the depth (McCowan 1894; the breaker index of
+// solitary waves, the usual bound in surf-zone models), so a sea whose
+// significant wave height Hs = 4 sqrt(m0) exceeds 0.78 d cannot be there:
+// e.g. a 10 m/s JONSWAP sea (Hs 2.1 m) over 1 mm of water. TMA, whose
+// spectrum already shrinks in shallow water, passes where JONSWAP fails.
+// Ocean::create and validate(OceanDesc) apply it.
+// @errors "spectrum.depth_limited" naming Hs, the depth and the limit.
+inline constexpr double kBreakerIndex = 0.78;
+Result<void> check_depth_limit(const SpectrumDesc& desc);
+
 // --- Reference relations (observations the spectra are compared with) -------
 // Wind speed at height z from U10 by a neutral log profile, scaled so that
 // U19.5 = 1.026 U10 (Stewart, Introduction to Physical Oceanography, ch. 16).

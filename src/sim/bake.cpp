@@ -188,6 +188,11 @@ Result<BakeSummary> bake(const BakeDesc& desc, const Logger& log) {
       }
     }
     record.hs_m = 4.0 * std::sqrt(var_sum);
+    // Validation should make this impossible; a NaN field is never committed.
+    if (!std::isfinite(record.hs_m) || !std::isfinite(record.mss))
+      return detail::logged_error(log, "bake.non_finite",
+                                  "bake: frame " + std::to_string(frame) + " at t = " + std::to_string(t) +
+                                      " s has non-finite fields; nothing was committed");
     if (auto ok = staging->frame_done(record); !ok) return ok.error();
     ++summary.frames_written;
     if (desc.progress && !desc.progress(frame + 1, desc.frames))

@@ -1,6 +1,7 @@
 // ocean.cpp -- OceanDesc validation, the cascade band layout, and
 // marea::Ocean's creation and update. Queries are in query.cpp.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -43,6 +44,7 @@ std::array<double, kMaxCascades> default_patch_sizes_m() {
 Result<void> validate(const OceanDesc& desc) {
   const Logger none;
   if (auto s = validate(desc.spectrum); !s) return s.error();
+  if (auto s = check_depth_limit(desc.spectrum); !s) return s.error();
   if (!is_pow2(desc.resolution) || desc.resolution < 16 || desc.resolution > 2048)
     return bad(none, "resolution = " + std::to_string(desc.resolution) + " must be a power of two in [16, 2048]");
   if (desc.cascade_count < 1 || desc.cascade_count > kMaxCascades)
@@ -57,6 +59,17 @@ Result<void> validate(const OceanDesc& desc) {
     if (!std::isfinite(L) || L <= 0.0 || L > 1e6)
       return bad(none, "patch_sizes_m[" + std::to_string(c) + "] = " + std::to_string(L) +
                            " must be a finite size in (0, 1e6] m");
+    // Two texels make the shortest wave; below 0.2 mm viscosity leaves no
+    // waves at all (capillary waves of a few mm already die in a fraction
+    // of a second), and a patch of 1e-300 m gives NaN fields.
+    if (L / desc.resolution < kMinTexelSize_m) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "patch_sizes_m[%zu] = %g m over %d texels is a texel of %g m, below the %g m a wave can have "
+                    "(give a patch of at least %g m)",
+                    c, L, desc.resolution, L / desc.resolution, kMinTexelSize_m, kMinTexelSize_m * desc.resolution);
+      return bad(none, text);
+    }
     if (c > 0) {
       const double prev = patches[c - 1];
       if (L >= prev)

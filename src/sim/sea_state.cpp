@@ -3,6 +3,7 @@
 // theta for the slope components).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "marea/spectrum.hpp"
@@ -146,6 +147,20 @@ double cox_munk_mean_square_slope(double u10) {
   // Cox & Munk (1954), clean sea surface, total (upwind + crosswind) mss:
   //   mss = 0.003 + 5.12e-3 U12.5, U12.5 in m/s at 12.5 m above the sea.
   return 0.003 + 5.12e-3 * wind_speed_at_height(u10, 12.5);
+}
+
+Result<void> check_depth_limit(const SpectrumDesc& desc) {
+  const double hs = sea_state(desc).hs_m;
+  if (hs > kBreakerIndex * desc.depth_m) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "depth_m = %g: a sea of Hs %.3g m cannot exist over %g m of water (waves break at H/d = %.2f, "
+                  "McCowan 1894; Hs needs a depth of at least %.3g m): deepen the water, use the TMA spectrum, or "
+                  "weaken the wind or swell",
+                  desc.depth_m, hs, desc.depth_m, kBreakerIndex, hs / kBreakerIndex);
+    return Error{"spectrum.depth_limited", text};
+  }
+  return {};
 }
 
 }  // namespace marea

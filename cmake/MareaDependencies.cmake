@@ -2,6 +2,11 @@
 # targets are visible everywhere. Every one comes from Debian's archive
 # (scripts/install-deps.sh).
 find_package(Threads REQUIRED)
+if(CMAKE_CROSSCOMPILING AND WIN32)
+  # marea::sim for Windows (docs/portability.md): no GL part, own copies.
+  include(MareaWindowsDependencies)
+  return()
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAREA_DEP_STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 find_package(tinyexr REQUIRED)

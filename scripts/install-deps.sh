@@ -11,6 +11,8 @@ PACKAGES=(
   libglm-dev libstb-dev libimgui-dev libtinyexr-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev
   xvfb xauth glslang-tools clang-format
+  # Windows: marea::sim and its tests cross-compiled and run under Wine (scripts/test-windows.sh)
+  g++-mingw-w64-x86-64-posix mingw-w64-x86-64-dev libz-mingw-w64-dev googletest wine64
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -2,7 +2,9 @@
 #   tests/sim/<concept>_test.cpp      GL-free, link marea::sim only
 #   tests/gl/<concept>_gl_test.cpp    need a GL context (headless EGL)
 #   tests/app/*.cmake                 smoke runs of the marea executable
-find_package(GTest REQUIRED)
+if(NOT (CMAKE_CROSSCOMPILING AND WIN32))  # there: googletest built from source (MareaWindowsDependencies)
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 set(MAREA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -24,7 +26,13 @@ foreach(src IN LISTS MAREA_SIM_TESTS)
   add_executable(${name} ${src})
   marea_test_defaults(${name})
   target_link_libraries(${name} PRIVATE marea_sim GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS sim)
+  if(CMAKE_CROSSCOMPILING AND WIN32)
+    # Under Wine: one ctest entry per executable (each start costs a second).
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS sim)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS sim)
+  endif()
 endforeach()
 
 if(MAREA_BUILD_GL)

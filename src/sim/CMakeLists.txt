@@ -9,7 +9,10 @@ target_include_directories(marea_sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(marea_sim PUBLIC Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:marea_warnings> PkgConfig::MAREA_DEP_STB tinyexr::tinyexr
+  PRIVATE $<BUILD_INTERFACE:marea_warnings> tinyexr::tinyexr
   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: nothing to link for consumers
+if(CMAKE_CROSSCOMPILING AND WIN32)
+  target_link_libraries(marea_sim PUBLIC $<BUILD_INTERFACE:marea_win_headers>)  # glm
+endif()
 # Vectorised kernels pick their instruction set at run time; the portable
 # path is always compiled. See src/sim/fft*.cpp.

@@ -6,9 +6,11 @@
 // that fails at byte N are tested end to end in tests/app/output_cli.cmake.
 #include <gtest/gtest.h>
 
+#ifndef _WIN32
 #include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#endif
 
 #include <cerrno>
 #include <cstring>
@@ -44,17 +46,35 @@ std::vector<std::string> entries(const fs::path& dir) {
   return names;
 }
 
+// Both entry points refuse `path`: check_output_path with `id`, and
+// write_file_atomic with the same id, or "output.write_failed" where the
+// failure comes from the OS at write time; both messages say `why`.
+void expect_refused_by_both(const std::string& path, const char* id, const char* why, const marea::Logger& log) {
+  for (bool check : {true, false}) {
+    const marea::Result<void> r = check ? marea::check_output_path(path, {}, log)
+                                        : marea::write_file_atomic(path, std::string_view("x"), {}, log);
+    ASSERT_FALSE(r.ok()) << path;
+    const std::string want = !check && std::string(id) == "output.not_writable" ? "output.write_failed" : id;
+    EXPECT_EQ(r.error().id, want) << r.error().message;
+    EXPECT_NE(r.error().message.find(why), std::string::npos) << r.error().message;
+  }
+}
+
 TEST(OutputFile, ReplacesTheTargetWholeAndLeavesNoTemporary) {
   const fs::path dir = fresh_dir("output_replace");
   const fs::path target = dir / "a.txt";
   ASSERT_TRUE(marea::write_file_atomic(target.string(), std::string_view("first version")).ok());
   EXPECT_EQ(slurp(target), "first version");
+#ifndef _WIN32
   fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+#endif
   ASSERT_TRUE(marea::write_file_atomic(target.string(), std::string_view("second")).ok());
   EXPECT_EQ(slurp(target), "second");
+#ifndef _WIN32
   // The permission bits of the file it replaced are kept.
   EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+#endif
   EXPECT_EQ(entries(dir), std::vector<std::string>{"a.txt"});
   // An empty file is a valid output too.
   ASSERT_TRUE(marea::write_file_atomic(target.string(), std::string_view()).ok());
@@ -75,32 +95,32 @@ TEST(OutputFile, RefusesWhatItMustNotReplaceNamingThePath) {
   const fs::path dir = fresh_dir("output_refuse");
   std::vector<std::string> ids;
   const marea::Logger log{[&](const marea::LogMessage& m) { ids.emplace_back(m.id); }};
-  // `id` from check_output_path; write_file_atomic says the same, or
-  // "output.write_failed" when the failure comes from the OS at write time.
   auto expect_refused = [&](const std::string& path, const char* id, const char* why) {
-    for (bool check : {true, false}) {
-      const marea::Result<void> r = check ? marea::check_output_path(path, {}, log)
-                                          : marea::write_file_atomic(path, std::string_view("x"), {}, log);
-      ASSERT_FALSE(r.ok()) << path;
-      const std::string want = !check && std::string(id) == "output.not_writable" ? "output.write_failed" : id;
-      EXPECT_EQ(r.error().id, want) << r.error().message;
-      EXPECT_NE(r.error().message.find(why), std::string::npos) << r.error().message;
-    }
+    expect_refused_by_both(path, id, why, log);
   };
   expect_refused("", "output.bad_path", "no output path");
   expect_refused("-", "output.bad_path", "standard output");
   expect_refused(dir.string(), "output.bad_path", "is a directory");
-  expect_refused("/dev/null", "output.bad_path", "not a regular file");
-  expect_refused("/dev/full", "output.bad_path", "not a regular file");
   // A parent that is a file.
   std::ofstream(dir / "file") << "keep";
   expect_refused((dir / "file" / "x.png").string(), "output.bad_path", "is not a directory");
   EXPECT_EQ(slurp(dir / "file"), "keep");
+  EXPECT_EQ(ids.size(), 8u) << "every refusal is also logged";
+}
+
+#ifndef _WIN32
+TEST(OutputFile, RefusesDevicesAndUnwritablePlaces) {
+  std::vector<std::string> ids;
+  const marea::Logger log{[&](const marea::LogMessage& m) { ids.emplace_back(m.id); }};
+  auto expect_refused = [&](const std::string& path, const char* id, const char* why) {
+    expect_refused_by_both(path, id, why, log);
+  };
+  expect_refused("/dev/null", "output.bad_path", "not a regular file");
+  expect_refused("/dev/full", "output.bad_path", "not a regular file");
   // A directory where nothing can be created (procfs), whoever we are.
   expect_refused("/proc/version", "output.not_writable", "/proc/version");
   expect_refused("/proc/marea-test.png", "output.not_writable", "/proc/marea-test.png");
-  // Every refusal was also logged.
-  EXPECT_EQ(ids.size(), 16u);
+  EXPECT_EQ(ids.size(), 8u) << "every refusal is also logged";
   // /dev/null and /dev/full are untouched devices.
   struct stat st {};
   ASSERT_EQ(::stat("/dev/full", &st), 0);
@@ -156,6 +176,8 @@ TEST(OutputFile, FullFileSystemLeavesTheOldFileIntact) {
   EXPECT_EQ(after, old) << "the previous file must survive a failed write whole";
   EXPECT_EQ(names, std::vector<std::string>{"image.png"}) << "the temporary must be removed";
 }
+
+#endif  // !_WIN32: devices, procfs, symlinks, permissions and mounts are POSIX's
 
 TEST(OutputFile, Crc32MatchesTheStandardCheckValue) {
   // The CRC-32/ISO-HDLC check value of "123456789" (Koopman's catalogue,

@@ -3,6 +3,10 @@
 // exception in a chunk reaches the caller without losing the pool.
 #include <gtest/gtest.h>
 
+#ifdef _WIN32
+#include <windows.h>
+#endif
+
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -115,14 +119,29 @@ TEST(WorkerPool, ExceptionReachesTheCallerAndThePoolStillWorks) {
   EXPECT_EQ(sum.load(), 4950u);
 }
 
+// CPU time of the whole process, s. std::clock() is CPU time on POSIX but
+// wall time in Windows' C runtime, so Windows asks the kernel.
+double process_cpu_seconds() {
+#ifdef _WIN32
+  FILETIME created, exited, kernel, user;
+  GetProcessTimes(GetCurrentProcess(), &created, &exited, &kernel, &user);
+  auto ticks = [](const FILETIME& t) {
+    return static_cast<double>((static_cast<unsigned long long>(t.dwHighDateTime) << 32) | t.dwLowDateTime);
+  };
+  return (ticks(kernel) + ticks(user)) * 1e-7;  // 100 ns units
+#else
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+#endif
+}
+
 // Idle workers must sleep, not spin: the process's CPU time while a
 // 4-thread pool sits idle for 200 ms stays far below the wall time.
 TEST(WorkerPool, IdleWorkersDoNotSpin) {
   marea::WorkerPool pool(4);
   pool.parallel_for(4, [](size_t, size_t) {});  // workers started and back to waiting
-  const std::clock_t c0 = std::clock();
+  const double c0 = process_cpu_seconds();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double cpu_s = process_cpu_seconds() - c0;
   // A spinning worker alone would burn ~0.2 s; three of them ~0.6 s.
   EXPECT_LT(cpu_s, 0.05) << "CPU seconds used while idle: " << cpu_s;
 }

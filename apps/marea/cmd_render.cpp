@@ -179,7 +179,8 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
   s.ripple_strength = a.ripple;
 
   session->bind_target();
-  const gl::FrameStats st = renderer.render(camera, s, a.time_s, size->width, size->height);
+  const gl::FrameStats st = renderer.render(camera, s, a.time_s,
+                                            {.viewport = {0, 0, size->width, size->height}, .clear = gl::ClearMode::all});
   if (!session->write_png(a.out, output)) return 3;  // reading back waits for the GPU
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(

@@ -89,7 +89,8 @@ int render_ocean(const OceanRenderArgs& a) {
   gl::OceanRenderer renderer(shaders, log, scene);
 
   session->bind_target();
-  const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s, a.width, a.height);
+  const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s,
+                                                 {.viewport = {0, 0, a.width, a.height}, .clear = gl::ClearMode::all});
   if (!session->write_png(a.out, a.output)) return 3;  // reading back waits for the GPU
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(

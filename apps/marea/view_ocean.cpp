@@ -40,7 +40,7 @@ class OceanView final : public ViewScene {
   void render(const gl::Camera& camera, double time_s, int width, int height) override {
     if (dirty_) rebuild();
     sim_.update(time_s);
-    stats_ = renderer_.render(camera, settings_, sim_, time_s, width, height);
+    stats_ = renderer_.render(camera, settings_, sim_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
   }
 
   void panel() override {

@@ -54,10 +54,10 @@ void BM_OceanRender(benchmark::State& state) {
   cam.position = {0.0f, altitude, 0.0f};
   cam.pitch_deg = -10.0f;
   marea::gl::OceanRenderSettings s;
-  marea::gl::OceanFrameStats st = renderer.render(cam, s, sim, 20.0, width, height);  // warm-up (JIT)
+  marea::gl::OceanFrameStats st = renderer.render(cam, s, sim, 20.0, {.viewport = {0, 0, width, height}, .clear = marea::gl::ClearMode::all});  // warm-up (JIT)
   glFinish();
   for (auto _ : state) {
-    st = renderer.render(cam, s, sim, 20.0, width, height);
+    st = renderer.render(cam, s, sim, 20.0, {.viewport = {0, 0, width, height}, .clear = marea::gl::ClearMode::all});
     glFinish();
   }
   state.counters["vertices"] = static_cast<double>(st.vertices);

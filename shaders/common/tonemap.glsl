@@ -2,7 +2,9 @@
 // u_display = 1 maps it to the screen: exposure, ACES filmic tone curve
 // (Narkowicz 2015 fit of the ACES RRT+ODT), sRGB transfer (IEC 61966-2-1).
 // u_display = 0 writes linear radiance, for the float cube maps the lake
-// samples (reflection captures).
+// samples (reflection captures); u_display = 2 writes linear radiance times
+// the exposure, before the tone curve (OutputEncoding::linear_hdr: the
+// engine tone-maps). marea/display.hpp is the same curve on the CPU.
 uniform int u_display = 1;
 uniform float u_exposure = 0.08;  // display value per kcd/m^2 before the tone curve
 
@@ -19,5 +21,6 @@ vec3 linear_to_srgb(vec3 c) {
 
 vec4 encode_output(vec3 radiance) {
   if (u_display == 0) return vec4(radiance, 1.0);
+  if (u_display == 2) return vec4(max(radiance, vec3(0.0)) * u_exposure, 1.0);
   return vec4(linear_to_srgb(aces_narkowicz(max(radiance, vec3(0.0)) * u_exposure)), 1.0);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 
 namespace marea::gl {
@@ -81,10 +82,11 @@ void LakeSurface::draw(const LakeDrawParams& p) const {
   prog.set("u_sun_dir", p.sun_dir);
   prog.set("u_sun_irradiance", p.sun_irradiance);
   prog.set("u_sun_visible", p.sun_glint ? 1.0f : 0.0f);
-  prog.set("u_display", p.display ? 1 : 0);
+  prog.set("u_display", detail::display_mode(p.display, p.output));
   prog.set("u_exposure", p.exposure);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(detail::depth_less(p.depth));
+  glDepthMask(GL_TRUE);
   glBindVertexArray(s.vao.id());
   glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);

@@ -14,6 +14,7 @@
 #include <set>
 #include <string>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/ocean_mesh.hpp"
 #include "marea/gl/sky.hpp"
@@ -93,21 +94,49 @@ bool OceanRenderer::reload_shaders_if_changed() {
 
 bool OceanRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->ocean_sky.ok() && impl_->program.ok(); }
 
-glm::mat4 OceanRenderer::projection(const Camera& camera, float aspect) {
+glm::mat4 OceanRenderer::projection(const Camera& camera, float aspect, const DepthConvention& depth) {
   const float near_m = std::isfinite(camera.near_m) ? std::clamp(camera.near_m, 1e-3f, 100.0f) : 0.1f;
   const float fov = std::isfinite(camera.fov_y_deg) ? std::clamp(camera.fov_y_deg, 1.0f, 170.0f) : 55.0f;
-  return glm::infinitePerspective(glm::radians(fov), aspect, near_m);
+  return perspective(glm::radians(fov), aspect, near_m, kInfiniteFar, depth);
 }
 
-OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRenderSettings& in,
-                                      const OceanSimulation& sim, double time_s, int width, int height) {
+FrameView OceanRenderer::frame_view(const Camera& camera_in, float aspect, const DepthConvention& depth) {
+  Camera camera = camera_in;
+  if (!std::isfinite(camera.position.x) || !std::isfinite(camera.position.y) || !std::isfinite(camera.position.z))
+    camera.position = glm::vec3(0, 10, 0);
+  camera.position.y = std::max(camera.position.y, kMinEyeHeight);
+  FrameView v;
+  v.view = camera.view();
+  v.projection = projection(camera, aspect, depth);
+  v.eye = camera.position;
+  v.depth = depth;
+  return v;
+}
+
+OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSettings& settings,
+                                      const OceanSimulation& sim, double time_s, const FrameTarget& target) {
+  FrameTarget t = target;
+  t.viewport = detail::resolve_viewport(target.viewport);
+  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
+                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
+                           : 1.0f;
+  return render(frame_view(camera, aspect), settings, sim, time_s, t);
+}
+
+OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSettings& in,
+                                      const OceanSimulation& sim, double time_s, const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   OceanFrameStats stats;
   stats.frame = ++s.frame;
-  if (width < 1 || height < 1) {
-    s.log.error("ocean.bad_viewport", "render() viewport " + std::to_string(width) + "x" + std::to_string(height) +
+  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
+  if (vp.z < 1 || vp.w < 1) {
+    s.log.error("ocean.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
                                           " is empty; nothing drawn");
+    return stats;
+  }
+  if (std::string why; !detail::valid_view(view, why)) {
+    s.log.error("ocean.bad_view", "render(): " + why + "; nothing drawn");
     return stats;
   }
   // Settings, clamped to their documented ranges.
@@ -129,10 +158,11 @@ OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRender
   st.foam_jacobian_threshold = s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, 0.62f);
   st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, 0.25f);
   if (!std::isfinite(time_s)) time_s = 0;
-  Camera camera = camera_in;
-  if (!std::isfinite(camera.position.x) || !std::isfinite(camera.position.y) || !std::isfinite(camera.position.z))
-    camera.position = glm::vec3(0, 10, 0);
-  camera.position.y = std::max(camera.position.y, kMinEyeHeight);
+  const glm::vec3 eye = view.eye;
+
+  // Everything changed below is restored as found (marea/gl/frame.hpp).
+  const detail::GlStateScope keep;
+  detail::set_internal_pass_state();
 
   // Sky: Preetham cube map, then the ocean's (overcast blend, sea below the horizon).
   const bool preetham_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
@@ -149,37 +179,29 @@ OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRender
   const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
   const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
 
-  // Frame set-up.
-  glViewport(0, 0, width, height);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glDisable(GL_FRAMEBUFFER_SRGB);          // shaders encode sRGB themselves
+  // Main pass into the caller's framebuffer and viewport, after its opaque
+  // pass (the sky captures above restored the binding); clear only if asked.
+  glViewport(vp.x, vp.y, vp.z, vp.w);
+  keep.begin_main_pass(view.depth);
+  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1.0);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const glm::mat4 view = camera.view(), proj = projection(camera, aspect);
+  const glm::mat4& proj = view.projection;
   const float exposure = st.exposure * kBaseExposure;
-  // The sky pass inverts its projection at the far plane: give it a finite one.
-  Camera sky_camera = camera;
-  sky_camera.near_m = 0.1f;
-  sky_camera.far_m = 100.0f;
-  sky_camera.fov_y_deg = std::isfinite(camera.fov_y_deg) ? std::clamp(camera.fov_y_deg, 1.0f, 170.0f) : 55.0f;
-  const glm::mat4 sky_proj = sky_camera.projection(aspect);
   if (st.draw_sky)
-    s.sky.draw(view, sky_proj,
+    s.sky.draw(view.view, proj,
                {.environment = s.ocean_sky.cubemap(),
                 .environment_scale = 1.0f,
                 .sun_disc = st.overcast < 0.5f,
                 .display = true,
+                .output = target.output,
                 .exposure = exposure,
+                .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
 
   // Mesh layout for this camera.
   const OceanMeshDesc& md = s.mesh.desc();
-  const OceanMeshLayout layout = ocean_mesh_layout(md, camera.position.x, camera.position.y, camera.position.z);
+  const OceanMeshLayout layout = ocean_mesh_layout(md, eye.x, eye.y, eye.z);
   stats.vertices = layout.vertices;
   stats.triangles = layout.triangles;
   stats.levels = static_cast<int>(layout.levels.size());
@@ -190,10 +212,11 @@ OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRender
   // Per-frame uniforms.
   const Program& p = s.program;
   p.use();
-  glm::mat4 view_rot = view;
-  view_rot[3] = glm::vec4(0, 0, 0, 1);  // camera-relative: positions arrive as P - eye
-  p.set("u_view_proj_rel", proj * view_rot);
-  p.set("u_eye", camera.position);
+  // Camera-relative: positions arrive as P - eye, so the view's own
+  // translation cancels (exactly zero for a view built from `eye`).
+  const glm::mat4 view_rel = view.view * glm::translate(glm::mat4(1.0f), eye);
+  p.set("u_view_proj_rel", proj * view_rel);
+  p.set("u_eye", eye);
   p.set("u_half2", 2.0f * static_cast<float>(md.ring_half_cells));
   p.set("u_skirt_scale", static_cast<float>(md.skirt_scale));
   const bool have_textures = sim.displacement().id() != 0 && sim.slope_foam().id() != 0;
@@ -254,12 +277,12 @@ OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRender
                     (st.subsurface_scattering ? 8 : 0) | (st.foam ? 16 : 0) | (st.aerial_perspective ? 32 : 0) |
                     (st.pixel_normals ? 64 : 0) | (st.unresolved_roughness ? 128 : 0);
   p.set("u_flags", flags);
-  p.set("u_display", 1);
+  p.set("u_display", detail::display_mode(true, target.output));
   p.set("u_exposure", exposure);
 
   // Draw every level, finest first (front to back for early depth rejection), then the skirt.
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+  glDepthFunc(detail::depth_lequal(view.depth));
   glBindVertexArray(s.mesh.vertex_array());
   const OceanMeshGeometry& g = s.mesh.geometry();
   auto draw_all = [&] {
@@ -286,7 +309,6 @@ OceanFrameStats OceanRenderer::render(const Camera& camera_in, const OceanRender
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   glBindVertexArray(0);
-  glDepthFunc(GL_LESS);
 
   stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return stats;

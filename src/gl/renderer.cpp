@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/lake.hpp"
 #include "marea/gl/reflection.hpp"
@@ -115,14 +116,39 @@ bool LakeRenderer::reload_shaders_if_changed() {
 
 bool LakeRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->scene.ok() && impl_->lake.ok(); }
 
-FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, double time_s, int width, int height) {
+FrameView LakeRenderer::frame_view(const Camera& camera, float aspect, const DepthConvention& depth) {
+  FrameView v;
+  v.view = camera.view();
+  v.projection = convert_projection(camera.projection(aspect), depth);
+  v.eye = camera.position;
+  v.depth = depth;
+  return v;
+}
+
+FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settings, double time_s,
+                                const FrameTarget& target) {
+  FrameTarget t = target;
+  t.viewport = detail::resolve_viewport(target.viewport);
+  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
+                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
+                           : 1.0f;
+  return render(frame_view(camera, aspect), settings, time_s, t);
+}
+
+FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, double time_s,
+                                const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   FrameStats stats;
   stats.frame = ++s.frame;
-  if (width < 1 || height < 1) {
-    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(width) + "x" + std::to_string(height) +
+  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
+  if (vp.z < 1 || vp.w < 1) {
+    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
                                          " is empty; nothing drawn");
+    return stats;
+  }
+  if (std::string why; !detail::valid_view(view, why)) {
+    s.log.error("lake.bad_view", "render(): " + why + "; nothing drawn");
     return stats;
   }
   // Settings, clamped to their documented ranges.
@@ -137,6 +163,10 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   st.reflection_update_every = static_cast<int>(
       s.clamp_setting("reflection_update_every", static_cast<float>(in.reflection_update_every), 1, 1000, 1));
   if (!std::isfinite(time_s)) time_s = 0;
+
+  // Everything changed below is restored as found (marea/gl/frame.hpp).
+  const detail::GlStateScope keep;
+  detail::set_internal_pass_state();
 
   // Sky: re-rendered only when the sun or the air changed.
   stats.sky_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
@@ -158,9 +188,9 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   lighting.visibility_m = 75000.0f / st.turbidity;
 
   const bool draw_sky = st.draw_sky;
-  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& view, const glm::mat4& proj) {
+  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& pass_view, const glm::mat4& pass_proj) {
     if (draw_sky)
-      s.sky.draw(view, proj,
+      s.sky.draw(pass_view, pass_proj,
                  {.environment = env,
                   .environment_scale = env_scale,
                   .sun_disc = false,
@@ -180,7 +210,7 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   }
   {
     ReflectionUpdate up;
-    up.eye = camera.position;
+    up.eye = view.eye;
     up.water_level_m = kWaterLevel;
     up.frame = s.frame;
     up.lighting = lighting;
@@ -188,28 +218,27 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
     stats.reflection_updated = technique->update(up);
   }
 
-  // Main pass into the caller's framebuffer.
-  glViewport(0, 0, width, height);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glDisable(GL_FRAMEBUFFER_SRGB);  // shaders encode sRGB themselves
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1.0);
+  // Main pass into the caller's framebuffer and viewport, after its opaque
+  // pass: the captures above restored the binding; clear only if asked.
+  glViewport(vp.x, vp.y, vp.z, vp.w);
+  keep.begin_main_pass(view.depth);
+  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const glm::mat4 view = camera.view(), proj = camera.projection(aspect);
   ScenePass main = lighting;
-  main.view_proj = proj * view;
-  main.eye = camera.position;
+  main.view_proj = view.projection * view.view;
+  main.eye = view.eye;
   main.display = true;
+  main.output = target.output;
+  main.depth = view.depth;
   if (draw_sky)
-    s.sky.draw(view, proj,
+    s.sky.draw(view.view, view.projection,
                {.environment = env,
                 .environment_scale = env_scale,
                 .sun_disc = !s.user_env,
                 .display = true,
+                .output = target.output,
                 .exposure = main.exposure,
+                .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
   s.scene.draw(main);
 
@@ -220,7 +249,7 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   const glm::dvec3 e_d = model.sun_irradiance() * std::max(model.sun_direction().y, 0.0) + model.sky_irradiance();
   LakeDrawParams lp;
   lp.view_proj = main.view_proj;
-  lp.eye = camera.position;
+  lp.eye = view.eye;
   lp.water_level_m = kWaterLevel;
   lp.ior = st.ior;
   lp.exact_fresnel = st.fresnel == FresnelModel::exact;
@@ -237,6 +266,8 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   lp.sun_irradiance = lighting.sun_irradiance;
   lp.sun_glint = !s.user_env;
   lp.display = true;
+  lp.output = target.output;
+  lp.depth = view.depth;
   lp.exposure = main.exposure;
   s.lake.draw(lp);
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "scene_meshes.hpp"
 
@@ -37,7 +38,7 @@ void set_pass(const Program& p, const ScenePass& pass) {
   p.set("u_view_proj", pass.view_proj);
   p.set("u_clip_plane", pass.clip_plane);
   p.set("u_eye", pass.eye);
-  p.set("u_display", pass.display ? 1 : 0);
+  p.set("u_display", detail::display_mode(pass.display, pass.output));
   p.set("u_exposure", pass.exposure);
   p.set("u_sun_dir", pass.sun_dir);
   p.set("u_sun_irradiance", pass.sun_irradiance);
@@ -84,7 +85,7 @@ LakeScene& LakeScene::operator=(LakeScene&&) noexcept = default;
 void LakeScene::draw(const ScenePass& pass) const {
   const Impl& s = *impl_;
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(detail::depth_less(pass.depth));
   glDepthMask(GL_TRUE);
   glEnable(GL_CLIP_DISTANCE0);
   set_pass(s.terrain_program, pass);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 
 namespace marea::gl {
@@ -107,10 +108,16 @@ void Sky::draw(const glm::mat4& view, const glm::mat4& projection, const SkyDraw
   GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   GLboolean depth_mask = GL_TRUE;
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
-  glDisable(GL_DEPTH_TEST);
+  GLint depth_func = GL_LESS;
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  // On the far plane, behind whatever the caller (or the scene) drew.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(detail::depth_lequal(p.depth));
   glDepthMask(GL_FALSE);
   s.skybox_program.use();
   s.skybox_program.set("u_inv_view_proj", glm::inverse(projection * rot));
+  s.skybox_program.set("u_far_z", ndc_far_z(p.depth));
+  s.skybox_program.set("u_near_z", ndc_near_z(p.depth));
   s.skybox_program.set_texture("u_environment", 0, GL_TEXTURE_CUBE_MAP, p.environment ? p.environment : s.cubemap.id());
   s.skybox_program.set("u_env_scale", p.environment ? p.environment_scale : 1.0f);
   s.skybox_program.set("u_draw_sun", p.sun_disc && s.model.sun_direction().y > -0.02 ? 1 : 0);
@@ -122,13 +129,14 @@ void Sky::draw(const glm::mat4& view, const glm::mat4& projection, const SkyDraw
   const glm::dvec3 l_sun = glm::min(s.model.sun_irradiance() / omega, glm::dvec3(6.0e4));
   s.skybox_program.set("u_sun_radiance", glm::vec3(l_sun));
   s.skybox_program.set("u_sun_cos_radius", static_cast<float>(std::cos(r)));
-  s.skybox_program.set("u_display", p.display ? 1 : 0);
+  s.skybox_program.set("u_display", detail::display_mode(p.display, p.output));
   s.skybox_program.set("u_exposure", p.exposure);
   glBindVertexArray(s.vao.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(depth_mask);
-  if (depth) glEnable(GL_DEPTH_TEST);
+  glDepthFunc(static_cast<GLenum>(depth_func));
+  if (!depth) glDisable(GL_DEPTH_TEST);
 }
 
 bool Sky::reload_if_changed() {

@@ -51,7 +51,7 @@ class LakeGLTest : public GLTest {
     EXPECT_TRUE(rt.ok());
     if (!rt) return {};
     rt->bind();
-    const gl::FrameStats st = renderer().render(cam, s, t, w, h);
+    const gl::FrameStats st = renderer().render(cam, s, t, {.viewport = {0, 0, w, h}, .clear = gl::ClearMode::all});
     if (stats) *stats = st;
     Rgba8Image img = read_render_target(*rt);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -309,7 +309,7 @@ TEST_F(OceanRenderGLTest, BadSettingsAreClampedAndLogged) {
   auto rt = gl::RenderTarget::create(16, 16, logger());
   ASSERT_TRUE(rt.ok());
   rt->bind();
-  const gl::OceanFrameStats st = r.render(camera(5, -10), s, flat, 0.0, 0, 16);
+  const gl::OceanFrameStats st = r.render(camera(5, -10), s, flat, 0.0, {.viewport = {0, 0, 0, 16}});
   EXPECT_TRUE(captured.has("ocean.bad_viewport"));
   EXPECT_EQ(st.vertices, 0u);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -56,7 +56,7 @@ inline Rgba8Image render_ocean_image(gl::OceanRenderer& r, const gl::Camera& cam
   auto rt = gl::RenderTarget::create(w, h, log);
   if (!rt) return {};
   rt->bind();
-  const gl::OceanFrameStats st = r.render(cam, s, sim, t, w, h);
+  const gl::OceanFrameStats st = r.render(cam, s, sim, t, {.viewport = {0, 0, w, h}, .clear = gl::ClearMode::all});
   if (stats) *stats = st;
   Rgba8Image img = read_render_target(*rt);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

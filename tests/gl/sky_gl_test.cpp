@@ -81,7 +81,7 @@ TEST_F(SkyGLTest, SkyboxShowsABlueZenithAHazyHorizonAndTheSunDisc) {
   rt->bind();
   auto shoot = [&](const glm::vec3& dir, float exposure = 0.06f) {
     const gl::Camera cam = gl::Camera::look_at({0, 0, 0}, dir, 20.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the sky fills what is at the far plane
     sky.draw(cam.view(), cam.projection(1.0f), {.exposure = exposure});
     return read_render_target(*rt);
   };

@@ -20,9 +20,11 @@
 
 #include <memory>
 
+#include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/log.hpp"
+#include "marea/view.hpp"
 
 namespace marea::gl {
 
@@ -48,7 +50,9 @@ struct LakeDrawParams {
   glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};
   glm::vec3 sun_irradiance{0.0f};  // klux
   bool sun_glint = true;
-  bool display = true;
+  bool display = true;  // final output as `output` says; false: linear radiance
+  OutputEncoding output = OutputEncoding::display_srgb;
+  DepthConvention depth{};  // of view_proj and the bound depth buffer
   float exposure = 0.08f;
 };
 
@@ -59,7 +63,10 @@ class LakeSurface {
   LakeSurface(LakeSurface&&) noexcept;
   LakeSurface& operator=(LakeSurface&&) noexcept;
 
-  // Draws the water with depth testing into the bound framebuffer.
+  // Draws the water with depth testing (LESS, GREATER reversed) and depth
+  // writes into the bound framebuffer. Sets depth test and func, the
+  // program, texture units 0..2 and the vertex array (unbound after) without
+  // restoring them; LakeRenderer::render() restores all.
   void draw(const LakeDrawParams& params) const;
   bool reload_if_changed();
   bool ok() const;

@@ -4,13 +4,17 @@
 // lobe whose width follows the sea's slope statistics, exact or Schlick
 // Fresnel, a body colour from the water's scattering, light through thin
 // crests, foam from the simulation's Jacobian, and aerial perspective; the
-// sky (Preetham, or overcast) behind it. Drawn into whatever framebuffer is
-// bound: a window or an offscreen target, same code.
+// sky (Preetham, or overcast) behind it. Drawn as a guest into the caller's
+// frame: the bound framebuffer (a window or an offscreen target), the
+// caller's viewport, view, projection and depth convention
+// (marea/view.hpp), after its opaque pass and depth-tested against it, in
+// display sRGB or linear HDR (marea/gl/frame.hpp).
 //
 // What it does NOT do: it never updates the simulation (call
 // OceanSimulation::update(t) first), never creates a window or context,
-// never reads input, never prints. No underwater view (the camera is kept
-// above the surface's mean level), no objects, no shore. It owns GL
+// never reads input, never prints, never clears unless asked. No underwater
+// view (the Camera convenience keeps the eye above the surface's mean
+// level; a caller's FrameView is drawn as given), no objects, no shore. It owns GL
 // objects: construct and destroy it with the context current.
 //
 // Distance handling (docs/ocean_rendering.md):
@@ -35,8 +39,17 @@
 //   each frame:
 //     sim.update(t);
 //     glBindFramebuffer(GL_FRAMEBUFFER, 0);                   // needs a depth buffer
-//     marea::gl::OceanFrameStats st = ocean.render(camera, s, sim, t, width, height);
+//     marea::gl::OceanFrameStats st = ocean.render(camera, s, sim, t, {.viewport = {0, 0, w, h},
+//                                                                      .clear = marea::gl::ClearMode::all});
 //     ocean.reload_shaders_if_changed();                       // hot reload
+//   in an engine's frame (its FBO, viewport and opaque pass, reversed-Z 0..1, HDR):
+//     marea::DepthConvention dc{.range = marea::DepthRange::zero_to_one, .reversed = true};
+//     ocean.render(marea::FrameView{.view = V, .projection = P, .eye = eye, .depth = dc}, s, sim, t,
+//                  {.output = marea::gl::OutputEncoding::linear_hdr});
+//
+// GL state contract of render(): as written in marea/gl/frame.hpp -- every
+// piece of state it sets (GL_TEXTURE_CUBE_MAP_SEAMLESS on for the draw
+// included) is restored as found.
 //
 // Errors: shader failures fall back to visible programs (program.hpp) and
 // are logged; settings out of range (NaN, ior <= 0, ...) are clamped to the
@@ -52,11 +65,13 @@
 #include <memory>
 
 #include "marea/gl/camera.hpp"
+#include "marea/gl/frame.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/renderer.hpp"  // FresnelModel
 #include "marea/log.hpp"
 #include "marea/ocean_mesh.hpp"
+#include "marea/view.hpp"
 
 namespace marea::gl {
 
@@ -133,18 +148,30 @@ class OceanRenderer {
   OceanRenderer(OceanRenderer&&) noexcept;
   OceanRenderer& operator=(OceanRenderer&&) noexcept;
 
-  // Draws one frame into the bound draw framebuffer, viewport (0, 0, width,
-  // height), which must have a depth buffer; clears it first. Samples the
-  // simulation's textures as they are (call sim.update(t) before). The
-  // projection is the camera's field of view with its near plane and an
-  // infinite far plane (the sea reaches the horizon); camera.far_m is not
-  // used. A camera below the surface's mean level is drawn from 0.5 m above
-  // it. time_s animates the foam's texture. Leaves the framebuffer binding.
+  // Draws one frame into the bound draw framebuffer, which needs a depth
+  // buffer, inside target.viewport (or the bound GL_VIEWPORT), with the
+  // caller's view, projection (an infinite far plane suits the horizon),
+  // eye and depth convention: the sky on the far plane where nothing is
+  // drawn, the sea depth-tested against (and writing) the caller's depth.
+  // Clears only as target.clear says (default: nothing). Samples the
+  // simulation's textures as they are (call sim.update(t) before). time_s
+  // animates the foam's texture.
+  // @errors an empty viewport logs "ocean.bad_viewport", a non-finite view
+  // "ocean.bad_view"; nothing is drawn. Settings are clamped (see above).
+  // @thread_safety GL thread, context current.
+  OceanFrameStats render(const FrameView& view, const OceanRenderSettings& settings,
+                         const OceanSimulation& simulation, double time_s, const FrameTarget& target = {});
+  // Convenience: frame_view(camera, viewport aspect), then render(FrameView).
   OceanFrameStats render(const Camera& camera, const OceanRenderSettings& settings, const OceanSimulation& simulation,
-                         double time_s, int width, int height);
+                         double time_s, const FrameTarget& target = {});
 
-  // The projection render() uses (infinite far plane).
-  static glm::mat4 projection(const Camera& camera, float aspect);
+  // The FrameView render(Camera) uses: the eye kept 0.5 m above the mean
+  // level (a non-finite position becomes (0, 10, 0)), the camera's field of
+  // view and near plane with an infinite far plane (camera.far_m unused), in
+  // `depth`'s convention.
+  static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
+  // The projection of frame_view() (infinite far plane).
+  static glm::mat4 projection(const Camera& camera, float aspect, const DepthConvention& depth = {});
 
   const OceanSceneDesc& desc() const;
   bool reload_shaders_if_changed();  // true when a program was rebuilt

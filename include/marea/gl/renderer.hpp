@@ -1,21 +1,31 @@
 // marea/gl/renderer.hpp -- the lake scene renderer: procedural sky, terrain
 // basin, objects, and the reflecting/refracting lake (the thesis's "Crear
-// Lago"), drawn into whatever framebuffer is bound: the application's window
-// or an offscreen FBO (marea/gl/render_target.hpp). Same code for both.
+// Lago"), drawn as a guest into the caller's frame: the bound framebuffer
+// (a window or an offscreen FBO, marea/gl/render_target.hpp), the caller's
+// viewport, view, projection and depth convention (marea/view.hpp), after
+// the caller's opaque pass and depth-tested against it (marea/gl/frame.hpp).
 //
 // What it does NOT do: it never creates a window or a context, never reads
-// input, never prints; the ocean has its own renderer. It owns its GL
-// objects, so construct and destroy it with the context current.
+// input, never prints; never clears unless asked; the ocean has its own
+// renderer. It owns its GL objects, so construct and destroy it with the
+// context current.
 //
-// Usage (a viewer's frame loop):
+// Usage (a viewer's frame loop, a frame of its own):
 //   marea::gl::ShaderLibrary shaders(log);
 //   marea::gl::LakeRenderer lake(shaders, log);           // {} = default scene
 //   lake.set_environment(marea::gl::Texture::load_environment(path, log)); // optional
 //   marea::gl::LakeSettings s;                             // defaults documented below
 //   s.sun_elevation_deg = 12; s.fresnel = marea::gl::FresnelModel::exact;
 //   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-//   marea::gl::FrameStats st = lake.render(camera, s, time_s, width, height);
+//   marea::gl::FrameStats st = lake.render(camera, s, time_s, {.viewport = {0, 0, w, h},
+//                                                              .clear = marea::gl::ClearMode::all});
 //   lake.reload_shaders_if_changed();                      // hot reload, e.g. once a frame
+// In an engine's frame (its FBO and viewport bound, its opaque pass drawn):
+//   lake.render(marea::FrameView{.view = V, .projection = P, .eye = eye, .depth = dc}, s, time_s);
+//
+// GL state contract of render(): as written in marea/gl/frame.hpp -- every
+// piece of state it sets is restored as found; GL_TEXTURE_CUBE_MAP_SEAMLESS
+// is read, not set (the lake's cube maps are sampled at mip 0).
 //
 // Errors: shader problems fall back to visible programs (see program.hpp)
 // and are logged; a fallback environment texture is rejected with
@@ -30,9 +40,11 @@
 #include <string>
 
 #include "marea/gl/camera.hpp"
+#include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/texture.hpp"
 #include "marea/log.hpp"
+#include "marea/view.hpp"
 
 namespace marea::gl {
 
@@ -60,7 +72,7 @@ struct LakeSettings {
   // Reflection.
   ReflectionMode reflection = ReflectionMode::dynamic_cubemap;
   int reflection_update_every = 1;  // 1..1000 frames between dynamic cube map updates
-  bool draw_sky = true;             // false: clear to black behind the scene (tests)
+  bool draw_sky = true;             // false: no sky; what the caller drew (or cleared) stays behind the scene
 };
 
 // Scene construction (fixed for the renderer's life).
@@ -99,10 +111,24 @@ class LakeRenderer {
   void clear_environment();  // back to the procedural sky
   bool has_user_environment() const;
 
-  // Draws one frame into the currently bound draw framebuffer, viewport
-  // (0, 0, width, height), which must have a depth buffer. Leaves the
-  // framebuffer binding as it found it. time_s drives the ripples.
-  FrameStats render(const Camera& camera, const LakeSettings& settings, double time_s, int width, int height);
+  // Draws one frame into the currently bound draw framebuffer, which needs
+  // a depth buffer, inside target.viewport (or the bound GL_VIEWPORT), with
+  // the caller's view, projection, eye and depth convention: sky on the far
+  // plane where nothing is drawn, terrain, objects and water depth-tested
+  // against (and writing) the caller's depth. Clears only as target.clear
+  // says (default: nothing). time_s drives the ripples.
+  // @errors an empty viewport logs "lake.bad_viewport", a non-finite view
+  // "lake.bad_view"; nothing is drawn. Settings are clamped (see above).
+  // @thread_safety GL thread, context current.
+  FrameStats render(const FrameView& view, const LakeSettings& settings, double time_s,
+                    const FrameTarget& target = {});
+  // Convenience: the Camera's view and projection (GL -1..1, finite far
+  // plane) for the viewport's aspect, then render(FrameView) as above.
+  FrameStats render(const Camera& camera, const LakeSettings& settings, double time_s,
+                    const FrameTarget& target = {});
+  // The FrameView render(Camera) uses: camera.view(), the camera's
+  // perspective in `depth`'s convention, eye = camera.position.
+  static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
 
   // Forces the dynamic reflection to update on the next frame.
   void invalidate_reflection();

@@ -19,9 +19,11 @@
 
 #include <memory>
 
+#include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/log.hpp"
 #include "marea/terrain.hpp"
+#include "marea/view.hpp"
 
 namespace marea::gl {
 
@@ -30,7 +32,9 @@ struct ScenePass {
   glm::mat4 view_proj{1.0f};
   glm::vec3 eye{0.0f};                           // camera or capture point, m
   glm::vec4 clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // keep dot(plane, (p, 1)) >= 0; default keeps all
-  bool display = true;                           // tone-mapped sRGB vs linear radiance
+  bool display = true;                           // final output (as `output` says) vs linear radiance (captures)
+  OutputEncoding output = OutputEncoding::display_srgb;
+  DepthConvention depth{};                       // of view_proj and the bound depth buffer (LESS or GREATER)
   float exposure = 0.08f;
   glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
   glm::vec3 sun_irradiance{0.0f};       // klux, linear sRGB
@@ -53,7 +57,10 @@ class LakeScene {
   LakeScene(LakeScene&&) noexcept;
   LakeScene& operator=(LakeScene&&) noexcept;
 
-  // Draws terrain and objects with depth testing into the bound framebuffer.
+  // Draws terrain and objects with depth testing (LESS, GREATER reversed)
+  // and depth writes into the bound framebuffer. Sets depth test, func and
+  // mask, the programs, texture unit 0 and GL_CLIP_DISTANCE0 (disabled
+  // after) without restoring them; the renderers' render() restores all.
   void draw(const ScenePass& pass) const;
 
   const Heightfield& heightfield() const;

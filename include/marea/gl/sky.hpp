@@ -21,9 +21,11 @@
 
 #include <memory>
 
+#include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/log.hpp"
 #include "marea/sky_model.hpp"
+#include "marea/view.hpp"
 
 namespace marea::gl {
 
@@ -31,8 +33,10 @@ struct SkyDrawParams {
   unsigned environment = 0;     // cube map to draw; 0 = this sky's own cube map
   float environment_scale = 1;  // radiance units (kcd/m^2) per unit of `environment`
   bool sun_disc = true;
-  bool display = true;               // true: tone-mapped sRGB; false: linear radiance (captures)
+  bool display = true;               // true: final output as `output` says; false: linear radiance (captures)
+  OutputEncoding output = OutputEncoding::display_srgb;  // with display: sRGB, or linear HDR times exposure
   float exposure = 0.08f;            // display value per kcd/m^2
+  DepthConvention depth{};           // of the bound framebuffer's depth and of `projection`
   float sun_disc_radius_deg = 0.6f;  // drawn radius (the real sun is 0.27 deg; larger reads better on screen)
 };
 
@@ -51,8 +55,11 @@ class Sky {
   int face_size() const;
   int mip_levels() const;
 
-  // Draws the sky behind everything (depth test off, no depth write) into
-  // the bound framebuffer with the view's rotation only.
+  // Draws the sky behind everything into the bound framebuffer with the
+  // view's rotation only: a full-screen triangle on the far plane of
+  // params.depth, depth-tested LEQUAL (GEQUAL reversed) without depth write,
+  // so it fills only pixels nothing nearer covers. Leaves depth test, func
+  // and mask as found; sets the program and vertex array (unbound after).
   void draw(const glm::mat4& view, const glm::mat4& projection, const SkyDrawParams& params) const;
 
   bool reload_if_changed();

@@ -28,7 +28,7 @@ foreach(src IN LISTS MAREA_SIM_TESTS)
 endforeach()
 
 if(MAREA_BUILD_GL)
-  add_library(marea_gl_test_support STATIC gl/gl_test_support.cpp gl/image_compare.cpp)
+  add_library(marea_gl_test_support STATIC gl/gl_test_support.cpp gl/image_compare.cpp gl/engine_frame_support.cpp)
   marea_test_defaults(marea_gl_test_support)
   target_link_libraries(marea_gl_test_support PUBLIC marea_gl marea_platform GTest::gtest PkgConfig::MAREA_DEP_STB)
   file(GLOB MAREA_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_gl_test.cpp)

@@ -8,7 +8,8 @@
 //   auto rt = marea::gl::RenderTarget::create(960, 540, log);
 //   if (!rt) { report(rt.error()); return; }
 //   rt->bind();                 // draw framebuffer + viewport
-//   renderer.render(cam, settings, t, rt->width(), rt->height());
+//   renderer.render(cam, settings, t, {.viewport = {0, 0, rt->width(), rt->height()},
+//                                      .clear = marea::gl::ClearMode::all});
 //   std::vector<uint8_t> png_rows = rt->read_rgba8();   // top row first
 //
 // Errors: create() returns "render_target.bad_size" for sizes outside

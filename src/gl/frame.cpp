@@ -1,5 +1,6 @@
 // Names of the frame options (marea/gl/frame.hpp).
 #include "marea/gl/frame.hpp"
+#include "marea/gl/scene_hook.hpp"
 
 namespace marea::gl {
 
@@ -8,6 +9,15 @@ const char* to_string(ClearMode m) {
     case ClearMode::none: return "none";
     case ClearMode::depth: return "depth";
     case ClearMode::all: return "all";
+  }
+  return "?";
+}
+
+const char* to_string(ScenePassKind k) {
+  switch (k) {
+    case ScenePassKind::main: return "main";
+    case ScenePassKind::reflection: return "reflection";
+    case ScenePassKind::refraction: return "refraction";
   }
   return "?";
 }

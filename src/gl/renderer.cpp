@@ -45,6 +45,7 @@ struct LakeRenderer::Impl {
   std::optional<Texture> user_env;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
+  SceneHook user_hook;
 
   Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
       : log(l),
@@ -105,6 +106,11 @@ void LakeRenderer::clear_environment() {
 }
 bool LakeRenderer::has_user_environment() const { return impl_->user_env.has_value(); }
 void LakeRenderer::invalidate_reflection() { impl_->dynamic.invalidate(); }
+
+void LakeRenderer::set_scene_hook(SceneHook hook) {
+  impl_->user_hook = std::move(hook);
+  impl_->dynamic.invalidate();
+}
 
 bool LakeRenderer::reload_shaders_if_changed() {
   bool any = impl_->sky.reload_if_changed();
@@ -187,6 +193,18 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   // Koschmieder visibility from turbidity: ~25 km at T = 3 (clear), ~8 km at T = 10.
   lighting.visibility_m = 75000.0f / st.turbidity;
 
+  // The lake's own terrain and objects, drawn through the same hook type a
+  // caller's scene uses (marea/gl/scene_hook.hpp).
+  const SceneHook own_objects = [&](const ScenePassRequest& r) {
+    ScenePass pass = lighting;
+    pass.view_proj = r.projection * r.view;
+    pass.eye = r.eye;
+    pass.clip_plane = r.clip_plane;
+    pass.display = r.kind == ScenePassKind::main;
+    pass.output = r.output;
+    pass.depth = r.depth;
+    s.scene.draw(pass);
+  };
   const bool draw_sky = st.draw_sky;
   auto draw_scene = [&](const ScenePass& pass, const glm::mat4& pass_view, const glm::mat4& pass_proj) {
     if (draw_sky)
@@ -197,7 +215,29 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                   .display = pass.display,
                   .exposure = pass.exposure,
                   .sun_disc_radius_deg = 0.6f});
-    s.scene.draw(pass);
+    // A capture keeps the camera's side of the water for the reflection,
+    // the far side for the refraction.
+    ScenePassRequest r;
+    r.kind = glm::dot(pass.clip_plane, glm::vec4(view.eye, 1.0f)) >= 0.0f ? ScenePassKind::reflection
+                                                                          : ScenePassKind::refraction;
+    r.view = pass_view;
+    r.projection = pass_proj;
+    r.eye = pass.eye;
+    r.clip_plane = pass.clip_plane;
+    r.exposure = lighting.exposure;
+    own_objects(r);
+    if (s.user_hook) {
+      // As the request says: depth LESS with writes, the clip plane on.
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_TRUE);
+      glEnable(GL_CLIP_DISTANCE0);
+      s.user_hook(r);
+      glDisable(GL_CLIP_DISTANCE0);
+      // Whatever the hook changed, the next draws start from known state.
+      detail::set_internal_pass_state();
+      glEnable(GL_DEPTH_TEST);
+    }
   };
 
   // Reflection: the lake sees only the interface.
@@ -240,7 +280,17 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                 .exposure = main.exposure,
                 .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
-  s.scene.draw(main);
+  {
+    ScenePassRequest r;
+    r.kind = ScenePassKind::main;
+    r.view = view.view;
+    r.projection = view.projection;
+    r.eye = view.eye;
+    r.depth = view.depth;
+    r.exposure = main.exposure;
+    r.output = target.output;
+    own_objects(r);
+  }
 
   // Water. In-scattered radiance of the water body: remote-sensing
   // reflectance of a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr

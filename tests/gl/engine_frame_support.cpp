@@ -69,7 +69,12 @@ namespace {
 const char* kQuadVert = R"(#version 450 core
 uniform mat4 u_view_proj;
 uniform vec3 u_corners[4];
-void main() { gl_Position = u_view_proj * vec4(u_corners[gl_VertexID], 1.0); }
+uniform vec4 u_clip = vec4(0.0, 0.0, 0.0, 1.0);  // world plane, keep dot >= 0 (when GL_CLIP_DISTANCE0 is on)
+void main() {
+  vec3 p = u_corners[gl_VertexID];
+  gl_ClipDistance[0] = dot(u_clip, vec4(p, 1.0));
+  gl_Position = u_view_proj * vec4(p, 1.0);
+}
 )";
 const char* kQuadFrag = R"(#version 450 core
 uniform vec4 u_colour;
@@ -116,8 +121,9 @@ EngineQuads::~EngineQuads() {
 }
 
 void EngineQuads::draw(const glm::mat4& view_proj, const std::array<glm::vec3, 4>& corners, const glm::vec4& colour,
-                       GLenum depth_func) const {
+                       GLenum depth_func, const glm::vec4& clip_plane) const {
   glUseProgram(program_);
+  glUniform4fv(glGetUniformLocation(program_, "u_clip"), 1, &clip_plane.x);
   glUniformMatrix4fv(glGetUniformLocation(program_, "u_view_proj"), 1, GL_FALSE, &view_proj[0][0]);
   glUniform3fv(glGetUniformLocation(program_, "u_corners"), 4, &corners[0].x);
   glUniform4fv(glGetUniformLocation(program_, "u_colour"), 1, &colour.x);

@@ -58,7 +58,7 @@ class EngineQuads {
   GLuint vertex_array() const { return vao_; }
   // Corners in strip order (a, b, c, d: a-b-c and b-c-d triangles).
   void draw(const glm::mat4& view_proj, const std::array<glm::vec3, 4>& corners, const glm::vec4& colour,
-            GLenum depth_func) const;
+            GLenum depth_func, const glm::vec4& clip_plane = glm::vec4(0, 0, 0, 1)) const;
 
  private:
   GLuint program_ = 0, vao_ = 0;

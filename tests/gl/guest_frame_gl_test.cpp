@@ -21,6 +21,7 @@
 #include "marea/display.hpp"
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/renderer.hpp"
+#include "marea/gl/scene_hook.hpp"
 #include "marea/view.hpp"
 
 namespace marea::test {
@@ -102,6 +103,12 @@ std::vector<Guest> guests(gl::LakeRenderer& lake, gl::OceanRenderer& ocean, cons
        }},
   };
 }
+
+struct ScenePassRequestLog {
+  gl::ScenePassKind kind;
+  glm::vec4 clip;
+  glm::vec3 eye;
+};
 
 FrameView view_for(const gl::Camera& cam, float aspect, const DepthConvention& dc) {
   FrameView v;
@@ -346,6 +353,72 @@ TEST_F(GuestFrameGLTest, LinearHdrOutputScalesWithExposureAndTonemapsToTheSrgbOu
     EXPECT_LE(max_err, 2.0) << g.name;
     EXPECT_LT(sum_err / static_cast<double>(n), 0.3) << g.name;
   }
+  EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
+}
+
+TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHook) {
+  EngineQuads engine;
+  ASSERT_TRUE(engine.ok());
+  const gl::Camera cam;  // (0, 3, 76) looking north over the lake
+  const FrameView v = gl::LakeRenderer::frame_view(cam, static_cast<float>(kW) / kH);
+  const glm::mat4 vp_m = v.projection * v.view;
+  // A red panel standing on the water 36 m ahead, from 0.5 to 5 m up.
+  const std::array<glm::vec3, 4> panel{glm::vec3(-6, 0.5f, 40), glm::vec3(6, 0.5f, 40), glm::vec3(-6, 5, 40),
+                                       glm::vec3(6, 5, 40)};
+  const glm::vec4 red(1, 0, 0, 1);
+  gl::LakeSettings s;
+  s.ripple_strength = 0.2f;
+  std::vector<ScenePassRequestLog> calls;
+  auto frame = [&](bool hook, EngineTarget& target) {
+    calls.clear();
+    if (hook)
+      lake().set_scene_hook([&](const gl::ScenePassRequest& r) {
+        calls.push_back({r.kind, r.clip_plane, r.eye});
+        // Linear radiance that displays like the main pass's red: c / exposure.
+        engine.draw(r.projection * r.view, panel, glm::vec4(0.5f / r.exposure, 0, 0, 1), GL_LESS, r.clip_plane);
+      });
+    else
+      lake().set_scene_hook({});
+    target.bind();
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    engine.draw(vp_m, panel, red, GL_LESS);  // the engine's opaque pass
+    glUseProgram(0);
+    glBindVertexArray(0);
+    lake().render(v, s, 1.0);
+  };
+  EngineTarget with(kW, kH, GL_RGBA8), without(kW, kH, GL_RGBA8);
+  frame(true, with);
+  const std::vector<ScenePassRequestLog> hooked = calls;
+  frame(false, without);
+  lake().set_scene_hook({});
+  MAREA_VERIFY_NO_GL_ERROR();
+  with.save_png(out("guest_hook_reflection_lake.png"));
+  without.save_png(out("guest_hook_no_reflection_lake.png"));
+  // Six faces of the reflection and six of the refraction, each with the
+  // clip plane of its side of the water.
+  int refl = 0, refr = 0;
+  for (const ScenePassRequestLog& c : hooked) {
+    const float side = glm::dot(c.clip, glm::vec4(cam.position, 1.0f));
+    if (c.kind == gl::ScenePassKind::reflection) {
+      ++refl;
+      EXPECT_GE(side, 0.0f);
+      EXPECT_LT(c.eye.y, 0.0f);  // the mirrored eye
+    } else if (c.kind == gl::ScenePassKind::refraction) {
+      ++refr;
+      EXPECT_LT(side, 0.0f);
+    }
+  }
+  EXPECT_EQ(refl, 6);
+  EXPECT_EQ(refr, 6);
+  // The panel's mirror image in the water: red with the hook, not without.
+  const glm::ivec2 m = pixel_of(vp_m, glm::vec3(0, -2.75f, 40), 0, 0, kW, kH);
+  const glm::vec4 a = with.colour_at(with.read_colour(), m.x, m.y), b = without.colour_at(without.read_colour(), m.x, m.y);
+  std::printf("[ measure  ] mirror image of the engine's panel at %d,%d: with the hook %.2f %.2f %.2f, without %.2f %.2f "
+              "%.2f\n",
+              m.x, m.y, static_cast<double>(a.r), static_cast<double>(a.g), static_cast<double>(a.b),
+              static_cast<double>(b.r), static_cast<double>(b.g), static_cast<double>(b.b));
+  EXPECT_GT(a.r - a.g, b.r - b.g + 0.15f);
   EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
 }
 

@@ -42,6 +42,7 @@
 #include "marea/gl/camera.hpp"
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/scene_hook.hpp"
 #include "marea/gl/texture.hpp"
 #include "marea/log.hpp"
 #include "marea/view.hpp"
@@ -129,6 +130,14 @@ class LakeRenderer {
   // The FrameView render(Camera) uses: camera.view(), the camera's
   // perspective in `depth`'s convention, eye = camera.position.
   static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
+
+  // The caller's scene in the lake's reflection and refraction captures
+  // (ReflectionMode::dynamic_cubemap): called for every capture face after
+  // the lake's own terrain and objects, which are drawn through a built-in
+  // hook of the same type (marea/gl/scene_hook.hpp). An empty function
+  // removes it. The captures are redone on the next frame.
+  // @thread_safety GL thread.
+  void set_scene_hook(SceneHook hook);
 
   // Forces the dynamic reflection to update on the next frame.
   void invalidate_reflection();

@@ -356,6 +356,80 @@ TEST_F(GuestFrameGLTest, LinearHdrOutputScalesWithExposureAndTonemapsToTheSrgbOu
   EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
 }
 
+TEST_F(GuestFrameGLTest, ARolledViewTiltsTheHorizonByTheRoll) {
+  // The Camera helper has no roll; a caller's view matrix may: the edge of
+  // the sea (where the water's depth starts) runs at the roll angle.
+  gl::Camera cam;
+  cam.position = {0.0f, 6.0f, 0.0f};
+  cam.pitch_deg = 0.0f;
+  cam.yaw_deg = 30.0f;
+  for (float roll_deg : {0.0f, 20.0f, -35.0f}) {
+    FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
+    v.view = glm::rotate(glm::mat4(1.0f), glm::radians(roll_deg), glm::vec3(0, 0, -1)) * v.view;
+    EngineTarget target(kW, kH, GL_RGBA8);
+    target.bind();
+    gl::OceanRenderSettings s;
+    ocean().render(v, s, flat_sea(), 0.0, {.clear = gl::ClearMode::all});
+    MAREA_VERIFY_NO_GL_ERROR();
+    const std::vector<float> d = target.read_depth();
+    // Lowest row (y up) of each column where the sky (depth still 1) starts.
+    auto edge = [&](int x) {
+      for (int y = 0; y < kH; ++y)
+        if (target.depth_at(d, x, y) == 1.0f) return static_cast<double>(y);
+      return -1.0;
+    };
+    const int x0 = 40, x1 = 120;
+    const double e0 = edge(x0), e1 = edge(x1);
+    ASSERT_GE(e0, 0.0);
+    ASSERT_GE(e1, 0.0);
+    // Square pixels (aspect = kW / kH): the angle is atan(dy / dx). The
+    // view turned by +roll about the viewing axis turns the image of the
+    // horizon by -roll.
+    const double tilt = glm::degrees(std::atan2(e1 - e0, static_cast<double>(x1 - x0)));
+    std::printf("[ measure  ] roll %.0f deg: horizon tilt %.2f deg\n", static_cast<double>(roll_deg), tilt);
+    EXPECT_NEAR(tilt, -static_cast<double>(roll_deg), 1.5);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+}
+
+TEST_F(GuestFrameGLTest, ClearDepthKeepsTheCallersColourAndLetsTheWaterThrough) {
+  EngineQuads engine;
+  ASSERT_TRUE(engine.ok());
+  gl::Camera cam;
+  cam.position = {0.0f, 6.0f, 0.0f};
+  cam.pitch_deg = -10.0f;
+  const FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
+  const glm::mat4 vp_m = v.projection * v.view;
+  const glm::vec4 magenta(1, 0, 1, 1), green(0, 1, 0, 1);
+  EngineTarget target(kW, kH, GL_RGBA8);
+  target.bind();
+  glClearColor(magenta.r, magenta.g, magenta.b, magenta.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClearColor(0, 0, 0, 1);
+  // A green panel 3 m ahead, low in the view (in front of the sea).
+  const glm::vec3 f = cam.forward(), r = cam.right(), u = glm::cross(r, f), c = cam.position + 3.0f * f - 0.6f * u;
+  const std::array<glm::vec3, 4> panel{c - 0.5f * r - 0.3f * u, c + 0.5f * r - 0.3f * u, c - 0.5f * r + 0.3f * u,
+                                       c + 0.5f * r + 0.3f * u};
+  engine.draw(vp_m, panel, green, GL_LESS);
+  glUseProgram(0);
+  glBindVertexArray(0);
+  gl::OceanRenderSettings s;
+  s.draw_sky = false;  // the caller's background stays
+  ocean().render(v, s, sea(), 20.0, {.clear = gl::ClearMode::depth});
+  MAREA_VERIFY_NO_GL_ERROR();
+  target.save_png(out("guest_clear_depth_ocean.png"));
+  const std::vector<float> col = target.read_colour();
+  // Top row: above the horizon, no sky drawn, colour not cleared.
+  EXPECT_EQ(target.colour_at(col, kW / 2, kH - 1), magenta);
+  // The panel's depth was cleared: the sea is drawn over it.
+  const glm::ivec2 pc = pixel_of(vp_m, c, 0, 0, kW, kH);
+  const glm::vec4 p = target.colour_at(col, pc.x, pc.y);
+  EXPECT_NE(p, green);
+  EXPECT_NE(p, magenta);
+  EXPECT_GT(p.b, p.r) << "sea blue where the panel was";
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHook) {
   EngineQuads engine;
   ASSERT_TRUE(engine.ok());

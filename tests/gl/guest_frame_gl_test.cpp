@@ -430,7 +430,7 @@ TEST_F(GuestFrameGLTest, ClearDepthKeepsTheCallersColourAndLetsTheWaterThrough) 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHook) {
+TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionAndThroughItsWaterViaTheHook) {
   EngineQuads engine;
   ASSERT_TRUE(engine.ok());
   const gl::Camera cam;  // (0, 3, 76) looking north over the lake
@@ -439,7 +439,10 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHoo
   // A red panel standing on the water 36 m ahead, from 0.5 to 5 m up.
   const std::array<glm::vec3, 4> panel{glm::vec3(-6, 0.5f, 40), glm::vec3(6, 0.5f, 40), glm::vec3(-6, 5, 40),
                                        glm::vec3(6, 5, 40)};
-  const glm::vec4 red(1, 0, 0, 1);
+  // And a green one under the water, 1 to 3 m deep, 20 m ahead.
+  const std::array<glm::vec3, 4> submerged{glm::vec3(-5, -3, 56), glm::vec3(5, -3, 56), glm::vec3(-5, -1, 56),
+                                           glm::vec3(5, -1, 56)};
+  const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1);
   gl::LakeSettings s;
   s.ripple_strength = 0.2f;
   std::vector<ScenePassRequestLog> calls;
@@ -450,6 +453,7 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHoo
         calls.push_back({r.kind, r.clip_plane, r.eye});
         // Linear radiance that displays like the main pass's red: c / exposure.
         engine.draw(r.projection * r.view, panel, glm::vec4(0.5f / r.exposure, 0, 0, 1), GL_LESS, r.clip_plane);
+        engine.draw(r.projection * r.view, submerged, glm::vec4(0, 0.5f / r.exposure, 0, 1), GL_LESS, r.clip_plane);
       });
     else
       lake().set_scene_hook({});
@@ -457,6 +461,7 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHoo
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     engine.draw(vp_m, panel, red, GL_LESS);  // the engine's opaque pass
+    engine.draw(vp_m, submerged, green, GL_LESS);
     glUseProgram(0);
     glBindVertexArray(0);
     lake().render(v, s, 1.0);
@@ -493,6 +498,14 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionThroughTheHoo
               m.x, m.y, static_cast<double>(a.r), static_cast<double>(a.g), static_cast<double>(a.b),
               static_cast<double>(b.r), static_cast<double>(b.g), static_cast<double>(b.b));
   EXPECT_GT(a.r - a.g, b.r - b.g + 0.15f);
+  // The submerged panel seen through the water (the refraction capture):
+  // greener with the hook.
+  const glm::ivec2 sp = pixel_of(vp_m, glm::vec3(0, -2, 56), 0, 0, kW, kH);
+  const glm::vec4 sa = with.colour_at(with.read_colour(), sp.x, sp.y), sb = without.colour_at(without.read_colour(), sp.x, sp.y);
+  std::printf("[ measure  ] the submerged panel at %d,%d: with the hook %.2f %.2f %.2f, without %.2f %.2f %.2f\n", sp.x,
+              sp.y, static_cast<double>(sa.r), static_cast<double>(sa.g), static_cast<double>(sa.b),
+              static_cast<double>(sb.r), static_cast<double>(sb.g), static_cast<double>(sb.b));
+  EXPECT_GT(sa.g - sa.r, sb.g - sb.r + 0.05f);  // measured 0.19 vs 0.09 (4 m clarity, 1-3 m deep)
   EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
 }
 

@@ -20,6 +20,7 @@
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
 #include "marea/spectrum.hpp"
+#include "ocean_reflection_probe.hpp"
 #include "ocean_renderer_sky.hpp"
 
 namespace marea::gl {
@@ -41,6 +42,8 @@ struct OceanRenderer::Impl {
   Program program;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
+  SceneHook hook;
+  OceanReflectionProbe probe;
 
   Impl(const ShaderLibrary& shaders, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -91,6 +94,8 @@ bool OceanRenderer::reload_shaders_if_changed() {
   if (impl_->program.reload_if_changed()) any = true;
   return any;
 }
+
+void OceanRenderer::set_scene_hook(SceneHook hook) { impl_->hook = std::move(hook); }
 
 bool OceanRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->ocean_sky.ok() && impl_->program.ok(); }
 
@@ -179,6 +184,13 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
   const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
 
+  // The caller's scene in the reflection: a mirrored-eye capture over the
+  // sky, used for the reflection lookups in place of the sky cube map.
+  const bool probe = static_cast<bool>(s.hook);
+  if (probe)
+    s.probe.capture(s.sky, s.ocean_sky.cubemap(), s.ocean_sky.face_size(), eye, st.exposure * kBaseExposure, s.hook);
+  const unsigned reflection_cube = probe ? s.probe.cubemap() : s.ocean_sky.cubemap();
+
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass (the sky captures above restored the binding); clear only if asked.
   glViewport(vp.x, vp.y, vp.z, vp.w);
@@ -254,7 +266,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement().id());
   p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam().id());
-  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
+  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, reflection_cube);
   p.set("u_sky_face", static_cast<float>(s.ocean_sky.face_size()));
   p.set("u_sky_lods", static_cast<float>(s.ocean_sky.mip_levels() - 1));
   p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));

@@ -509,5 +509,53 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionAndThroughIts
   EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
 }
 
+TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheOceansReflectionViaTheHook) {
+  EngineQuads engine;
+  ASSERT_TRUE(engine.ok());
+  gl::Camera cam;
+  cam.position = {0.0f, 3.0f, 0.0f};
+  cam.pitch_deg = -4.0f;
+  const FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
+  const glm::mat4 vp_m = v.projection * v.view;
+  // A red panel floating 30 m ahead, from 1 to 6 m above the flat sea.
+  const std::array<glm::vec3, 4> panel{glm::vec3(-6, 1, -30), glm::vec3(6, 1, -30), glm::vec3(-6, 6, -30),
+                                       glm::vec3(6, 6, -30)};
+  int calls = 0;
+  auto frame = [&](bool hook, EngineTarget& target) {
+    if (hook)
+      ocean().set_scene_hook([&](const gl::ScenePassRequest& r) {
+        ++calls;
+        EXPECT_EQ(r.kind, gl::ScenePassKind::reflection);
+        EXPECT_LT(r.eye.y, 0.0f);
+        engine.draw(r.projection * r.view, panel, glm::vec4(0.5f / r.exposure, 0, 0, 1), GL_LESS, r.clip_plane);
+      });
+    else
+      ocean().set_scene_hook({});
+    target.bind();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    engine.draw(vp_m, panel, glm::vec4(1, 0, 0, 1), GL_LESS);
+    glUseProgram(0);
+    glBindVertexArray(0);
+    gl::OceanRenderSettings s;
+    ocean().render(v, s, flat_sea(), 0.0);
+  };
+  EngineTarget with(kW, kH, GL_RGBA8), without(kW, kH, GL_RGBA8);
+  frame(true, with);
+  frame(false, without);
+  ocean().set_scene_hook({});
+  MAREA_VERIFY_NO_GL_ERROR();
+  with.save_png(out("guest_hook_reflection_ocean.png"));
+  without.save_png(out("guest_hook_no_reflection_ocean.png"));
+  EXPECT_EQ(calls, 6);
+  const glm::ivec2 m = pixel_of(vp_m, glm::vec3(0, -3.5f, -30), 0, 0, kW, kH);
+  const glm::vec4 a = with.colour_at(with.read_colour(), m.x, m.y), b = without.colour_at(without.read_colour(), m.x, m.y);
+  std::printf("[ measure  ] mirror image of the panel in the sea at %d,%d: with the hook %.2f %.2f %.2f, without %.2f "
+              "%.2f %.2f\n",
+              m.x, m.y, static_cast<double>(a.r), static_cast<double>(a.g), static_cast<double>(a.b),
+              static_cast<double>(b.r), static_cast<double>(b.g), static_cast<double>(b.b));
+  EXPECT_GT(a.r - a.b, b.r - b.b + 0.1f);
+  EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
+}
+
 }  // namespace
 }  // namespace marea::test

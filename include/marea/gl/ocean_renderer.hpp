@@ -14,7 +14,9 @@
 // OceanSimulation::update(t) first), never creates a window or context,
 // never reads input, never prints, never clears unless asked. No underwater
 // view (the Camera convenience keeps the eye above the surface's mean
-// level; a caller's FrameView is drawn as given), no objects, no shore. It owns GL
+// level; a caller's FrameView is drawn as given), no objects of its own (a
+// caller's scene appears in the reflection through set_scene_hook), no
+// refraction of the caller's scene, no shore. It owns GL
 // objects: construct and destroy it with the context current.
 //
 // Distance handling (docs/ocean_rendering.md):
@@ -68,6 +70,7 @@
 #include "marea/gl/frame.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/scene_hook.hpp"
 #include "marea/gl/renderer.hpp"  // FresnelModel
 #include "marea/log.hpp"
 #include "marea/ocean_mesh.hpp"
@@ -172,6 +175,15 @@ class OceanRenderer {
   static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
   // The projection of frame_view() (infinite far plane).
   static glm::mat4 projection(const Camera& camera, float aspect, const DepthConvention& depth = {});
+
+  // The caller's scene in the sea's reflection: while a hook is set, each
+  // render() captures a cube map (sky face size) from the eye mirrored in
+  // the mean level -- the sky, then six ScenePassKind::reflection requests
+  // (clip plane y >= 0) -- and reflects it instead of the sky alone (exact
+  // for a flat sea; blurred by roughness as the sky is). An empty function
+  // removes it; renders without a hook are unchanged.
+  // @thread_safety GL thread.
+  void set_scene_hook(SceneHook hook);
 
   const OceanSceneDesc& desc() const;
   bool reload_shaders_if_changed();  // true when a program was rebuilt

@@ -6,10 +6,13 @@
 // through the same hook type (for captures and for the main view), so a
 // caller's scene is treated exactly like the built-in one.
 //
+// The ocean uses the same hook for its reflection (OceanRenderer::
+// set_scene_hook: reflection requests only, from the mirrored eye).
+//
 // What it does NOT do: no refraction from the caller's scene colour/depth
-// textures yet, and no reflection hook on the ocean (its reflection is the
-// sky); with ReflectionMode::static_environment there are no captures, so
-// no hook is called.
+// textures yet (the ocean shows no refraction of the caller's scene); with
+// ReflectionMode::static_environment the lake has no captures, so no hook
+// is called.
 //
 // Usage:
 //   lake.set_scene_hook([&](const marea::gl::ScenePassRequest& r) {  // captures only

@@ -28,7 +28,8 @@
 //          GL_DEPTH_TEST, depth func, depth mask, depth clear value,
 //          GL_BLEND (off), GL_CULL_FACE (off), GL_STENCIL_TEST (off),
 //          GL_FRAMEBUFFER_SRGB (off: shaders encode), GL_CLIP_DISTANCE0,
-//          GL_TEXTURE_CUBE_MAP_SEAMLESS (on), GL_POLYGON_OFFSET_LINE/FILL
+//          GL_TEXTURE_CUBE_MAP_SEAMLESS (the ocean turns it on; the lake
+//          reads it as found), GL_POLYGON_OFFSET_LINE/FILL
 //          and the offset, polygon mode (fill), colour write mask (all),
 //          colour clear value, glClipControl (the convention's depth range
 //          for the main pass; lower-left, -1..1 for internal captures),
@@ -40,6 +41,8 @@
 //          buffer bindings of GL_ARRAY_BUFFER etc. are never touched (DSA).
 //   not handled: a bound transform-feedback object or active queries of
 //          the caller's; GL_RASTERIZER_DISCARD must be off.
+//   SceneHooks (marea/gl/scene_hook.hpp) run inside render(): what they
+//          change of the state above is restored with the rest.
 //
 // Thread safety: value types.
 #pragma once

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/lake.hpp"
 #include "marea/gl/reflection.hpp"
@@ -44,6 +45,7 @@ struct LakeRenderer::Impl {
   std::optional<Texture> user_env;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
+  SceneHook user_hook;
 
   Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
       : log(l),
@@ -105,6 +107,11 @@ void LakeRenderer::clear_environment() {
 bool LakeRenderer::has_user_environment() const { return impl_->user_env.has_value(); }
 void LakeRenderer::invalidate_reflection() { impl_->dynamic.invalidate(); }
 
+void LakeRenderer::set_scene_hook(SceneHook hook) {
+  impl_->user_hook = std::move(hook);
+  impl_->dynamic.invalidate();
+}
+
 bool LakeRenderer::reload_shaders_if_changed() {
   bool any = impl_->sky.reload_if_changed();
   any = impl_->scene.reload_if_changed() || any;
@@ -115,14 +122,39 @@ bool LakeRenderer::reload_shaders_if_changed() {
 
 bool LakeRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->scene.ok() && impl_->lake.ok(); }
 
-FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, double time_s, int width, int height) {
+FrameView LakeRenderer::frame_view(const Camera& camera, float aspect, const DepthConvention& depth) {
+  FrameView v;
+  v.view = camera.view();
+  v.projection = convert_projection(camera.projection(aspect), depth);
+  v.eye = camera.position;
+  v.depth = depth;
+  return v;
+}
+
+FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settings, double time_s,
+                                const FrameTarget& target) {
+  FrameTarget t = target;
+  t.viewport = detail::resolve_viewport(target.viewport);
+  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
+                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
+                           : 1.0f;
+  return render(frame_view(camera, aspect), settings, time_s, t);
+}
+
+FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, double time_s,
+                                const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   FrameStats stats;
   stats.frame = ++s.frame;
-  if (width < 1 || height < 1) {
-    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(width) + "x" + std::to_string(height) +
+  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
+  if (vp.z < 1 || vp.w < 1) {
+    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
                                          " is empty; nothing drawn");
+    return stats;
+  }
+  if (std::string why; !detail::valid_view(view, why)) {
+    s.log.error("lake.bad_view", "render(): " + why + "; nothing drawn");
     return stats;
   }
   // Settings, clamped to their documented ranges.
@@ -137,6 +169,10 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   st.reflection_update_every = static_cast<int>(
       s.clamp_setting("reflection_update_every", static_cast<float>(in.reflection_update_every), 1, 1000, 1));
   if (!std::isfinite(time_s)) time_s = 0;
+
+  // Everything changed below is restored as found (marea/gl/frame.hpp).
+  const detail::GlStateScope keep;
+  detail::set_internal_pass_state();
 
   // Sky: re-rendered only when the sun or the air changed.
   stats.sky_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
@@ -157,17 +193,51 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   // Koschmieder visibility from turbidity: ~25 km at T = 3 (clear), ~8 km at T = 10.
   lighting.visibility_m = 75000.0f / st.turbidity;
 
+  // The lake's own terrain and objects, drawn through the same hook type a
+  // caller's scene uses (marea/gl/scene_hook.hpp).
+  const SceneHook own_objects = [&](const ScenePassRequest& r) {
+    ScenePass pass = lighting;
+    pass.view_proj = r.projection * r.view;
+    pass.eye = r.eye;
+    pass.clip_plane = r.clip_plane;
+    pass.display = r.kind == ScenePassKind::main;
+    pass.output = r.output;
+    pass.depth = r.depth;
+    s.scene.draw(pass);
+  };
   const bool draw_sky = st.draw_sky;
-  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& view, const glm::mat4& proj) {
+  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& pass_view, const glm::mat4& pass_proj) {
     if (draw_sky)
-      s.sky.draw(view, proj,
+      s.sky.draw(pass_view, pass_proj,
                  {.environment = env,
                   .environment_scale = env_scale,
                   .sun_disc = false,
                   .display = pass.display,
                   .exposure = pass.exposure,
                   .sun_disc_radius_deg = 0.6f});
-    s.scene.draw(pass);
+    // A capture keeps the camera's side of the water for the reflection,
+    // the far side for the refraction.
+    ScenePassRequest r;
+    r.kind = glm::dot(pass.clip_plane, glm::vec4(view.eye, 1.0f)) >= 0.0f ? ScenePassKind::reflection
+                                                                          : ScenePassKind::refraction;
+    r.view = pass_view;
+    r.projection = pass_proj;
+    r.eye = pass.eye;
+    r.clip_plane = pass.clip_plane;
+    r.exposure = lighting.exposure;
+    own_objects(r);
+    if (s.user_hook) {
+      // As the request says: depth LESS with writes, the clip plane on.
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_TRUE);
+      glEnable(GL_CLIP_DISTANCE0);
+      s.user_hook(r);
+      glDisable(GL_CLIP_DISTANCE0);
+      // Whatever the hook changed, the next draws start from known state.
+      detail::set_internal_pass_state();
+      glEnable(GL_DEPTH_TEST);
+    }
   };
 
   // Reflection: the lake sees only the interface.
@@ -180,7 +250,7 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   }
   {
     ReflectionUpdate up;
-    up.eye = camera.position;
+    up.eye = view.eye;
     up.water_level_m = kWaterLevel;
     up.frame = s.frame;
     up.lighting = lighting;
@@ -188,30 +258,39 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
     stats.reflection_updated = technique->update(up);
   }
 
-  // Main pass into the caller's framebuffer.
-  glViewport(0, 0, width, height);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glDisable(GL_FRAMEBUFFER_SRGB);  // shaders encode sRGB themselves
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1.0);
+  // Main pass into the caller's framebuffer and viewport, after its opaque
+  // pass: the captures above restored the binding; clear only if asked.
+  glViewport(vp.x, vp.y, vp.z, vp.w);
+  keep.begin_main_pass(view.depth);
+  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const glm::mat4 view = camera.view(), proj = camera.projection(aspect);
   ScenePass main = lighting;
-  main.view_proj = proj * view;
-  main.eye = camera.position;
+  main.view_proj = view.projection * view.view;
+  main.eye = view.eye;
   main.display = true;
+  main.output = target.output;
+  main.depth = view.depth;
   if (draw_sky)
-    s.sky.draw(view, proj,
+    s.sky.draw(view.view, view.projection,
                {.environment = env,
                 .environment_scale = env_scale,
                 .sun_disc = !s.user_env,
                 .display = true,
+                .output = target.output,
                 .exposure = main.exposure,
+                .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
-  s.scene.draw(main);
+  {
+    ScenePassRequest r;
+    r.kind = ScenePassKind::main;
+    r.view = view.view;
+    r.projection = view.projection;
+    r.eye = view.eye;
+    r.depth = view.depth;
+    r.exposure = main.exposure;
+    r.output = target.output;
+    own_objects(r);
+  }
 
   // Water. In-scattered radiance of the water body: remote-sensing
   // reflectance of a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr
@@ -220,7 +299,7 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   const glm::dvec3 e_d = model.sun_irradiance() * std::max(model.sun_direction().y, 0.0) + model.sky_irradiance();
   LakeDrawParams lp;
   lp.view_proj = main.view_proj;
-  lp.eye = camera.position;
+  lp.eye = view.eye;
   lp.water_level_m = kWaterLevel;
   lp.ior = st.ior;
   lp.exact_fresnel = st.fresnel == FresnelModel::exact;
@@ -237,6 +316,8 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& in, do
   lp.sun_irradiance = lighting.sun_irradiance;
   lp.sun_glint = !s.user_env;
   lp.display = true;
+  lp.output = target.output;
+  lp.depth = view.depth;
   lp.exposure = main.exposure;
   s.lake.draw(lp);
 

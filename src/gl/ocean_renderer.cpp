@@ -144,24 +144,28 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     s.log.error("ocean.bad_view", "render(): " + why + "; nothing drawn");
     return stats;
   }
-  // Settings, clamped to their documented ranges.
+  // Settings, clamped to their documented ranges; NaN and infinities take
+  // the struct's default, the one documented value per setting.
+  const OceanRenderSettings def;
   OceanRenderSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, 62);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, 180);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, 2.5f);
-  st.overcast = s.clamp_setting("overcast", in.overcast, 0, 1, 0);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, 1);
-  if (in.visibility_m != 0.0f) st.visibility_m = s.clamp_setting("visibility_m", in.visibility_m, 100, 1e6f, 25000);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, 1.333f);
-  st.body_reflectance_per_sr = s.clamp_setting("body_reflectance_per_sr", in.body_reflectance_per_sr, 0, 0.1f,
-                                               OceanRenderSettings{}.body_reflectance_per_sr);
-  st.absorption_per_m =
-      s.clamp_setting("absorption_per_m", in.absorption_per_m, 0, 10, OceanRenderSettings{}.absorption_per_m);
-  st.subsurface = s.clamp_setting("subsurface", in.subsurface, 0, 4, 1);
-  st.foam_intensity = s.clamp_setting("foam_intensity", in.foam_intensity, 0, 4, 1);
-  st.foam_albedo = s.clamp_setting("foam_albedo", in.foam_albedo, 0, 1, 0.75f);
-  st.foam_jacobian_threshold = s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, 0.62f);
-  st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, 0.25f);
+  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
+  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
+  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
+  st.overcast = s.clamp_setting("overcast", in.overcast, 0, 1, def.overcast);
+  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
+  // visibility 0 means "from turbidity"; a NaN falls back to that default.
+  if (in.visibility_m != 0.0f)
+    st.visibility_m = s.clamp_setting("visibility_m", in.visibility_m, 100, 1e6f, def.visibility_m);
+  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
+  st.body_reflectance_per_sr =
+      s.clamp_setting("body_reflectance_per_sr", in.body_reflectance_per_sr, 0, 0.1f, def.body_reflectance_per_sr);
+  st.absorption_per_m = s.clamp_setting("absorption_per_m", in.absorption_per_m, 0, 10, def.absorption_per_m);
+  st.subsurface = s.clamp_setting("subsurface", in.subsurface, 0, 4, def.subsurface);
+  st.foam_intensity = s.clamp_setting("foam_intensity", in.foam_intensity, 0, 4, def.foam_intensity);
+  st.foam_albedo = s.clamp_setting("foam_albedo", in.foam_albedo, 0, 1, def.foam_albedo);
+  st.foam_jacobian_threshold =
+      s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, def.foam_jacobian_threshold);
+  st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, def.foam_softness);
   if (!std::isfinite(time_s)) time_s = 0;
   const glm::vec3 eye = view.eye;
 

@@ -157,17 +157,20 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     s.log.error("lake.bad_view", "render(): " + why + "; nothing drawn");
     return stats;
   }
-  // Settings, clamped to their documented ranges.
+  // Settings, clamped to their documented ranges; NaN and infinities take
+  // the struct's default, the one documented value per setting.
+  const LakeSettings def;
   LakeSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, 18);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, 200);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, 3);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, 1);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, 1.333f);
-  st.ripple_strength = s.clamp_setting("ripple_strength", in.ripple_strength, 0, 4, 1);
-  st.water_clarity_m = s.clamp_setting("water_clarity_m", in.water_clarity_m, 0.1f, 100, 4);
-  st.reflection_update_every = static_cast<int>(
-      s.clamp_setting("reflection_update_every", static_cast<float>(in.reflection_update_every), 1, 1000, 1));
+  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
+  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
+  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
+  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
+  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
+  st.ripple_strength = s.clamp_setting("ripple_strength", in.ripple_strength, 0, 4, def.ripple_strength);
+  st.water_clarity_m = s.clamp_setting("water_clarity_m", in.water_clarity_m, 0.1f, 100, def.water_clarity_m);
+  st.reflection_update_every = static_cast<int>(s.clamp_setting("reflection_update_every",
+                                                                static_cast<float>(in.reflection_update_every), 1,
+                                                                1000, static_cast<float>(def.reflection_update_every)));
   if (!std::isfinite(time_s)) time_s = 0;
 
   // Everything changed below is restored as found (marea/gl/frame.hpp).

@@ -210,6 +210,15 @@ TEST_F(LakeGLTest, BadSettingsAreClampedAndLogged) {
   EXPECT_TRUE(captured.has("lake.setting_clamped", "ior")) << captured.dump();
   EXPECT_TRUE(captured.has("lake.setting_clamped", "ripple_strength")) << captured.dump();
   EXPECT_GT(mean_luma(img, [](int, int) { return true; }), 10.0);
+  // NaN in every float setting takes the struct's documented default: the
+  // image is the default image, byte for byte.
+  gl::LakeSettings nan;
+  for (float* f : {&nan.sun_elevation_deg, &nan.sun_azimuth_deg, &nan.turbidity, &nan.exposure, &nan.ior,
+                   &nan.ripple_strength, &nan.water_clarity_m})
+    *f = std::nanf("");
+  const Rgba8Image with_nan = render(gl::Camera{}, nan, 0.5, 48, 27);
+  const Rgba8Image with_defaults = render(gl::Camera{}, gl::LakeSettings{}, 0.5, 48, 27);
+  EXPECT_TRUE(with_nan.pixels == with_defaults.pixels) << "NaN settings must fall back to the defaults";
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -136,6 +136,19 @@ struct QueryPoint {
   double x_m = 0, z_m = 0;
 };
 
+// How much of the surface a query sums, and how exactly it inverts the
+// choppy displacement. Fewer cascades are cheaper and smoother: cascade c
+// carries the waves of band(c), longest first, so max_cascades = 1 gives the
+// long swell a large hull feels and leaves out the short chop.
+struct QueryOptions {
+  int max_cascades = kMaxCascades;  // sum cascades 0 .. min(this, cascade_count) - 1; >= 1
+  double tolerance_m = 1e-6;        // Newton tolerance on |x0 + lambda D(x0) - x|, [1e-9, 1] m
+};
+
+// The height-only query's defaults: 0.1 mm of horizontal error moves the
+// height by at most 0.1 mm times the slope, far below what the fields resolve.
+inline constexpr QueryOptions kHeightQueryDefaults{.max_cascades = kMaxCascades, .tolerance_m = 1e-4};
+
 struct CascadeSpectrumData;  // marea/ocean_export.hpp
 
 class Ocean {
@@ -166,12 +179,29 @@ class Ocean {
   // The displaced surface above world (x, z) at time_s(): inverts
   // x0 + lambda D(x0) = x by Newton's method on the summed cascades
   // (Catmull-Rom bicubic sampling of the periodic fields), then samples
-  // height, normal and velocity at x0. Accuracy: docs/ocean.md.
+  // height, normal and velocity at x0. Accuracy and cost: docs/ocean.md
+  // (about 4-6 us a query with 4 cascades on one core).
+  // Without OceanDesc::velocity, velocity_mps and height_rate_mps are NaN
+  // (and "ocean.no_velocity" is logged once): never a silent 0.
+  // Bad options (max_cascades < 1, tolerance outside its range) are clamped.
   // @thread_safety concurrent calls are fine (const).
-  SurfaceSample query(double x_m, double z_m) const;
-  // Batch form: out.size() must equal points.size(); uses the Ocean's
-  // worker threads. @thread_safety not concurrent with update().
-  void query(std::span<const QueryPoint> points, std::span<SurfaceSample> out) const;
+  SurfaceSample query(double x_m, double z_m, const QueryOptions& options = {}) const;
+  // Batch form, on the Ocean's worker threads.
+  // @errors "ocean.bad_span" when out.size() != points.size() (nothing written).
+  // @thread_safety not concurrent with update().
+  Result<void> query(std::span<const QueryPoint> points, std::span<SurfaceSample> out,
+                     const QueryOptions& options = {}) const;
+
+  // Height only, for buoyancy probes: the same inversion as query() with a
+  // looser default tolerance (kHeightQueryDefaults) and a chord Newton step
+  // that samples only the displacement after the first iteration; agrees
+  // with query().height_m to about 1e-4 m times the slope. Several times
+  // cheaper than query() (bench/query_bench: ratio there).
+  // @thread_safety concurrent calls are fine (const).
+  double query_height(double x_m, double z_m, const QueryOptions& options = kHeightQueryDefaults) const;
+  // @errors "ocean.bad_span" when heights_m.size() != points.size().
+  Result<void> query_heights(std::span<const QueryPoint> points, std::span<double> heights_m,
+                             const QueryOptions& options = kHeightQueryDefaults) const;
 
   struct Impl;  // opaque; public only so the library's own files can name it
   // Reads the cascades' creation-time amplitudes (no recomputation).

@@ -2,6 +2,7 @@
 // ocean.cpp (creation, update) and query.cpp (surface queries).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct Ocean::Impl {
   std::vector<detail::Cascade> cascades;
   std::unique_ptr<WorkerPool> pool;  // null when threads == 1
   double time_s = 0;
+  mutable std::atomic<bool> no_velocity_logged{false};  // "ocean.no_velocity" said once
 };
 
 }  // namespace marea

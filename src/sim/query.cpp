@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "marea/ocean.hpp"
 #include "ocean_impl.hpp"
@@ -30,10 +32,18 @@ inline void catmull_rom(double t, double w[4]) {
   w[3] = 0.5 * (t3 - t2);
 }
 
-inline double at(const std::vector<float>& v, size_t i) { return static_cast<double>(v[i]); }
-
 // Which fields a sample needs.
-enum SampleSet { kDisplacement = 1, kSurface = 2, kVelocity = 4 };
+enum SampleSet {
+  kOffset = 1,       // lambda (Dx, Dz)
+  kGradient = 2,     // its gradient
+  kHeight = 4,       // h
+  kSlope = 8,        // (dh/dx0, dh/dz0)
+  kVelocity = 16,    // dP/dt
+  kDisplacement = kOffset | kGradient,
+  kSurface = kHeight | kSlope,
+};
+
+inline double at(const std::vector<float>& v, size_t i) { return static_cast<double>(v[i]); }
 
 struct Sum {
   double dx = 0, dz = 0, dxx = 0, dzz = 0, dxz = 0;  // displacement and its gradient
@@ -50,11 +60,11 @@ void accumulate(const detail::Cascade& c, double x0, double z0, int set, Sum& s)
   double wu[4], wv[4];
   catmull_rom(u - fu, wu);
   catmull_rom(v - fv, wv);
-  // Periodic wrap of the 4x4 taps.
-  auto wrap = [n](double i) {
-    const long long m = static_cast<long long>(i) % n;
-    return static_cast<size_t>(m < 0 ? m + n : m);
-  };
+  // Periodic wrap of the 4x4 taps: n is a power of two, so a mask (two's
+  // complement makes it right for negative indices too) instead of a
+  // 64-bit division, which cost most of a height query.
+  const long long mask = n - 1;
+  auto wrap = [mask](double i) { return static_cast<size_t>(static_cast<long long>(i) & mask); };
   size_t cols[4], rows[4];
   for (int t = 0; t < 4; ++t) {
     cols[t] = wrap(fu - 1 + t);
@@ -66,15 +76,17 @@ void accumulate(const detail::Cascade& c, double x0, double z0, int set, Sum& s)
     for (int a = 0; a < 4; ++a) {
       const size_t i = rows[b] + cols[a];
       const double w = wu[a] * wv[b];
-      if (set & kDisplacement) {
+      if (set & kOffset) {
         s.dx += w * at(f.displacement_x, i);
         s.dz += w * at(f.displacement_z, i);
+      }
+      if (set & kGradient) {
         s.dxx += w * at(f.ddx_dx, i);
         s.dzz += w * at(f.ddz_dz, i);
         s.dxz += w * at(f.ddx_dz, i);
       }
-      if (set & kSurface) {
-        s.h += w * at(f.height, i);
+      if (set & kHeight) s.h += w * at(f.height, i);
+      if (set & kSlope) {
         s.sx += w * at(f.slope_x, i);
         s.sz += w * at(f.slope_z, i);
       }
@@ -87,24 +99,41 @@ void accumulate(const detail::Cascade& c, double x0, double z0, int set, Sum& s)
   }
 }
 
-Sum sample_all(const std::vector<detail::Cascade>& cascades, double x0, double z0, int set) {
+// The cascades a query sums: the first `count` (longest waves first).
+struct Cascades {
+  const detail::Cascade* first;
+  size_t count;
+};
+
+Cascades cascades_of(const Ocean::Impl& o, const QueryOptions& q) {
+  const size_t n = o.cascades.size();
+  const size_t want = q.max_cascades < 1 ? 1 : static_cast<size_t>(q.max_cascades);
+  return {o.cascades.data(), std::min(n, want)};
+}
+
+double tolerance_of(const QueryOptions& q) {
+  return std::isfinite(q.tolerance_m) ? std::clamp(q.tolerance_m, 1e-9, 1.0) : 1e-6;
+}
+
+Sum sample_all(Cascades cs, double x0, double z0, int set) {
   Sum s;
-  for (const auto& c : cascades) accumulate(c, x0, z0, set, s);
+  for (size_t c = 0; c < cs.count; ++c) accumulate(cs.first[c], x0, z0, set, s);
   return s;
 }
 
-// Newton tolerance on |x0 + D(x0) - x|, metres, and the step budget.
-constexpr double kTolerance_m = 1e-6;
+// Newton's step budget.
 constexpr int kMaxIterations = 32;
 
-SurfaceSample query_one(const Ocean::Impl& o, double x, double z) {
+SurfaceSample query_one(const Ocean::Impl& o, double x, double z, const QueryOptions& q) {
   SurfaceSample out;
+  const Cascades cs = cascades_of(o, q);
+  const double tolerance = tolerance_of(q);
   double x0 = x, z0 = z;
-  Sum s = sample_all(o.cascades, x0, z0, kDisplacement);
+  Sum s = sample_all(cs, x0, z0, kDisplacement);
   double rx = x0 + s.dx - x, rz = z0 + s.dz - z;
   double r = std::hypot(rx, rz);
   int it = 0;
-  while (r > kTolerance_m && it < kMaxIterations) {
+  while (r > tolerance && it < kMaxIterations) {
     ++it;
     // Newton: solve (I + grad D) delta = residual.
     const double a = 1.0 + s.dxx, d = 1.0 + s.dzz, b = s.dxz;
@@ -123,7 +152,7 @@ SurfaceSample query_one(const Ocean::Impl& o, double x, double z) {
     double step = 1.0;
     for (int tries = 0; tries < 8; ++tries, step *= 0.5) {
       const double nx0 = x0 - step * ddx, nz0 = z0 - step * ddz;
-      const Sum ns = sample_all(o.cascades, nx0, nz0, kDisplacement);
+      const Sum ns = sample_all(cs, nx0, nz0, kDisplacement);
       const double nrx = nx0 + ns.dx - x, nrz = nz0 + ns.dz - z;
       const double nr = std::hypot(nrx, nrz);
       if (nr < r || tries == 7) {
@@ -137,7 +166,7 @@ SurfaceSample query_one(const Ocean::Impl& o, double x, double z) {
       }
     }
   }
-  const Sum f = sample_all(o.cascades, x0, z0, kSurface | kVelocity);
+  const Sum f = sample_all(cs, x0, z0, kSurface | kVelocity);
   out.rest_x_m = x0;
   out.rest_z_m = z0;
   out.residual_m = r;
@@ -158,23 +187,95 @@ SurfaceSample query_one(const Ocean::Impl& o, double x, double z) {
     nz /= len;
   }
   out.normal = {nx, ny, nz};
-  out.velocity_mps = {f.vx, f.vy, f.vz};
-  // d(height)/dt at fixed world (x, z): the particle moves horizontally
-  // under the point, so dy/dt|x = v_y - grad y . v_h, grad y = -(nx, nz)/ny.
-  if (std::abs(ny) > 1e-9) out.height_rate_mps = f.vy + (nx * f.vx + nz * f.vz) / ny;
+  if (o.desc.velocity) {
+    out.velocity_mps = {f.vx, f.vy, f.vz};
+    // d(height)/dt at fixed world (x, z): the particle moves horizontally
+    // under the point, so dy/dt|x = v_y - grad y . v_h, grad y = -(nx, nz)/ny.
+    if (std::abs(ny) > 1e-9) out.height_rate_mps = f.vy + (nx * f.vx + nz * f.vz) / ny;
+  } else {
+    // No velocity fields were synthesised: say so rather than answer 0.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.velocity_mps = {nan, nan, nan};
+    out.height_rate_mps = nan;
+    if (!o.no_velocity_logged.exchange(true))
+      o.log.warning("ocean.no_velocity",
+                    "Ocean::query: this Ocean was made with OceanDesc::velocity = false; velocities are NaN");
+  }
   return out;
+}
+
+// Height only. The first iteration is Newton's (displacement and its
+// gradient at x0 = x); after it Broyden's update (Broyden 1965, the "good"
+// rank-one update of the 2x2 Jacobian from the last step and the change of
+// the residual) keeps the convergence superlinear while each iteration
+// samples only the displacement, two fields instead of five. Where a step
+// does not reduce the residual (near folds), the full query takes over.
+double height_one(const Ocean::Impl& o, double x, double z, const QueryOptions& q) {
+  const Cascades cs = cascades_of(o, q);
+  const double tolerance = tolerance_of(q);
+  const Sum s = sample_all(cs, x, z, kDisplacement);
+  // J = [[a, b], [c, d]]: d(residual)/d(x0, z0).
+  double a = 1.0 + s.dxx, b = s.dxz, c = s.dxz, d = 1.0 + s.dzz;
+  double x0 = x, z0 = z, rx = s.dx, rz = s.dz;
+  double r = std::hypot(rx, rz);
+  for (int it = 0; r > tolerance; ++it) {
+    const double det = a * d - b * c;
+    if (it == 12 || !(det > 0.05)) return query_one(o, x, z, q).height_m;
+    const double sx = -(d * rx - b * rz) / det, sz = -(a * rz - c * rx) / det;
+    x0 += sx;
+    z0 += sz;
+    const Sum ns = sample_all(cs, x0, z0, kOffset);
+    const double nrx = x0 + ns.dx - x, nrz = z0 + ns.dz - z;
+    const double nr = std::hypot(nrx, nrz);
+    if (!(nr < r)) return query_one(o, x, z, q).height_m;
+    // Broyden: J += (dr - J s) s^T / (s^T s).
+    const double ss = sx * sx + sz * sz;
+    const double ux = (nrx - rx) - (a * sx + b * sz), uz = (nrz - rz) - (c * sx + d * sz);
+    a += ux * sx / ss;
+    b += ux * sz / ss;
+    c += uz * sx / ss;
+    d += uz * sz / ss;
+    rx = nrx;
+    rz = nrz;
+    r = nr;
+  }
+  return sample_all(cs, x0, z0, kHeight).h;
+}
+
+Result<void> bad_span(const Logger& log, const char* what, size_t points, size_t out) {
+  Error e{"ocean.bad_span", std::string("Ocean::") + what + ": " + std::to_string(out) + " outputs for " +
+                                std::to_string(points) + " points; the spans must have the same size"};
+  log.error(e.id, e.message);
+  return e;
 }
 
 }  // namespace
 
-SurfaceSample Ocean::query(double x_m, double z_m) const { return query_one(*impl_, x_m, z_m); }
+SurfaceSample Ocean::query(double x_m, double z_m, const QueryOptions& options) const {
+  return query_one(*impl_, x_m, z_m, options);
+}
 
-void Ocean::query(std::span<const QueryPoint> points, std::span<SurfaceSample> out) const {
-  assert(points.size() == out.size() && "Ocean::query: out.size() must equal points.size()");
-  const size_t count = std::min(points.size(), out.size());
-  parallel_for(impl_->pool.get(), count, [&](size_t b, size_t e) {
-    for (size_t i = b; i < e; ++i) out[i] = query_one(*impl_, points[i].x_m, points[i].z_m);
+Result<void> Ocean::query(std::span<const QueryPoint> points, std::span<SurfaceSample> out,
+                          const QueryOptions& options) const {
+  if (points.size() != out.size()) return bad_span(impl_->log, "query", points.size(), out.size());
+  parallel_for(impl_->pool.get(), points.size(), [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) out[i] = query_one(*impl_, points[i].x_m, points[i].z_m, options);
   });
+  return {};
+}
+
+double Ocean::query_height(double x_m, double z_m, const QueryOptions& options) const {
+  return height_one(*impl_, x_m, z_m, options);
+}
+
+Result<void> Ocean::query_heights(std::span<const QueryPoint> points, std::span<double> heights_m,
+                                  const QueryOptions& options) const {
+  if (points.size() != heights_m.size())
+    return bad_span(impl_->log, "query_heights", points.size(), heights_m.size());
+  parallel_for(impl_->pool.get(), points.size(), [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) heights_m[i] = height_one(*impl_, points[i].x_m, points[i].z_m, options);
+  });
+  return {};
 }
 
 }  // namespace marea

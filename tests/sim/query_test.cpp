@@ -300,7 +300,7 @@ TEST(OceanQuery, BatchEqualsSingleQueriesAndNoChoppinessNeedsNoInversion) {
   std::vector<marea::QueryPoint> pts;
   for (int q = 0; q < 257; ++q) pts.push_back({-300.0 + 2.9 * q, 17.0 * std::sin(q)});
   std::vector<marea::SurfaceSample> out(pts.size());
-  ocean->query(pts, out);
+  ASSERT_TRUE(ocean->query(pts, out).ok());
   for (size_t q = 0; q < pts.size(); ++q) {
     const auto s = ocean->query(pts[q].x_m, pts[q].z_m);
     EXPECT_EQ(s.height_m, out[q].height_m);

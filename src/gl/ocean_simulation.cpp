@@ -193,6 +193,13 @@ void OceanSimulation::update(double time_s) {
   switch (s.path) {
     case OceanSimPath::gpu_compute:
       detail::gpu_update(s, time_s, dt);
+      if (s.desc.cpu_queries && s.ocean) {
+        // Queries answer for the drawn sea: the CPU core follows (timed apart).
+        const auto cpu_start = std::chrono::steady_clock::now();
+        s.ocean->update(time_s);
+        s.timings.cpu_update_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
+      }
       break;
     case OceanSimPath::cpu_upload:
       detail::cpu_update(s, time_s, dt);
@@ -249,7 +256,18 @@ bool OceanSimulation::reload_shaders_if_changed() {
   return any;
 }
 
-const Ocean* OceanSimulation::ocean() const { return impl_->ocean.get(); }
-Ocean* OceanSimulation::ocean() { return impl_->ocean.get(); }
+const Ocean* OceanSimulation::ocean() const {
+  const Impl& s = *impl_;
+  if (s.ocean && s.has_time && s.path != OceanSimPath::flat && s.ocean->time_s() != s.time_s && !s.stale_logged) {
+    s.stale_logged = true;
+    s.log.warning("ocean.query_stale", "OceanSimulation::ocean(): the CPU Ocean is at t = " +
+                                           std::to_string(s.ocean->time_s()) + " s but the drawn sea at t = " +
+                                           std::to_string(s.time_s) +
+                                           " s; queries answer for another time (set OceanSimDesc::cpu_queries, or "
+                                           "update the Ocean yourself)");
+  }
+  return s.ocean.get();
+}
+Ocean* OceanSimulation::ocean() { return const_cast<Ocean*>(std::as_const(*this).ocean()); }
 
 }  // namespace marea::gl

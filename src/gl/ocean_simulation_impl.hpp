@@ -86,6 +86,7 @@ struct OceanSimulation::Impl {
   GLenum displacement_format = GL_RGBA32F, slope_format = GL_RGBA16F;
   double time_s = 0;
   bool has_time = false;
+  mutable bool stale_logged = false;  // "ocean.query_stale" said once
   OceanSimTimings timings;
   GpuStageTimers timers;
   std::unique_ptr<detail::GpuSim> gpu;

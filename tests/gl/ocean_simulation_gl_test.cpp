@@ -748,3 +748,52 @@ TEST(OceanSimPathChoice, LadderWithoutAContext) {
 }
 
 }  // namespace
+
+namespace {
+
+// Queries answer for the drawn sea on every path: the GPU path keeps its CPU
+// core at the simulation's time, so both paths give the same query heights
+// at the same time, equal to a fresh CPU Ocean's; without cpu_queries the
+// stale core is reported once.
+class OceanQueryInStepGLTest : public marea::test::GLTest {};
+
+TEST_F(OceanQueryInStepGLTest, BothPathsAnswerQueriesAtTheDrawnTime) {
+  const marea::gl::ShaderLibrary shaders(logger());
+  OceanSimDesc desc = exact_desc(OceanSimPath::gpu_compute);
+  OceanSimulation gpu = OceanSimulation::create(desc, shaders, logger());
+  ASSERT_EQ(gpu.path(), OceanSimPath::gpu_compute);
+  desc.path = OceanSimPath::cpu_upload;
+  OceanSimulation cpu = OceanSimulation::create(desc, shaders, logger());
+  auto fresh = marea::Ocean::create(desc.ocean);
+  ASSERT_TRUE(fresh.ok());
+  for (double t : {3.7, 9.25}) {
+    gpu.update(t);
+    cpu.update(t);
+    fresh->update(t);
+    EXPECT_EQ(gpu.ocean()->time_s(), t);
+    double worst = 0, spread = 0;
+    for (int i = 0; i < 40; ++i) {
+      const double x = -30.0 + 1.7 * i, z = 12.0 - 0.9 * i;
+      const double hg = gpu.ocean()->query_height(x, z), hc = cpu.ocean()->query_height(x, z);
+      worst = std::max(worst, std::abs(hg - hc));
+      EXPECT_EQ(hg, fresh->query_height(x, z));
+      spread = std::max(spread, std::abs(hg));
+    }
+    EXPECT_EQ(worst, 0.0) << "t = " << t;
+    EXPECT_GT(spread, 1e-3) << "the sea is not flat";
+  }
+  EXPECT_FALSE(captured.has("ocean.query_stale")) << captured.dump();
+  // Opting out: the core stays at t = 0 and ocean() says so, once.
+  desc.path = OceanSimPath::gpu_compute;
+  desc.cpu_queries = false;
+  OceanSimulation lazy = OceanSimulation::create(desc, shaders, logger());
+  lazy.update(5.0);
+  EXPECT_EQ(lazy.ocean()->time_s(), 0.0);
+  (void)lazy.ocean();
+  const auto stale = std::count_if(captured.entries.begin(), captured.entries.end(),
+                                   [](const auto& e) { return e.id == "ocean.query_stale"; });
+  EXPECT_EQ(stale, 1) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+}  // namespace

@@ -103,6 +103,13 @@ struct OceanSimDesc {
   bool displacement_float32 = true;  // RGBA32F displacement; false: RGBA16F (half the bandwidth)
   bool slope_foam_float32 = false;   // RGBA32F slope_foam; false: RGBA16F
   bool timers = true;                // GL_TIME_ELAPSED queries per stage
+  // Keep the CPU core (ocean()) at the simulation's time on every path, so
+  // height/normal/velocity queries answer for the sea that is drawn. Costs
+  // one CPU Ocean::update per update() on the gpu_compute path (the
+  // cpu_upload path makes it anyway). Off: ocean() stays where the caller
+  // left it, and reading it while its time differs from time_s() logs
+  // "ocean.query_stale" once.
+  bool cpu_queries = true;
 };
 
 // Cost of the most recent update()s, milliseconds; -1 = not measured (yet,
@@ -115,8 +122,8 @@ struct OceanSimTimings {
   double pack_ms = -1;     // FFT results -> displacement / slope_foam level 0
   double foam_ms = -1;     // foam accumulation
   double mipmaps_ms = -1;  // glGenerateTextureMipmap of both arrays
-  // cpu_upload path:
-  double cpu_update_ms = -1;  // CPU wall time: Ocean::update + foam + interleaving
+  // cpu_upload path, and gpu_compute with cpu_queries:
+  double cpu_update_ms = -1;  // CPU wall time: Ocean::update (+ foam + interleaving on cpu_upload)
   double upload_ms = -1;      // GPU time of the glTextureSubImage3D uploads (mipmaps in mipmaps_ms)
   // any path: CPU wall time spent inside update() (submission on the GPU path).
   double update_call_ms = -1;
@@ -188,9 +195,11 @@ class OceanSimulation {
   // @thread_safety GL thread only.
   bool reload_shaders_if_changed();
 
-  // The CPU core with the same sea (null when the OceanDesc was invalid).
-  // The cpu_upload path updates it in update(); on the other paths it stays
-  // at the time it was last updated -- update it yourself to query it.
+  // The CPU core with the same sea (null when the OceanDesc was invalid),
+  // for queries. With OceanSimDesc::cpu_queries (default) update() keeps it
+  // at time_s() on every path; without, it stays at the time the caller
+  // last updated it, and the first ocean() call that finds it at another
+  // time than the textures logs "ocean.query_stale" (once).
   const Ocean* ocean() const;
   Ocean* ocean();
 

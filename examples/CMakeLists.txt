@@ -12,6 +12,10 @@ add_executable(float_box float_box/main.cpp)
 target_link_libraries(float_box PRIVATE marea::sim)
 
 # embed_ocean: an "engine" with its own EGL context and framebuffer.
+option(MAREA_EXAMPLES_GL "Build the GL example too (needs marea's gl component)" ON)
+if(NOT MAREA_EXAMPLES_GL)
+  return()
+endif()
 find_package(marea 0.1 REQUIRED COMPONENTS gl)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EXAMPLE_GL REQUIRED IMPORTED_TARGET epoxy egl stb)

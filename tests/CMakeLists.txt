@@ -69,6 +69,12 @@ if(MAREA_INSTALL)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOUT=${MAREA_TEST_OUTPUT_DIR}/consumer
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
   set_tests_properties(install.find_package_consumer PROPERTIES LABELS install)
+  if(MAREA_BUILD_GL)
+    add_test(NAME install.examples
+      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOUT=${MAREA_TEST_OUTPUT_DIR}/examples
+              -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/examples.cmake)
+    set_tests_properties(install.examples PROPERTIES LABELS install)
+  endif()
 endif()
 
 add_test(NAME install.sim_is_gl_free

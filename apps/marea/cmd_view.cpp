@@ -22,8 +22,8 @@
 #include "commands.hpp"
 #include "fly_camera.hpp"
 #include "marea/gl/program.hpp"
-#include "platform/gl_debug.hpp"
-#include "platform/window.hpp"
+#include "marea/platform/gl_debug.hpp"
+#include "marea/platform/window.hpp"
 #include "png_output.hpp"
 #include "view_scene.hpp"
 

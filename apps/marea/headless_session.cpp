@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "platform/gl_debug.hpp"
+#include "marea/platform/gl_debug.hpp"
 #include "png_output.hpp"
 
 namespace marea::app {

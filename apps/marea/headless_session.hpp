@@ -12,7 +12,7 @@
 #include "marea/gl/render_target.hpp"
 #include "marea/log.hpp"
 #include "marea/output_file.hpp"
-#include "platform/headless_context.hpp"
+#include "marea/platform/headless_context.hpp"
 
 namespace marea::app {
 

@@ -15,7 +15,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "platform/window.hpp"
+#include "marea/platform/window.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{"marea: real-time lake and ocean surfaces (OpenGL 4.5)"};

@@ -14,7 +14,7 @@
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/render_target.hpp"
 #include "marea/ocean_presets.hpp"
-#include "platform/headless_context.hpp"
+#include "marea/platform/headless_context.hpp"
 
 namespace {
 

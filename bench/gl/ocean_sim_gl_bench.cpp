@@ -16,7 +16,7 @@
 #include <memory>
 
 #include "marea/gl/ocean_simulation.hpp"
-#include "platform/headless_context.hpp"
+#include "marea/platform/headless_context.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "gl_debug.hpp"
+#include "marea/platform/gl_debug.hpp"
 
 #include <epoxy/gl.h>
 

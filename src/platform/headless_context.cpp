@@ -1,4 +1,4 @@
-#include "headless_context.hpp"
+#include "marea/platform/headless_context.hpp"
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>

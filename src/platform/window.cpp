@@ -1,4 +1,4 @@
-#include "window.hpp"
+#include "marea/platform/window.hpp"
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "platform/gl_debug.hpp"
-#include "platform/headless_context.hpp"
+#include "marea/platform/gl_debug.hpp"
+#include "marea/platform/headless_context.hpp"
 
 namespace marea::test {
 namespace {

@@ -1,4 +1,10 @@
-// Routes KHR_debug messages of the current context to a marea::Logger.
+// marea/platform/gl_debug.hpp -- routes KHR_debug messages of the current
+// context to a marea::Logger (part of the optional marea::platform component).
+//
+// Usage (after making a context current):
+//   auto debug = marea::platform::install_gl_debug_output(log);  // keep it alive
+//
+// Thread safety: the GL thread; the driver calls back on it (synchronous output).
 #pragma once
 
 #include <memory>

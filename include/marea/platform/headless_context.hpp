@@ -1,5 +1,15 @@
-// A headless OpenGL 4.5 core context on EGL's surfaceless platform (Mesa
-// llvmpipe in CI). Application-side: the library never creates contexts.
+// marea/platform/headless_context.hpp -- a headless OpenGL 4.5 core
+// context on EGL's surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA:
+// Mesa, llvmpipe where there is no GPU), for programs without a context of
+// their own: batch renders, tests, CI. Part of the optional marea::platform
+// component: find_package(marea REQUIRED COMPONENTS platform).
+//
+// What it does NOT do: no window, no default framebuffer to draw into --
+// bind a framebuffer object of your own (marea::gl::RenderTarget is one);
+// marea::gl never calls it. An engine that makes its own context (WGL, GLX,
+// EGL, GLFW, SDL) does not need this component: examples/embed_ocean.
+//
+// Thread safety: the context is current on the thread that created it.
 //
 // Usage:
 //   auto ctx = marea::platform::HeadlessContext::create(log);

@@ -1,5 +1,18 @@
-// A GLFW window with an OpenGL 4.5 core context, for the viewer.
-// Application-side: the library never owns the window.
+// marea/platform/window.hpp -- a GLFW window with an OpenGL 4.5 core
+// context, for programs that have no window of their own (marea's viewer).
+// Part of the optional marea::platform component:
+//   find_package(marea REQUIRED COMPONENTS platform)  ->  marea::platform
+//
+// What it does NOT do: marea::gl never uses it (the renderer draws into the
+// caller's framebuffer); no input handling beyond what GLFW gives through
+// handle(); one window per object.
+//
+// Usage:
+//   auto win = marea::platform::Window::create(1280, 720, "my water", log);
+//   if (!win) { report(win.error()); return 1; }
+//   while (!(*win)->should_close()) { draw(); (*win)->swap_and_poll(); }
+//
+// Thread safety: create and use on the main thread (GLFW's rule).
 #pragma once
 
 #include <memory>

@@ -1,10 +1,10 @@
 #include "glsl_preprocess.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <regex>
 #include <set>
 
 namespace marea::gl::detail {
@@ -274,36 +274,100 @@ std::string describe_line(const AssembledSource& source, int line) {
   if (source.lines.empty()) return source.files.empty() ? "<shader>" : source.files[0];
   if (line < 1) return source.files.empty() ? "<shader>" : source.files[0];
   // Drivers sometimes point one past the end ("unexpected end of file").
+  // 64-bit: a log may claim any line up to INT_MAX, past the end by as much.
   const size_t index = std::min(static_cast<size_t>(line - 1), source.lines.size() - 1);
   const LineOrigin& o = source.lines[index];
-  const int past_end = line - 1 - static_cast<int>(index);
-  if (o.file < 0) return "<generated>:" + std::to_string(o.line + past_end);
-  return at(source.files[static_cast<size_t>(o.file)], o.line + past_end);
+  const long long origin = o.line + (static_cast<long long>(line) - 1 - static_cast<long long>(index));
+  if (o.file < 0) return "<generated>:" + std::to_string(origin);
+  return source.files[static_cast<size_t>(o.file)] + ":" + std::to_string(origin);
 }
 
+namespace {
+
+// A tiny cursor over one log line for the three driver formats below.
+// (Hand-written rather than std::regex: libstdc++'s regex matcher recurses
+// per character and overflows the stack on a long line, and std::stoi threw
+// on a line number past INT_MAX; both found by fuzz/fuzz_glsl_preprocess.)
+struct LogCursor {
+  std::string_view s;
+  size_t i = 0;
+  void blanks() {
+    while (i < s.size() && is_space(s[i])) ++i;
+  }
+  bool lit(std::string_view t) {
+    if (s.substr(i).starts_with(t)) {
+      i += t.size();
+      return true;
+    }
+    return false;
+  }
+  // One or more digits; the value saturates at INT_MAX (describe_line clamps).
+  bool number(int* out = nullptr) {
+    const size_t start = i;
+    long long v = 0;
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) v = std::min<long long>(v * 10 + (s[i] - '0'), INT_MAX);
+    if (out) *out = static_cast<int>(v);
+    return i > start;
+  }
+  std::string_view rest() {
+    blanks();
+    return s.substr(i);
+  }
+};
+
+// Mesa "0:12(3): msg", NVIDIA "0(12) : msg": the line number and the message.
+bool match_mesa_or_nvidia(std::string_view line, int& number, std::string_view& message) {
+  for (const bool nvidia : {false, true}) {
+    LogCursor c{line};
+    c.blanks();
+    if (!c.number()) continue;
+    bool ok = false;
+    if (!nvidia)
+      ok = c.lit(":") && c.number(&number) && c.lit("(") && c.number() && c.lit("):");
+    else if (c.lit("(") && c.number(&number) && c.lit(")")) {
+      c.blanks();
+      ok = c.lit(":");
+    }
+    if (!ok) continue;
+    message = c.rest();
+    return true;
+  }
+  return false;
+}
+
+// AMD/Intel on Windows "ERROR: 0:12: msg" / "WARNING: 0:12: msg".
+bool match_amd(std::string_view line, bool& error, int& number, std::string_view& message) {
+  LogCursor c{line};
+  c.blanks();
+  error = c.lit("ERROR:");
+  if (!error && !c.lit("WARNING:")) return false;
+  c.blanks();
+  if (!(c.number() && c.lit(":") && c.number(&number) && c.lit(":"))) return false;
+  message = c.rest();
+  return true;
+}
+
+}  // namespace
+
 std::string map_info_log(std::string_view log, const AssembledSource& source) {
-  // Mesa:   "0:12(3): error: ..."        NVIDIA: "0(12) : error C1008: ..."
-  // AMD:    "ERROR: 0:12: ..."
-  static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(.*)$)");
-  static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(.*)$)");
-  static const std::regex amd(R"(^\s*(ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$)");
   std::string out;
   size_t pos = 0;
   while (pos < log.size()) {
     size_t end = log.find('\n', pos);
     if (end == std::string_view::npos) end = log.size();
-    std::string line(log.substr(pos, end - pos));
+    std::string_view line = log.substr(pos, end - pos);
     pos = end + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (trim(line).empty()) continue;
-    std::smatch m;
-    if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia)) {
-      out += describe_line(source, std::stoi(m[1].str())) + ": " + m[2].str();
-    } else if (std::regex_match(line, m, amd)) {
-      out += describe_line(source, std::stoi(m[2].str())) + ": " + (m[1].str() == "ERROR" ? "error: " : "warning: ") +
-             m[3].str();
+    int number = 0;
+    bool error = false;
+    std::string_view message;
+    if (match_mesa_or_nvidia(line, number, message)) {
+      out.append(describe_line(source, number)).append(": ").append(message);
+    } else if (match_amd(line, error, number, message)) {
+      out.append(describe_line(source, number)).append(error ? ": error: " : ": warning: ").append(message);
     } else {
-      out += line;
+      out.append(line);
     }
     out += '\n';
   }

@@ -281,6 +281,29 @@ TEST(GlslPreprocess, RewritesMesaNvidiaAndAmdLogs) {
   EXPECT_EQ(map_info_log("", *r), "");
 }
 
+// Regressions from fuzz/fuzz_glsl_preprocess (docs/fuzzing.md): a line
+// number past INT_MAX made std::stoi throw out of map_info_log (terminate),
+// one near INT_MAX overflowed the "past the end" arithmetic, and
+// std::regex_match recursed per character and overflowed the stack on a
+// long log line.
+TEST(GlslPreprocess, LogLinesWithHugeNumbersOrGreatLengthAreMappedSafely) {
+  Files fs;
+  fs.files["a.frag"] = "void main() { broken; }\n";
+  auto r = assemble_glsl("a.frag", {}, fs.reader());
+  ASSERT_TRUE(r.ok());
+  // The fuzzer's input: an AMD-style line with a 10-digit line number.
+  EXPECT_EQ(map_info_log("ERROR: 0:8888888883: bad", *r), "a.frag:2147483646: error: bad");  // saturated
+  EXPECT_EQ(map_info_log("0:99999999999999999999(1): error: x", *r), "a.frag:2147483646: error: x");
+  EXPECT_EQ(map_info_log("0(2147483647) : warning: y", *r), "a.frag:2147483646: warning: y");
+  // 1 MiB on one line: kept as it is, no stack overflow.
+  const std::string long_line = "0:2(1): error: " + std::string(1 << 20, 'x');
+  const std::string mapped = map_info_log(long_line, *r);
+  EXPECT_EQ(mapped.size(), long_line.size() - std::string("0:2(1)").size() + std::string("a.frag:1").size());
+  EXPECT_TRUE(mapped.starts_with("a.frag:1: error: xxx"));
+  const std::string unmatched(1 << 20, '0');
+  EXPECT_EQ(map_info_log(unmatched, *r), unmatched);
+}
+
 TEST(GlslPreprocess, PathNormalisation) {
   EXPECT_EQ(*normalize_shader_path("a/./b/../c.glsl"), "a/c.glsl");
   EXPECT_EQ(*normalize_shader_path("a//b.frag"), "a/b.frag");

@@ -14,11 +14,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <string>
-#include <system_error>
 
+#include "image_internal.hpp"
 #include "marea/gl/texture.hpp"
 
 namespace marea::gl {
@@ -29,7 +28,7 @@ using Bytes = std::span<const unsigned char>;
 constexpr const char* kSupported = "supported formats are BMP, PNG, JPEG, TGA and HDR (Radiance)";
 
 Error make_error(const char* id, const std::filesystem::path& path, const std::string& reason) {
-  return Error{id, "image '" + path.string() + "': " + reason};
+  return detail::image_error(id, path, reason);
 }
 
 bool starts_with(Bytes b, const char* sig, size_t n) { return b.size() >= n && std::memcmp(b.data(), sig, n) == 0; }
@@ -112,9 +111,7 @@ std::string hex_prefix(Bytes b) {
 
 std::string dims(uint64_t w, uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-struct Probe {
-  uint64_t width = 0, height = 0;
-};
+using Probe = detail::ImageExtent;
 
 // Header probes: the size the header claims, or the reason the file is
 // truncated ("texture.truncated") or malformed ("texture.corrupt").
@@ -148,9 +145,14 @@ Result<Probe> probe_png(Bytes b, const std::filesystem::path& path) {
 Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
   // JPEG (ITU T.81, B.1): markers FF xx; segments carry a 16-bit length;
   // the frame header SOFn holds height then width; the file ends with EOI
-  // (FF D9). Inside entropy-coded data FF is stuffed as FF 00, so an FF D9
-  // after the first scan can only be the real EOI.
+  // (FF D9). Inside entropy-coded data FF is stuffed as FF 00 and restart
+  // markers are FF D0..D7, so any other FF xx after a scan is the next
+  // marker. Every segment up to EOI is checked, not only those before the
+  // first scan: stb_image also reads the tables between the scans of a
+  // progressive file, and a DHT there with more than 256 codes made it
+  // index past its Huffman arrays (found by fuzz/fuzz_image).
   size_t at = 2;
+  bool scanned = false;  // past the first scan's header
   std::optional<Probe> frame;
   bool progressive = false;
   bool huffman[2][4] = {}, quant[4] = {};  // tables defined so far: [DC/AC][id], [id]
@@ -158,13 +160,21 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
   while (true) {
     while (at < b.size() && b[at] != 0xFF) ++at;  // tolerate junk between segments
     while (at < b.size() && b[at] == 0xFF) ++at;  // fill bytes
-    if (at >= b.size())
+    if (at >= b.size()) {
+      if (scanned)
+        return make_error("texture.truncated", path,
+                          "JPEG has no end-of-image marker (FF D9): the file stops after its image data at byte " +
+                              std::to_string(b.size()));
       return make_error("texture.truncated", path,
                         "JPEG ends at byte " + std::to_string(b.size()) +
                             (frame ? " before its first scan" : " before its frame header"));
+    }
     const unsigned marker = b[at++];
     if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
-    if (marker == 0xD9) return make_error("texture.corrupt", path, "JPEG ends (EOI) before any scan");
+    if (marker == 0xD9) {
+      if (scanned) return *frame;
+      return make_error("texture.corrupt", path, "JPEG ends (EOI) before any scan");
+    }
     if (at + 2 > b.size()) return make_error("texture.truncated", path, "JPEG ends inside a segment header");
     const size_t length = be16(b, at);
     if (length < 2) return make_error("texture.corrupt", path, "JPEG segment with a bad length");
@@ -222,14 +232,28 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
                             "JPEG frame uses quantisation table " + std::to_string(q) + ", which is never defined");
     }
     at = end;
-    if (marker == 0xDA) break;  // start of scan: entropy-coded data follows
+    if (marker != 0xDA) continue;
+    // Start of scan: skip its entropy-coded data to the next marker.
+    if (!frame) return make_error("texture.corrupt", path, "JPEG has a scan but no frame header");
+    scanned = true;
+    while (true) {
+      while (at < b.size() && b[at] != 0xFF) ++at;
+      if (at + 1 >= b.size())
+        return make_error("texture.truncated", path,
+                          "JPEG has no end-of-image marker (FF D9): the file stops inside its image data at byte " +
+                              std::to_string(b.size()));
+      const unsigned next = b[at + 1];
+      if (next == 0x00 || (next >= 0xD0 && next <= 0xD7)) {
+        at += 2;  // stuffed FF, or a restart marker inside the scan
+        continue;
+      }
+      if (next == 0xFF) {
+        ++at;  // fill byte before a marker
+        continue;
+      }
+      break;  // a marker: the outer loop reads it
+    }
   }
-  if (!frame) return make_error("texture.corrupt", path, "JPEG has a scan but no frame header");
-  for (size_t i = at; i + 1 < b.size(); ++i)
-    if (b[i] == 0xFF && b[i + 1] == 0xD9) return *frame;
-  return make_error("texture.truncated", path,
-                    "JPEG has no end-of-image marker (FF D9): the file stops inside its image data at byte " +
-                        std::to_string(b.size()));
 }
 
 Result<Probe> probe_bmp(Bytes b, const std::filesystem::path& path) {
@@ -380,6 +404,88 @@ Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
 
 }  // namespace
 
+namespace detail {
+
+Error image_error(const char* id, const std::filesystem::path& path, const std::string& reason) {
+  return Error{id, "image '" + path.string() + "': " + reason};
+}
+
+std::optional<Error> check_extent(ImageExtent e, ImageFormat format, const std::filesystem::path& path) {
+  const std::string kind = to_string(format);
+  if (e.width == 0 || e.height == 0)
+    return image_error("texture.zero_size", path, kind + " header claims a size of " + dims(e.width, e.height));
+  if (e.width > kMaxImageSize || e.height > kMaxImageSize)
+    return image_error("texture.too_large", path,
+                       kind + " header claims " + dims(e.width, e.height) + ", over the limit of " +
+                           std::to_string(kMaxImageSize) + " per side");
+  return std::nullopt;
+}
+
+std::optional<ImageExtent> claimed_extent(std::span<const unsigned char> b, ImageFormat format) {
+  switch (format) {
+    case ImageFormat::png:  // signature, then IHDR: length 13, "IHDR", width, height (big-endian)
+      if (b.size() < 24 || be32(b, 8) != 13 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) return std::nullopt;
+      return ImageExtent{be32(b, 16), be32(b, 20)};
+    case ImageFormat::bmp: {  // as probe_bmp: OS/2 core 16-bit sizes, else signed 32-bit
+      if (b.size() < 26) return std::nullopt;
+      if (le32(b, 14) == 12) return ImageExtent{le16(b, 18), le16(b, 20)};
+      const auto w = static_cast<int32_t>(le32(b, 18)), h = static_cast<int32_t>(le32(b, 22));
+      if (w < 0) return std::nullopt;
+      return ImageExtent{static_cast<uint64_t>(w), h < 0 ? uint64_t(-int64_t{h}) : uint64_t(h)};
+    }
+    case ImageFormat::tga:
+      if (b.size() < 18) return std::nullopt;
+      return ImageExtent{le16(b, 12), le16(b, 14)};
+    case ImageFormat::hdr: {  // header lines, a blank line, "-Y <h> +X <w>"
+      size_t at = 0;
+      bool blank = false;
+      while (at < b.size()) {
+        const auto* nl = static_cast<const unsigned char*>(std::memchr(b.data() + at, '\n', b.size() - at));
+        if (!nl) return std::nullopt;
+        const size_t end = static_cast<size_t>(nl - b.data());
+        const std::string line(reinterpret_cast<const char*>(b.data() + at), end - at);
+        at = end + 1;
+        if (!blank) {
+          blank = line.empty();
+          continue;
+        }
+        long long h = -1, w = -1;
+        char ys = 0, xs = 0;
+        if (std::sscanf(line.c_str(), "%cY %lld %cX %lld", &ys, &h, &xs, &w) != 4 || ys != '-' || xs != '+' || w < 0 ||
+            h < 0)
+          return std::nullopt;
+        return ImageExtent{static_cast<uint64_t>(w), static_cast<uint64_t>(h)};
+      }
+      return std::nullopt;
+    }
+    case ImageFormat::jpeg: {  // segments up to the frame header (SOFn: height, then width)
+      size_t at = 2;
+      while (at + 4 <= b.size()) {
+        if (b[at] != 0xFF) return std::nullopt;
+        while (at < b.size() && b[at] == 0xFF) ++at;
+        if (at + 3 > b.size()) return std::nullopt;
+        const unsigned marker = b[at++];
+        if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;
+        if (marker == 0xD9 || marker == 0xDA) return std::nullopt;
+        const size_t length = be16(b, at);
+        const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+        if (sof) {
+          if (length < 8 || at + 7 > b.size()) return std::nullopt;
+          return ImageExtent{be16(b, at + 5), be16(b, at + 3)};
+        }
+        if (length < 2) return std::nullopt;
+        at += length;
+      }
+      return std::nullopt;
+    }
+    case ImageFormat::unknown:
+      break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+
 const char* to_string(ImageFormat format) {
   switch (format) {
     case ImageFormat::bmp:
@@ -422,34 +528,6 @@ ImageFormat format_from_extension(const std::filesystem::path& path) {
   if (ext == ".tga" || ext == ".targa") return ImageFormat::tga;
   if (ext == ".hdr" || ext == ".rgbe" || ext == ".pic") return ImageFormat::hdr;
   return ImageFormat::unknown;
-}
-
-Result<Image> load_image(const std::filesystem::path& path) {
-  // Check the path: exists, a regular file, not empty, not absurd.
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return make_error("texture.file_missing", path, "no such file");
-  if (std::filesystem::is_directory(status))
-    return make_error("texture.not_a_file", path, "is a directory, an image file was expected");
-  if (!std::filesystem::is_regular_file(status))
-    return make_error("texture.not_a_file", path, "is not a regular file (device, socket or pipe)");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) return make_error("texture.read_failed", path, "cannot read its size: " + ec.message());
-  if (size == 0) return make_error("texture.zero_size", path, "file is empty (0 bytes)");
-  if (size > static_cast<uintmax_t>(INT_MAX))
-    return make_error("texture.too_large", path, "file of " + std::to_string(size) + " bytes is over the 2 GiB limit");
-
-  // Read it whole.
-  std::vector<unsigned char> data(static_cast<size_t>(size));
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return make_error("texture.read_failed", path, "cannot open for reading (permissions?)");
-    in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
-    if (in.gcount() != static_cast<std::streamsize>(data.size()))
-      return make_error("texture.read_failed", path,
-                        "read " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
-  }
-  return decode_image(data, path);
 }
 
 Result<Image> decode_image(std::span<const unsigned char> bytes, const std::filesystem::path& path) {
@@ -497,13 +575,7 @@ Result<Image> decode_image(std::span<const unsigned char> bytes, const std::file
   }();
   if (!probe) return probe.error();
   const std::string kind = to_string(format);
-  if (probe->width == 0 || probe->height == 0)
-    return make_error("texture.zero_size", path,
-                      kind + " header claims a size of " + dims(probe->width, probe->height));
-  if (probe->width > kMaxImageSize || probe->height > kMaxImageSize)
-    return make_error("texture.too_large", path,
-                      kind + " header claims " + dims(probe->width, probe->height) + ", over the limit of " +
-                          std::to_string(kMaxImageSize) + " per side");
+  if (auto bad = detail::check_extent(*probe, format, path)) return *bad;
 
   // Decode to RGBA (stb_image: float for Radiance, 8-bit for the rest; 16-bit PNGs are reduced to 8).
   Image image;

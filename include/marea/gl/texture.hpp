@@ -41,6 +41,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -67,6 +68,15 @@ ImageFormat format_from_extension(const std::filesystem::path& path);
 // GL_MAX_TEXTURE_SIZE when uploading).
 inline constexpr int kMaxImageSize = 16384;
 
+// load_image() reads this many bytes first and probes them (format, size
+// limit, claimed extent) before it reads the rest of a file.
+inline constexpr std::size_t kImageProbeBytes = 64 * 1024;
+// The largest file load_image() accepts in `format`, in bytes: what a
+// kMaxImageSize x kMaxImageSize image can need in that format, plus room for
+// headers and metadata (docs/textures.md, "Size limits"). About 1 GiB for
+// BMP, TGA, HDR and JPEG, 2 GiB - 1 for PNG; 0 for unknown. GL-free.
+std::uint64_t max_image_file_bytes(ImageFormat format);
+
 // A decoded image in memory, GL-free. Float RGBA for HDR sources, else
 // 8-bit RGBA; rows top to bottom.
 struct Image {
@@ -76,12 +86,15 @@ struct Image {
   std::vector<float> rgba32f;                 // width*height*4 when is_float (linear radiance)
   ImageFormat format = ImageFormat::unknown;  // what the file contained
 };
-// Decodes an image file. Errors (Error::id):
+// Decodes an image file. Reads the first kImageProbeBytes and probes them
+// before reading the rest: unknown content, a file over its format's
+// max_image_file_bytes() and a header claiming a 0 or too large extent are
+// turned away without reading the file whole. Errors (Error::id):
 //   "texture.file_missing"       no such path
 //   "texture.not_a_file"         a directory (or device, socket...) was given
 //   "texture.read_failed"        exists but cannot be read
 //   "texture.zero_size"          empty file, or a header claiming 0 width/height
-//   "texture.too_large"          a side > kMaxImageSize
+//   "texture.too_large"          a side > kMaxImageSize, or a file over max_image_file_bytes()
 //   "texture.unsupported_format" text, GIF, TIFF, ... or unknown bytes with no image extension
 //   "texture.truncated"          the file ends before the data its header promises
 //   "texture.corrupt"            a known format that does not decode, or

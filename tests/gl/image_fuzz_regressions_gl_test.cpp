@@ -1,0 +1,73 @@
+// Inputs found by fuzz/fuzz_image (docs/fuzzing.md), each kept as a test:
+// the fuzzer's own file where it is small, and the defect rebuilt from a good
+// image where that says more. Plain TESTs: GL-free, here because the code is
+// in marea::gl.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "gl/texture_test_images.hpp"
+#include "marea/gl/texture.hpp"
+
+namespace marea::test {
+namespace {
+
+const fs::path kFuzzData = fs::path(MAREA_TEST_DATA_DIR) / "fuzz";
+
+// Finding 1: a JPEG with a Huffman table (DHT) after its first scan. The
+// probe checked the segments before the first scan only; stb_image 2.27
+// reads a DHT anywhere, and one with more than 256 codes made it index past
+// its 257-entry size table (UBSan: stb_image.h:1990, index 257 out of
+// bounds), memory it then used to decode.
+TEST(ImageFuzzRegression, HuffmanTableAfterTheFirstScanIsCheckedToo) {
+  const fs::path dir = test_dir();
+  std::vector<unsigned char> jpg = read_bytes(write_jpg(dir / "good.jpg", smooth_image(16, 16)));
+  ASSERT_TRUE(gl::decode_image(jpg, "good.jpg")) << "the good file must load";
+  // DHT: class 0 id 0, code counts summing to 300 (> 256), then the 300 values.
+  std::vector<unsigned char> dht = {0xFF, 0xC4, 0x01, 0x3F, 0x00};  // length 2 + 17 + 300 = 319
+  for (int i = 0; i < 16; ++i) dht.push_back(i < 15 ? 20 : 0);
+  dht.resize(dht.size() + 300, 0x01);
+  ASSERT_EQ(dht.size(), 2u + 319u);
+  // Insert it after the scan, before the end-of-image marker (the file's last two bytes).
+  ASSERT_EQ(jpg[jpg.size() - 2], 0xFF);
+  ASSERT_EQ(jpg[jpg.size() - 1], 0xD9);
+  jpg.insert(jpg.end() - 2, dht.begin(), dht.end());
+  auto img = gl::decode_image(jpg, "late_dht.jpg");
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().id, "texture.corrupt");
+  EXPECT_NE(img.error().message.find("late_dht.jpg': JPEG Huffman table is malformed"), std::string::npos)
+      << img.error().message;
+}
+
+TEST(ImageFuzzRegression, TheFuzzersJpegWithACutTableAfterItsScanIsTruncated) {
+  // The fuzzer's input (721 bytes): its late DHT claims 418 bytes, 95 remain.
+  const fs::path path = kFuzzData / "jpeg_dht_after_scan.jpg";
+  auto img = gl::load_image(path);
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().id, "texture.truncated");
+  EXPECT_NE(img.error().message.find("JPEG segment at byte 624 needs 418 bytes"), std::string::npos)
+      << img.error().message;
+}
+
+TEST(ImageFuzzRegression, TablesAndRestartMarkersBetweenScansStillDecode) {
+  // The later segments are now walked: a good JPEG with a comment (COM) and
+  // a valid, repeated DHT between its scan and EOI still loads, unchanged.
+  const fs::path dir = test_dir();
+  const gl::Image src = smooth_image(16, 16);
+  std::vector<unsigned char> jpg = read_bytes(write_jpg(dir / "good.jpg", src));
+  auto good = gl::decode_image(jpg, "good.jpg");
+  ASSERT_TRUE(good);
+  std::vector<unsigned char> extra = {0xFF, 0xFE, 0x00, 0x05, 'h', 'i', '!'};  // COM "hi!"
+  // DHT: class 1 id 1, one code of length 1, value 0 (a well-formed table no scan uses).
+  const unsigned char dht[] = {0xFF, 0xC4, 0x00, 0x14, 0x11, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x00};
+  extra.insert(extra.end(), std::begin(dht), std::end(dht));
+  jpg.insert(jpg.end() - 2, extra.begin(), extra.end());
+  auto img = gl::decode_image(jpg, "late_segments.jpg");
+  ASSERT_TRUE(img) << img.error().message;
+  EXPECT_EQ(img->rgba8, good->rgba8);
+}
+
+}  // namespace
+}  // namespace marea::test

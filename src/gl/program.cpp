@@ -114,6 +114,20 @@ class MuteCompilerDebugOutput {
   bool pushed_ = false;
 };
 
+// One Error for every stage that failed. The id is the first failure's (so a
+// single bad stage reads as before); with several, the message lists each,
+// the stages that did not compile together under one heading as before:
+//   program 'x': 2 stages failed:
+//   shader.file_empty: 'a.vert' is empty (0 bytes)
+//   shader.compile_failed: 'b.frag' does not compile:
+//   b.frag:3: error: ...
+Error combine_stage_failures(const std::string& who, const std::vector<Error>& failures) {
+  if (failures.size() == 1) return Error{failures[0].id, who + ": " + failures[0].message};
+  std::string message = who + ": " + std::to_string(failures.size()) + " stages failed:";
+  for (const Error& f : failures) message += "\n" + f.id + ": " + f.message;
+  return Error{failures[0].id, message};
+}
+
 struct Built {
   GlObject program;
   bool compute = false;
@@ -156,16 +170,17 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
                                 return std::move(file->text);
                               }};
 
-  // Assemble and compile every stage, so that one build reports all of them.
+  // Assemble and compile every stage, so that one build reports all of them:
+  // a stage file that cannot be read or assembled does not hide a compile
+  // error (or a second bad file) in the next stage.
   const MuteCompilerDebugOutput mute;
   std::vector<GlObject> shaders;
-  std::string compile_errors;
+  std::vector<Error> failures;  // one per failing stage, in stage order
   for (size_t i = 0; i < desc.stages.size(); ++i) {
     auto source = detail::assemble_glsl(desc.stages[i], desc.defines, reader, &touched);
     if (!source) {
-      Error e = source.error();
-      e.message = who + ": " + e.message;
-      return e;
+      failures.push_back(source.error());
+      continue;
     }
     GlObject shader(glCreateShader(gl_stage((*stages)[i])), GlObjectKind::shader);
     const GLchar* text = source->text.c_str();
@@ -176,14 +191,14 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &status);
     const std::string mapped = detail::map_info_log(shader_info_log(shader.id()), *source);
     if (status != GL_TRUE) {
-      if (!compile_errors.empty()) compile_errors += "\n";
-      compile_errors += "'" + source->files[0] + "' does not compile:\n" + (mapped.empty() ? "(no log)" : mapped);
+      failures.push_back(Error{"shader.compile_failed", "'" + source->files[0] + "' does not compile:\n" +
+                                                            (mapped.empty() ? "(no log)" : mapped)});
       continue;
     }
     if (!mapped.empty()) log.info("shader.compile_log", who + ": '" + source->files[0] + "' compiled with:\n" + mapped);
     shaders.push_back(std::move(shader));
   }
-  if (!compile_errors.empty()) return Error{"shader.compile_failed", who + ": " + compile_errors};
+  if (!failures.empty()) return combine_stage_failures(who, failures);
 
   GlObject program(glCreateProgram(), GlObjectKind::program);
   for (const GlObject& s : shaders) glAttachShader(program.id(), s.id());

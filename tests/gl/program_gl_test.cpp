@@ -165,6 +165,24 @@ TEST_F(ProgramGLTest, CompileErrorIsMappedToTheIncludedFileAndLine) {
       {"test/broken_compile.frag' does not compile", "test/broken_helper.glsl:5: error", "undeclared_factor"});
 }
 
+TEST_F(ProgramGLTest, BothBrokenStageFilesAreNamedInOneBuild) {
+  // Two compile errors: each file, and the line each error maps to.
+  Program both = build({"test/broken_compile.vert", "test/broken_compile.frag"});
+  expect_fallback(both, "shader.compile_failed",
+                  {"2 stages failed", "test/broken_compile.vert' does not compile", "test/broken_compile.vert:5: error",
+                   "undeclared_position", "test/broken_compile.frag' does not compile",
+                   "test/broken_helper.glsl:5: error"});
+  // A compile error and a file that does not assemble: both still reported.
+  Program mixed = build({"test/broken_compile.vert", "test/include_missing.frag"});
+  expect_fallback(mixed, "shader.compile_failed",
+                  {"test/broken_compile.vert:5: error", "shader.include_missing: test/include_missing.frag:3",
+                   "does_not_exist.glsl"});
+  // Two files that cannot be read: the first's id, both named.
+  Program unreadable = build({"test/not_there.vert", "test/empty.frag"});
+  expect_fallback(unreadable, "shader.file_missing",
+                  {"test/not_there.vert' not found", "shader.file_empty: 'test/empty.frag' is empty"});
+}
+
 TEST_F(ProgramGLTest, LinkErrorsFallBack) {
   Program mismatch = build({"test/link_mismatch.vert", "test/link_mismatch.frag"});
   expect_fallback(mismatch, "shader.link_failed", {"test/link_mismatch.vert", "test/link_mismatch.frag", "v_value"});

@@ -14,6 +14,9 @@ namespace {
 
 // Shader sources are small; anything bigger is almost surely the wrong file.
 constexpr std::uintmax_t kMaxShaderBytes = 4u << 20;
+// The first bytes read and checked for text before the rest of a file is:
+// an image or archive saved under a shader name is told from these.
+constexpr size_t kShaderProbeBytes = 4096;
 
 const detail::EmbeddedShader* find_embedded(std::string_view path) {
   const auto table = detail::embedded_shaders();
@@ -131,8 +134,24 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
       if (!in) return Error{"shader.file_unreadable", "shader file " + where + " cannot be opened for reading"};
       // Read what file_size promised, then whatever follows (a file growing under us).
       std::string text(ec ? 0 : static_cast<size_t>(size), '\0');
-      in.read(text.data(), static_cast<std::streamsize>(text.size()));
-      text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+      // The first kShaderProbeBytes first: if their complete lines are not
+      // text, that is the error, and the rest is never read.
+      const size_t head = std::min(text.size(), kShaderProbeBytes);
+      in.read(text.data(), static_cast<std::streamsize>(head));
+      size_t got = static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0));
+      if (got == head && head < text.size()) {
+        const size_t lines = std::string_view(text.data(), got).rfind('\n');
+        if (lines != std::string_view::npos)
+          if (auto valid = validate_shader_text(std::string_view(text.data(), lines + 1), rel);
+              !valid && valid.error().id == "shader.file_not_text") {
+            Error e = valid.error();
+            e.message += " (" + disk->string() + ", found in its first " + std::to_string(got) + " bytes)";
+            return e;
+          }
+        in.read(text.data() + got, static_cast<std::streamsize>(text.size() - got));
+        got += static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0));
+      }
+      text.resize(got);
       char chunk[4096];
       while (in && text.size() <= kMaxShaderBytes) {
         in.read(chunk, sizeof chunk);

@@ -1,0 +1,24 @@
+# libFuzzer targets (MAREA_BUILD_FUZZ, clang only): the GL-free input parsers
+# of marea::gl, compiled straight from their sources so no GL context or
+# driver is involved. scripts/fuzz.sh configures, builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MAREA_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+set(MAREA_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+
+function(marea_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE ${MAREA_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${MAREA_FUZZ_FLAGS})
+  target_link_libraries(${name} PRIVATE marea_warnings)
+endfunction()
+
+# Image probes and decoders; stb_image built from source (instrumented).
+marea_fuzz_target(fuzz_image fuzz_image.cpp stb_image_impl.cpp ${PROJECT_SOURCE_DIR}/src/gl/image.cpp)
+target_include_directories(fuzz_image PRIVATE ${MAREA_DEP_STB_INCLUDE_DIRS})
+# stb_image.h's own code is not held to marea's warnings.
+set_source_files_properties(stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+# GLSL preprocessor: #include/#version/#define assembly and log mapping.
+marea_fuzz_target(fuzz_glsl_preprocess fuzz_glsl_preprocess.cpp ${PROJECT_SOURCE_DIR}/src/gl/glsl_preprocess.cpp)

@@ -142,6 +142,24 @@ Result<Probe> probe_png(Bytes b, const std::filesystem::path& path) {
   return p;
 }
 
+// 8x8 blocks in a JPEG frame: per component, ceil(ceil(X * H / Hmax) / 8) x
+// ceil(ceil(Y * V / Vmax) / 8) (T.81 A.1.1). 0 when a sampling factor is
+// outside 1..4 (stb_image rejects those itself).
+uint64_t jpeg_blocks(const Probe& frame, const std::vector<unsigned>& sampling) {
+  unsigned hmax = 1, vmax = 1;
+  for (unsigned hv : sampling) {
+    if ((hv >> 4) < 1 || (hv >> 4) > 4 || (hv & 15) < 1 || (hv & 15) > 4) return 0;
+    hmax = std::max(hmax, hv >> 4);
+    vmax = std::max(vmax, hv & 15);
+  }
+  uint64_t blocks = 0;
+  for (unsigned hv : sampling) {
+    const uint64_t w = (frame.width * (hv >> 4) + hmax - 1) / hmax, h = (frame.height * (hv & 15) + vmax - 1) / vmax;
+    blocks += ((w + 7) / 8) * ((h + 7) / 8);
+  }
+  return blocks;
+}
+
 Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
   // JPEG (ITU T.81, B.1): markers FF xx; segments carry a 16-bit length;
   // the frame header SOFn holds height then width; the file ends with EOI
@@ -157,6 +175,8 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
   bool progressive = false;
   bool huffman[2][4] = {}, quant[4] = {};  // tables defined so far: [DC/AC][id], [id]
   std::vector<unsigned> frame_quant;       // each frame component's quantisation table
+  std::vector<unsigned> frame_sampling;    // each frame component's H << 4 | V
+  uint64_t entropy_bytes = 0;              // entropy-coded data of all scans
   while (true) {
     while (at < b.size() && b[at] != 0xFF) ++at;  // tolerate junk between segments
     while (at < b.size() && b[at] == 0xFF) ++at;  // fill bytes
@@ -172,7 +192,21 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
     const unsigned marker = b[at++];
     if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
     if (marker == 0xD9) {
-      if (scanned) return *frame;
+      if (scanned) {
+        // Every 8x8 block costs at least one bit of Huffman code (the DC
+        // difference category; T.81 F.1.2.1, G.1.2.1), so the scans must
+        // hold at least blocks / 8 bytes. stb_image decodes missing data as
+        // zeros: a 710-byte file claiming 8968x4100 "decoded" into 147 MB of
+        // pixels in seconds (found by fuzz/fuzz_image as a timeout).
+        const uint64_t blocks = jpeg_blocks(*frame, frame_sampling);
+        if (entropy_bytes * 8 < blocks)
+          return make_error("texture.truncated", path,
+                            "JPEG of " + dims(frame->width, frame->height) + " holds " +
+                                std::to_string(entropy_bytes) + " bytes of image data, under the " +
+                                std::to_string((blocks + 7) / 8) + " its " + std::to_string(blocks) +
+                                " blocks need at least one bit each (the file is cut, or its header lies)");
+        return *frame;
+      }
       return make_error("texture.corrupt", path, "JPEG ends (EOI) before any scan");
     }
     if (at + 2 > b.size()) return make_error("texture.truncated", path, "JPEG ends inside a segment header");
@@ -189,7 +223,11 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
       frame = Probe{be16(b, at + 5), be16(b, at + 3)};
       progressive = marker == 0xC2 || marker == 0xC6 || marker == 0xCA || marker == 0xCE;
       frame_quant.clear();
-      for (size_t c = at + 8; c + 3 <= end && frame_quant.size() < b[at + 7]; c += 3) frame_quant.push_back(b[c + 2]);
+      frame_sampling.clear();
+      for (size_t c = at + 8; c + 3 <= end && frame_quant.size() < b[at + 7]; c += 3) {
+        frame_sampling.push_back(b[c + 1]);
+        frame_quant.push_back(b[c + 2]);
+      }
     } else if (marker == 0xC4) {
       // DHT (B.2.4.2): Tc/Th, 16 code counts, then the values.
       for (size_t t = at + 2; t < end;) {
@@ -236,6 +274,7 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
     // Start of scan: skip its entropy-coded data to the next marker.
     if (!frame) return make_error("texture.corrupt", path, "JPEG has a scan but no frame header");
     scanned = true;
+    const size_t scan_start = at;
     while (true) {
       while (at < b.size() && b[at] != 0xFF) ++at;
       if (at + 1 >= b.size())
@@ -253,6 +292,7 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
       }
       break;  // a marker: the outer loop reads it
     }
+    entropy_bytes += at - scan_start;
   }
 }
 

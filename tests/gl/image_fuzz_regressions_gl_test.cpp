@@ -51,6 +51,26 @@ TEST(ImageFuzzRegression, TheFuzzersJpegWithACutTableAfterItsScanIsTruncated) {
       << img.error().message;
 }
 
+// Finding 2 (a timeout): 709 bytes claiming 8968 x 4100 px. stb_image
+// decodes missing entropy-coded data as zeros, so the file "decoded" into
+// 147 MB of pixels (10 s under ASan). Each 8x8 block needs at least one bit.
+TEST(ImageFuzzRegression, JpegWithTooLittleImageDataForItsSizeIsTruncated) {
+  const fs::path path = kFuzzData / "jpeg_tiny_claims_8968x4100.jpg";
+  auto img = gl::load_image(path);
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().id, "texture.truncated");
+  EXPECT_NE(img.error().message.find("JPEG of 8968x4100 holds 6 bytes of image data, under the 107929 its 863427 "
+                                     "blocks need at least one bit each"),
+            std::string::npos)
+      << img.error().message;
+  // A real flat image at low quality, the cheapest to code, still loads.
+  const fs::path dir = test_dir();
+  gl::Image flat = smooth_image(64, 64);
+  std::fill(flat.rgba8.begin(), flat.rgba8.end(), 128);
+  auto good = gl::load_image(write_jpg(dir / "flat.jpg", flat, 10));
+  EXPECT_TRUE(good) << good.error().message;
+}
+
 TEST(ImageFuzzRegression, TablesAndRestartMarkersBetweenScansStillDecode) {
   // The later segments are now walked: a good JPEG with a comment (COM) and
   // a valid, repeated DHT between its scan and EOI still loads, unchanged.

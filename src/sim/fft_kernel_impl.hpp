@@ -70,9 +70,12 @@ static_assert(sizeof(V) == L * sizeof(float), "one vector holds the lanes of one
 #endif
 
 // Helpers are macros, not functions: a function taking or returning a
-// 64-byte vector by value draws GCC's -Wpsabi note, which no pragma silences.
+// 64-byte vector by value draws GCC's -Wpsabi note, which no pragma silences,
+// and one taking `const V&` made Clang 14 materialise the argument's
+// temporary at a 16-byte aligned stack slot while V needs 64
+// (UBSan: "reference binding to misaligned address", scripts/test-sanitizers.sh).
 #define MAREA_LD(p) static_cast<V>(*reinterpret_cast<const VU*>(p))
-inline void st(float* p, const V& v) { *reinterpret_cast<VU*>(p) = v; }
+#define MAREA_ST(p, v) (*reinterpret_cast<VU*>(p) = (v))
 
 // Even and odd floats of the 2L in (x, y): real and imaginary parts of L
 // interleaved complex numbers, and the inverse interleave.
@@ -125,9 +128,9 @@ void stage2(const float* in, float* out, int n, int ns, const float* tw) {
       V a1r = MAREA_LD(x + q * BS), a1i = MAREA_LD(x + q * BS + L);
       if (ns > 1) cmul(a1r, a1i, tw[2 * p], tw[2 * p + 1]);
       float* y = out + static_cast<size_t>(blk * ns * 2 + p) * BS;
-      st(y, a0r + a1r), st(y + L, a0i + a1i);
+      MAREA_ST(y, a0r + a1r), MAREA_ST(y + L, a0i + a1i);
       y += ns * BS;
-      st(y, a0r - a1r), st(y + L, a0i - a1i);
+      MAREA_ST(y, a0r - a1r), MAREA_ST(y + L, a0i - a1i);
     }
   }
 }
@@ -154,10 +157,10 @@ void stage4(const float* in, float* out, int n, int ns, const float* tw) {
       const V t3r = a1i - a3i, t3i = a3r - a1r;  // -i (a1 - a3)
       float* y = out + static_cast<size_t>(blk * ns * 4 + p) * BS;
       const size_t s = static_cast<size_t>(ns) * BS;
-      st(y, t0r + t2r), st(y + L, t0i + t2i);
-      st(y + s, t1r + t3r), st(y + s + L, t1i + t3i);
-      st(y + 2 * s, t0r - t2r), st(y + 2 * s + L, t0i - t2i);
-      st(y + 3 * s, t1r - t3r), st(y + 3 * s + L, t1i - t3i);
+      MAREA_ST(y, t0r + t2r), MAREA_ST(y + L, t0i + t2i);
+      MAREA_ST(y + s, t1r + t3r), MAREA_ST(y + s + L, t1i + t3i);
+      MAREA_ST(y + 2 * s, t0r - t2r), MAREA_ST(y + 2 * s + L, t0i - t2i);
+      MAREA_ST(y + 3 * s, t1r - t3r), MAREA_ST(y + 3 * s + L, t1i - t3i);
     }
   }
 }
@@ -201,8 +204,8 @@ void stage8(const float* in, float* out, int n, int ns, const float* tw) {
       float* y = out + static_cast<size_t>(blk * ns * 8 + p) * BS;
       const size_t s = static_cast<size_t>(ns) * BS;
       for (int k = 0; k < 4; ++k) {
-        st(y + k * s, er[k] + orr[k]), st(y + k * s + L, ei[k] + oi[k]);
-        st(y + (k + 4) * s, er[k] - orr[k]), st(y + (k + 4) * s + L, ei[k] - oi[k]);
+        MAREA_ST(y + k * s, er[k] + orr[k]), MAREA_ST(y + k * s + L, ei[k] + oi[k]);
+        MAREA_ST(y + (k + 4) * s, er[k] - orr[k]), MAREA_ST(y + (k + 4) * s + L, ei[k] - oi[k]);
       }
     }
   }
@@ -244,8 +247,8 @@ void load_cols(const float* src, size_t stride, int len, int valid, int blocks, 
       const int v = valid - b * L;
       if (v >= L) {
         const V x = MAREA_LD(row), y = MAREA_LD(row + L);
-        st(e + ro, MAREA_EVEN(x, y));
-        st(e + io, MAREA_ODD(x, y));
+        MAREA_ST(e + ro, MAREA_EVEN(x, y));
+        MAREA_ST(e + io, MAREA_ODD(x, y));
       } else {
         for (int l = 0; l < L; ++l) {
           e[ro + l] = l < v ? row[2 * l] : 0.0f;
@@ -266,8 +269,8 @@ void store_cols(const float* block, float* dst, size_t stride, int len, int vali
       const int v = valid - b * L;
       if (v >= L) {
         const V re = MAREA_LD(e + ro), im = MAREA_LD(e + io);
-        st(row, MAREA_ILO(re, im));
-        st(row + L, MAREA_IHI(re, im));
+        MAREA_ST(row, MAREA_ILO(re, im));
+        MAREA_ST(row + L, MAREA_IHI(re, im));
       } else {
         for (int l = 0; l < v; ++l) row[2 * l] = e[ro + l], row[2 * l + 1] = e[io + l];
       }
@@ -282,8 +285,8 @@ void load_cols_planes(const float* re, const float* im, size_t stride, int len, 
     const float* pi = im + stride * static_cast<size_t>(j);
     for (int b = 0; b < blocks; ++b) {
       float* e = block + b * bstep + static_cast<size_t>(j) * BS;
-      st(e + (swap ? L : 0), MAREA_LD(pr + b * L));
-      st(e + (swap ? 0 : L), MAREA_LD(pi + b * L));
+      MAREA_ST(e + (swap ? L : 0), MAREA_LD(pr + b * L));
+      MAREA_ST(e + (swap ? 0 : L), MAREA_LD(pi + b * L));
     }
   }
 }
@@ -295,8 +298,8 @@ void store_cols_planes(const float* block, float* re, float* im, size_t stride, 
     float* pi = im + stride * static_cast<size_t>(j);
     for (int b = 0; b < blocks; ++b) {
       const float* e = block + b * bstep + static_cast<size_t>(j) * BS;
-      st(pr + b * L, MAREA_LD(e + (swap ? L : 0)));
-      st(pi + b * L, MAREA_LD(e + (swap ? 0 : L)));
+      MAREA_ST(pr + b * L, MAREA_LD(e + (swap ? L : 0)));
+      MAREA_ST(pi + b * L, MAREA_LD(e + (swap ? 0 : L)));
     }
   }
 }
@@ -322,8 +325,8 @@ void load_rows(const float* src, size_t stride, int len, float* block, bool swap
     transpose_tile(re);
     transpose_tile(im);
     for (int j = 0; j < L; ++j) {
-      st(block + static_cast<size_t>(j0 + j) * BS + ro, re[j]);
-      st(block + static_cast<size_t>(j0 + j) * BS + io, im[j]);
+      MAREA_ST(block + static_cast<size_t>(j0 + j) * BS + ro, re[j]);
+      MAREA_ST(block + static_cast<size_t>(j0 + j) * BS + io, im[j]);
     }
   }
   for (; j0 < len; ++j0) {
@@ -348,8 +351,8 @@ void store_rows(const float* block, float* dst, size_t stride, int len, bool swa
     transpose_tile(im);
     for (int r = 0; r < L; ++r) {
       float* p = dst + r * rs + 2 * j0;
-      st(p, MAREA_ILO(re[r], im[r]));
-      st(p + L, MAREA_IHI(re[r], im[r]));
+      MAREA_ST(p, MAREA_ILO(re[r], im[r]));
+      MAREA_ST(p + L, MAREA_IHI(re[r], im[r]));
     }
   }
   for (; j0 < len; ++j0) {
@@ -372,8 +375,8 @@ void store_rows_planes(const float* block, float* re, float* im, size_t stride, 
     transpose_tile(mr);
     transpose_tile(mi);
     for (int r = 0; r < L; ++r) {
-      st(re + r * stride + j0, mr[r]);
-      st(im + r * stride + j0, mi[r]);
+      MAREA_ST(re + r * stride + j0, mr[r]);
+      MAREA_ST(im + r * stride + j0, mi[r]);
     }
   }
   for (; j0 < len; ++j0) {
@@ -403,8 +406,8 @@ void load_rows_pack2(const float* a, const float* b, size_t stride, int len, flo
     transpose_tile(zr);
     transpose_tile(zi);
     for (int j = 0; j < L; ++j) {  // swapped
-      st(block + static_cast<size_t>(j0 + j) * BS, zi[j]);
-      st(block + static_cast<size_t>(j0 + j) * BS + L, zr[j]);
+      MAREA_ST(block + static_cast<size_t>(j0 + j) * BS, zi[j]);
+      MAREA_ST(block + static_cast<size_t>(j0 + j) * BS + L, zr[j]);
     }
   }
   for (; j0 < len; ++j0) {
@@ -459,8 +462,8 @@ void load_rows_c2r(const float* g, const float* nyquist, size_t stride, int h, c
       transpose_tile(zr);
       transpose_tile(zi);
       for (int j = 0; j < L; ++j) {  // swapped
-        st(block + static_cast<size_t>(k0 + j) * BS + L, zr[j]);
-        st(block + static_cast<size_t>(k0 + j) * BS, zi[j]);
+        MAREA_ST(block + static_cast<size_t>(k0 + j) * BS + L, zr[j]);
+        MAREA_ST(block + static_cast<size_t>(k0 + j) * BS, zi[j]);
       }
     }
   }
@@ -485,6 +488,7 @@ const marea::fft_detail::FftKernels kKernels = {
 };
 
 #undef MAREA_LD
+#undef MAREA_ST
 #undef MAREA_EVEN
 #undef MAREA_ODD
 #undef MAREA_ILO

@@ -5,6 +5,7 @@
 #   scripts/fuzz.sh long    each target for MAREA_FUZZ_RUNS (default 1000000)
 #                           executions, at most MAREA_FUZZ_MAX_SECONDS (7200) s
 #   scripts/fuzz.sh build   only build
+#   scripts/fuzz.sh MODE fuzz_image ...   only the targets named
 # New inputs found go to build-fuzz/corpus/<target> (not the repo); crashes,
 # leaks and timeouts to build-fuzz/artifacts/<target>/, and the script fails.
 # Each run's statistics end build-fuzz/logs/<target>-<mode>.log.
@@ -13,6 +14,7 @@ cd "$(dirname "$0")/.."
 MODE=${1:-short}
 JOBS=${MAREA_JOBS:-$(nproc)}
 TARGETS=(fuzz_image fuzz_glsl_preprocess)
+if [ $# -gt 1 ]; then TARGETS=("${@:2}"); fi
 case "$MODE" in
   short | long | build) ;;
   *) echo "usage: $0 short|long|build" >&2; exit 2 ;;

@@ -13,6 +13,7 @@ PACKAGES=(
   xvfb xauth glslang-tools clang-format
   # Windows: marea::sim and its tests cross-compiled and run under Wine (scripts/test-windows.sh)
   g++-mingw-w64-x86-64-posix mingw-w64-x86-64-dev libz-mingw-w64-dev googletest wine64
+  clang libclang-rt-14-dev  # scripts/test-sanitizers.sh (ASan/UBSan) and scripts/fuzz.sh (libFuzzer)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

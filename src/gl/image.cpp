@@ -201,9 +201,9 @@ Result<Probe> probe_jpeg(Bytes b, const std::filesystem::path& path) {
         const uint64_t blocks = jpeg_blocks(*frame, frame_sampling);
         if (entropy_bytes * 8 < blocks)
           return make_error("texture.truncated", path,
-                            "JPEG of " + dims(frame->width, frame->height) + " holds " +
-                                std::to_string(entropy_bytes) + " bytes of image data, under the " +
-                                std::to_string((blocks + 7) / 8) + " its " + std::to_string(blocks) +
+                            "JPEG of " + dims(frame->width, frame->height) + " holds " + std::to_string(entropy_bytes) +
+                                " bytes of image data, under the " + std::to_string((blocks + 7) / 8) + " its " +
+                                std::to_string(blocks) +
                                 " blocks need at least one bit each (the file is cut, or its header lies)");
         return *frame;
       }
@@ -411,6 +411,16 @@ std::optional<Error> check_hdr_pixels(Bytes b, size_t at, const Probe& p, const 
   return std::nullopt;
 }
 
+// A Radiance header line [at, end) as stb_image 2.27 reads it
+// (stbi__hdr_gettoken): at most 1023 bytes, and C-string compared, so a NUL
+// ends it. Read otherwise, "#?RADIANCE\n\0x\n-Y 5 +X 900000\n..." had
+// no blank line here but one for stb_image, which decoded a size the probe
+// never saw (found by fuzz/fuzz_image as a timeout).
+std::string hdr_line(Bytes b, size_t at, size_t end) {
+  std::string line(reinterpret_cast<const char*>(b.data() + at), std::min<size_t>(end - at, 1023));
+  return line.substr(0, line.find('\0'));
+}
+
 Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
   // Radiance RGBE (Ward, Graphics Gems II): text header lines, an empty
   // line, then the resolution string "-Y <height> +X <width>".
@@ -420,7 +430,7 @@ Result<Probe> probe_hdr(Bytes b, const std::filesystem::path& path) {
     size_t end = at;
     while (end < b.size() && b[end] != '\n') ++end;
     if (end >= b.size()) break;
-    const std::string line(reinterpret_cast<const char*>(b.data() + at), end - at);
+    const std::string line = hdr_line(b, at, end);
     at = end + 1;
     if (!blank) {
       if (line.empty())
@@ -483,7 +493,7 @@ std::optional<ImageExtent> claimed_extent(std::span<const unsigned char> b, Imag
         const auto* nl = static_cast<const unsigned char*>(std::memchr(b.data() + at, '\n', b.size() - at));
         if (!nl) return std::nullopt;
         const size_t end = static_cast<size_t>(nl - b.data());
-        const std::string line(reinterpret_cast<const char*>(b.data() + at), end - at);
+        const std::string line = hdr_line(b, at, end);
         at = end + 1;
         if (!blank) {
           blank = line.empty();
@@ -616,6 +626,19 @@ Result<Image> decode_image(std::span<const unsigned char> bytes, const std::file
   if (!probe) return probe.error();
   const std::string kind = to_string(format);
   if (auto bad = detail::check_extent(*probe, format, path)) return *bad;
+
+  // stb_image's own reading of the header must agree with the probe before
+  // it decodes: where the two parsers differ, it would decode (and allocate
+  // for) a size nothing has checked.
+  {
+    int info_w = 0, info_h = 0, info_channels = 0;
+    if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &info_w, &info_h, &info_channels))
+      return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    if (uint64_t(info_w) != probe->width || uint64_t(info_h) != probe->height)
+      return make_error("texture.corrupt", path,
+                        kind + " header reads as " + dims(probe->width, probe->height) + " to marea's probe but " +
+                            dims(info_w, info_h) + " to the decoder");
+  }
 
   // Decode to RGBA (stb_image: float for Radiance, 8-bit for the rest; 16-bit PNGs are reduced to 8).
   Image image;

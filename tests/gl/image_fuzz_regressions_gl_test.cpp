@@ -71,6 +71,26 @@ TEST(ImageFuzzRegression, JpegWithTooLittleImageDataForItsSizeIsTruncated) {
   EXPECT_TRUE(good) << good.error().message;
 }
 
+// Finding 3 (a timeout): a Radiance header line holding a NUL. stb_image
+// compares header lines as C strings, so for it the line ended the header
+// and the next, "-Y 5 +X 900000", was the resolution; the probe had read on
+// to another and checked 1x3. stb_image then decoded 900000 x 5.
+TEST(ImageFuzzRegression, RadianceHeaderLinesEndAtANulAsTheDecoderReadsThem) {
+  const fs::path path = kFuzzData / "hdr_nul_in_header_line.hdr";
+  auto img = gl::load_image(path);
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().id, "texture.too_large");
+  EXPECT_NE(img.error().message.find("HDR header claims 900000x5, over the limit of 16384 per side"), std::string::npos)
+      << img.error().message;
+  // The probe now reads a NUL line as the blank line, as the decoder does: such a header at a size that fits loads.
+  const std::string ok = std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\0 after a NUL: ignored\n-Y 1 +X 2\n", 67) +
+                         std::string("\x80\x80\x80\x81\x40\x40\x40\x81", 8);
+  auto small = gl::decode_image(std::span(reinterpret_cast<const unsigned char*>(ok.data()), ok.size()), "ok.hdr");
+  ASSERT_TRUE(small) << small.error().message;
+  EXPECT_EQ(small->width, 2);
+  EXPECT_EQ(small->height, 1);
+}
+
 TEST(ImageFuzzRegression, TablesAndRestartMarkersBetweenScansStillDecode) {
   // The later segments are now walked: a good JPEG with a comment (COM) and
   // a valid, repeated DHT between its scan and EOI still loads, unchanged.

@@ -33,14 +33,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (size_t i = 0; i < chunks.size(); ++i) files[kNames[i]] = chunks[i];
 
-  marea::gl::detail::SourceReader reader{
-      .exists = [&](const std::string& p) { return files.count(p) != 0; },
-      .read = [&](const std::string& p) -> marea::Result<std::string> {
-        const auto it = files.find(p);
-        if (it == files.end()) return marea::Error{"shader.file_missing", p};
-        if (auto ok = marea::gl::detail::validate_shader_text(it->second, p); !ok) return ok.error();
-        return it->second;
-      }};
+  marea::gl::detail::SourceReader reader{.exists = [&](const std::string& p) { return files.count(p) != 0; },
+                                         .read = [&](const std::string& p) -> marea::Result<std::string> {
+                                           const auto it = files.find(p);
+                                           if (it == files.end()) return marea::Error{"shader.file_missing", p};
+                                           if (auto ok = marea::gl::detail::validate_shader_text(it->second, p); !ok)
+                                             return ok.error();
+                                           return it->second;
+                                         }};
   std::vector<std::string> touched;
   auto source = marea::gl::detail::assemble_glsl("main.frag", {"FUZZ", "FUZZ_VALUE 2"}, reader, &touched);
   AssembledSource empty;

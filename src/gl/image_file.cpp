@@ -67,9 +67,9 @@ Result<Image> load_image(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return detail::image_error("texture.read_failed", path, "cannot open for reading (permissions?)");
   auto short_read = [&](uint64_t want) {
-    return detail::image_error("texture.read_failed", path,
-                               "read " + std::to_string(std::max<std::streamsize>(in.gcount(), 0)) + " of " +
-                                   std::to_string(want) + " bytes");
+    return detail::image_error(
+        "texture.read_failed", path,
+        "read " + std::to_string(std::max<std::streamsize>(in.gcount(), 0)) + " of " + std::to_string(want) + " bytes");
   };
 
   // Probe the first bytes: the format, its size limit, the size it claims.

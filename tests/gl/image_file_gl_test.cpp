@@ -78,13 +78,13 @@ TEST(ImageFileTest, FormatLimitsHoldTheLargestImageEachFormatCanStore) {
   // Independent sizes of a kMaxImageSize^2 image at the deepest pixel each
   // format stores, by the formats' layouts (not by the limit's formula).
   const uint64_t side = gl::kMaxImageSize, texels = side * side;
-  const uint64_t bmp32 = 14 + 124 + texels * 4;                                 // BITMAPV5HEADER, 32 bpp
-  const uint64_t tga32_rle = 18 + 255 + texels * 4 + (texels + 127) / 128;      // raw packets of 128
+  const uint64_t bmp32 = 14 + 124 + texels * 4;                                // BITMAPV5HEADER, 32 bpp
+  const uint64_t tga32_rle = 18 + 255 + texels * 4 + (texels + 127) / 128;     // raw packets of 128
   const uint64_t hdr_rle = 64 + side * (4 + 4 * (side + (side + 127) / 128));  // dumps of 128 per channel
   EXPECT_GE(gl::max_image_file_bytes(ImageFormat::bmp), bmp32);
   EXPECT_GE(gl::max_image_file_bytes(ImageFormat::tga), tga32_rle);
   EXPECT_GE(gl::max_image_file_bytes(ImageFormat::hdr), hdr_rle);
-  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::jpeg), texels * 3);  // 4:4:4 at quality 100 stays under this
+  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::jpeg), texels * 3);        // 4:4:4 at quality 100 stays under this
   EXPECT_EQ(gl::max_image_file_bytes(ImageFormat::png), uint64_t{INT_MAX});  // stb_image's int length
   EXPECT_EQ(gl::max_image_file_bytes(ImageFormat::unknown), 0u);
   // And none is near unbounded: each under 2 GiB.

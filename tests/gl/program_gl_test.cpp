@@ -168,10 +168,10 @@ TEST_F(ProgramGLTest, CompileErrorIsMappedToTheIncludedFileAndLine) {
 TEST_F(ProgramGLTest, BothBrokenStageFilesAreNamedInOneBuild) {
   // Two compile errors: each file, and the line each error maps to.
   Program both = build({"test/broken_compile.vert", "test/broken_compile.frag"});
-  expect_fallback(both, "shader.compile_failed",
-                  {"2 stages failed", "test/broken_compile.vert' does not compile", "test/broken_compile.vert:5: error",
-                   "undeclared_position", "test/broken_compile.frag' does not compile",
-                   "test/broken_helper.glsl:5: error"});
+  expect_fallback(
+      both, "shader.compile_failed",
+      {"2 stages failed", "test/broken_compile.vert' does not compile", "test/broken_compile.vert:5: error",
+       "undeclared_position", "test/broken_compile.frag' does not compile", "test/broken_helper.glsl:5: error"});
   // A compile error and a file that does not assemble: both still reported.
   Program mixed = build({"test/broken_compile.vert", "test/include_missing.frag"});
   expect_fallback(mixed, "shader.compile_failed",

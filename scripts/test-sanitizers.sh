@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 JOBS=${MAREA_JOBS:-$(nproc)}
 OPT=${MAREA_SAN_OPT:--O1}
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# Third-party code whose UB is not ours to fix: named, with its bug, in the list.
+SAN="$SAN -fsanitize-ignorelist=$PWD/scripts/sanitizers/ubsan_ignorelist.txt"
 # Clang: GCC 12 with -fsanitize reports -Wmaybe-uninitialized false positives
 # inside libstdc++ (<regex>, <functional>), which -Werror would turn into a
 # failed build; clang is also what scripts/fuzz.sh needs for libFuzzer.
@@ -20,7 +22,10 @@ export CC=clang CXX=clang++
 # Exported so that the install consumer test, which configures its own CMake
 # project, builds and links with the same runtime.
 export CFLAGS="$SAN" CXXFLAGS="$SAN" LDFLAGS="-fsanitize=address,undefined"
+# The flags are also passed explicitly: the environment only seeds a new cache.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_C_FLAGS="$CFLAGS" -DCMAKE_CXX_FLAGS="$CXXFLAGS" \
+  -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" \
   -DCMAKE_C_FLAGS_DEBUG="$OPT -g" -DCMAKE_CXX_FLAGS_DEBUG="$OPT -g" \
   -DMAREA_BUILD_BENCH=OFF -DMAREA_WARNINGS_AS_ERRORS=OFF >/dev/null
 cmake --build build-asan -j "$JOBS"

@@ -11,7 +11,9 @@ include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 # The shim is preloaded ahead of a sanitizer runtime; let ASan accept that.
-set(shim_env LD_PRELOAD=${FAULT_SHIM} "ASAN_OPTIONS=verify_asan_link_order=0:$ENV{ASAN_OPTIONS}")
+# Whatever is preloaded already stays (scripts/test-sanitizers.sh preloads
+# Mesa's driver so LeakSanitizer can scan it).
+set(shim_env "LD_PRELOAD=${FAULT_SHIM}:$ENV{LD_PRELOAD}" "ASAN_OPTIONS=verify_asan_link_order=0:$ENV{ASAN_OPTIONS}")
 
 # run(<name> <expected rc or "killed"> [ENV k=v ...] ARGS ...): runs marea.
 function(run name expect)

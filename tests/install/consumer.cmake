@@ -16,8 +16,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${OUT}/build RESULT_VARIABLE rc
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
 endif()
+# The consumer exits 77 when it cannot make an EGL/GL 4.5 context (its sim
+# checks passed); any other non-zero status is a failed check.
 execute_process(COMMAND ${OUT}/build/consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the consumer failed (${rc}): ${out}")
+if(rc EQUAL 77)
+  message(WARNING "consumer: no EGL/GL 4.5 context here, marea::gl was not exercised:\n${out}")
+elseif(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer failed (${rc}):\n${out}")
 endif()
 message(STATUS "consumer: ${out}")

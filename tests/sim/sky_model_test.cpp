@@ -77,5 +77,41 @@ TEST(SkyModelTest, BadInputIsClamped) {
   EXPECT_GE(dusk.radiance({0, 1, 0}).b, 0.0);
 }
 
+TEST(SkyModelTest, XyYToSrgbMapsTheD65WhiteToGreyAndKeepsLuminance) {
+  // IEC 61966-2-1 (sRGB): the D65 white point, CIE x = 0.3127, y = 0.3290,
+  // is R = G = B; and the Rec. 709 luminance weights give back Y for any
+  // chromaticity (the matrix's middle row of its inverse).
+  const glm::dvec3 w = xyY_to_linear_srgb(0.3127, 0.3290, 2.5);
+  EXPECT_NEAR(w.r / 2.5, 1.0, 2e-3);
+  EXPECT_NEAR(w.g / 2.5, 1.0, 2e-3);
+  EXPECT_NEAR(w.b / 2.5, 1.0, 2e-3);
+  // Primaries of sRGB (x, y): red (0.64, 0.33), green (0.30, 0.60), blue (0.15, 0.06).
+  const glm::dvec3 r = xyY_to_linear_srgb(0.64, 0.33, 0.2126);
+  const glm::dvec3 g = xyY_to_linear_srgb(0.30, 0.60, 0.7152);
+  const glm::dvec3 b = xyY_to_linear_srgb(0.15, 0.06, 0.0722);
+  EXPECT_NEAR(r.r, 1.0, 2e-3);
+  EXPECT_NEAR(r.g, 0.0, 2e-3);
+  EXPECT_NEAR(r.b, 0.0, 2e-3);
+  EXPECT_NEAR(g.g, 1.0, 2e-3);
+  EXPECT_NEAR(g.r, 0.0, 2e-3);
+  EXPECT_NEAR(b.b, 1.0, 3e-3);
+  EXPECT_NEAR(b.g, 0.0, 2e-3);
+  for (double x : {0.25, 0.3, 0.35})
+    for (double y : {0.28, 0.33, 0.38}) EXPECT_NEAR(luminance(xyY_to_linear_srgb(x, y, 4.0)), 4.0, 4e-3) << x << " " << y;
+}
+
+TEST(SkyModelTest, ZenithRadianceIsTheZenithLuminance) {
+  // Preetham et al. 1999, Eq. 3: Y(theta, gamma) = Y_z F(theta, gamma) /
+  // F(0, theta_s), so straight up (theta = 0, gamma = theta_s) the sky's
+  // luminance is Y_z itself -- read back from the RGB through the Rec. 709
+  // luminance weights, independent of the Perez coefficients.
+  for (double elev : {10.0, 40.0, 75.0})
+    for (double t : {2.0, 4.0, 8.0}) {
+      PreethamSky sky({.sun_elevation_deg = elev, .sun_azimuth_deg = 120, .turbidity = t});
+      EXPECT_NEAR(luminance(sky.radiance({0, 1, 0})) / sky.coefficients().zenith.x, 1.0, 3e-3)
+          << "elevation " << elev << " turbidity " << t;
+    }
+}
+
 }  // namespace
 }  // namespace marea

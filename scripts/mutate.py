@@ -7,14 +7,14 @@ executables with ninja in an existing build directory, runs them (filtered to
 the relevant tests), restores the file and prints a table: mutation, file,
 killed/survived, by which test.
 
-The original bytes of the mutated file are kept in memory and in a journal
-(<build>/mutate/journal.json + a copy of the file); the file is restored in a
+The original bytes of the mutated file(s) are kept in memory and in a journal
+(<build>/mutate/journal.json + copies); the files are restored in a
 `finally` block, on SIGINT/SIGTERM/SIGHUP, and, should the script itself be
 killed -9, by the next run before it does anything else. At the end the build
 is brought back to the unmutated sources.
 
   scripts/mutate.py [--build build] [--only REGEX] [--skip-exe REGEX] [--list]
-                    [--markdown FILE] [--timeout 600]
+                    [--markdown FILE] [--timeout 600] [--test-timeout 120]
 
 A mutation is *killed* when a test fails or crashes, the build fails, or the
 run exceeds the timeout; *survived* when every selected test passes.
@@ -29,6 +29,7 @@ import subprocess
 import sys
 import time
 
+sys.dont_write_bytecode = True  # no scripts/__pycache__ in the tree
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from mutations import MUTATIONS  # noqa: E402
@@ -44,51 +45,81 @@ def on_signal(signum, _frame):
 
 def journal_paths(build):
     d = os.path.join(build, "mutate")
-    return d, os.path.join(d, "journal.json"), os.path.join(d, "original")
+    return d, os.path.join(d, "journal.json")
+
+
+def edits_of(m):
+    """A mutation's (file, find, replace) edits: one, or several for a bug in two copies of a formula."""
+    return m.get("edits") or [(m["file"], m["find"], m["replace"])]
 
 
 def recover(build):
-    """Restores a file a previous, killed run left mutated."""
-    _, journal, original = journal_paths(build)
+    """Restores the files a previous, killed run left mutated."""
+    d, journal = journal_paths(build)
     if not os.path.exists(journal):
         return
     with open(journal) as f:
-        path = json.load(f)["path"]
-    shutil.copyfile(original, os.path.join(ROOT, path))
+        saved = json.load(f)
+    for i, path in enumerate(saved["paths"]):
+        shutil.copyfile(os.path.join(d, f"original.{i}"), os.path.join(ROOT, path))
+        print(f"mutate: restored {path} left mutated by an interrupted run", file=sys.stderr)
     os.remove(journal)
-    print(f"mutate: restored {path} left mutated by an interrupted run", file=sys.stderr)
+
+
+def check_applies(m):
+    """None when every edit's search text occurs exactly once (edits in one file apply in turn), else why not."""
+    texts = {}
+    for file, find, replace in edits_of(m):
+        if file not in texts:
+            with open(os.path.join(ROOT, file)) as f:
+                texts[file] = f.read()
+        count = texts[file].count(find)
+        if count != 1:
+            return f"{m['id']}: search text occurs {count} times in {file} (must be 1)"
+        texts[file] = texts[file].replace(find, replace)
+    return None
 
 
 class Mutated:
-    """Context manager: the file holds the mutation inside the `with` only."""
+    """Context manager: the files hold the mutation inside the `with` only."""
 
     def __init__(self, build, m):
         self.build, self.m = build, m
-        self.path = os.path.join(ROOT, m["file"])
+        self.originals = {}  # absolute path -> original bytes, in edit order
 
     def __enter__(self):
-        with open(self.path, "rb") as f:
-            self.original = f.read()
-        text = self.original.decode()
-        count = text.count(self.m["find"])
-        if count != 1:
-            raise ValueError(f"{self.m['id']}: search text occurs {count} times in {self.m['file']} (must be 1)")
-        d, journal, original = journal_paths(self.build)
+        # Check every edit applies exactly once before touching anything.
+        problem = check_applies(self.m)
+        if problem:
+            raise ValueError(problem)
+        texts = {}
+        for file, find, replace in edits_of(self.m):
+            path = os.path.join(ROOT, file)
+            if path not in texts:
+                with open(path, "rb") as f:
+                    self.originals[path] = f.read()
+                texts[path] = self.originals[path].decode()
+            texts[path] = texts[path].replace(find, replace)
+        # Journal first (the originals and their paths), then write the mutants.
+        d, journal = journal_paths(self.build)
         os.makedirs(d, exist_ok=True)
-        with open(original, "wb") as f:
-            f.write(self.original)
+        for i, original in enumerate(self.originals.values()):
+            with open(os.path.join(d, f"original.{i}"), "wb") as f:
+                f.write(original)
         with open(journal, "w") as f:
-            json.dump({"path": self.m["file"]}, f)
-        with open(self.path, "wb") as f:
-            f.write(text.replace(self.m["find"], self.m["replace"]).encode())
+            json.dump({"paths": [os.path.relpath(p, ROOT) for p in self.originals]}, f)
+        for path, text in texts.items():
+            with open(path, "wb") as f:
+                f.write(text.encode())
         return self
 
     def __exit__(self, *exc):
-        with open(self.path, "wb") as f:
-            f.write(self.original)
-        with open(self.path, "rb") as f:
-            assert f.read() == self.original, f"could not restore {self.path}"
-        _, journal, _ = journal_paths(self.build)
+        for path, original in self.originals.items():
+            with open(path, "wb") as f:
+                f.write(original)
+            with open(path, "rb") as f:
+                assert f.read() == original, f"could not restore {path}"
+        _, journal = journal_paths(self.build)
         if os.path.exists(journal):
             os.remove(journal)
         return False
@@ -109,7 +140,7 @@ def find_exe(build, name):
 
 
 def run_tests(build, m, timeout):
-    """Runs the mutation's test executables; returns (killed, by-which-tests)."""
+    """Runs the mutation's test executables in order until one fails; returns (killed, by-which-tests)."""
     failed = []
     deadline = time.monotonic() + timeout
     for exe, gfilter in m["tests"]:
@@ -119,12 +150,14 @@ def run_tests(build, m, timeout):
                                timeout=max(1.0, deadline - time.monotonic()), cwd=os.path.join(build, "tests"))
         except subprocess.TimeoutExpired:
             failed.append(f"{exe} (timeout)")
-            continue
+            break
         names = re.findall(r"^\[  FAILED  \] (\S+?)(?:,|\s|$)", r.stdout, re.M)
         names = sorted(set(n for n in names if "." in n))
         if r.returncode != 0 and not names:
             names = [f"{exe} (exit {r.returncode})"]
         failed += names
+        if failed:
+            break  # killed: the executables after this one need not run
     return bool(failed), failed
 
 
@@ -136,7 +169,10 @@ def main():
                     "which mutations the suite without some tests kills)")
     ap.add_argument("--list", action="store_true", help="list the mutations and exit")
     ap.add_argument("--markdown", help="also write the table as Markdown to this file")
-    ap.add_argument("--timeout", type=float, default=600, help="seconds per mutation for build + tests")
+    ap.add_argument("--timeout", type=float, default=600, help="seconds per mutation for the build")
+    ap.add_argument("--test-timeout", type=float, default=120,
+                    help="seconds per mutation for its tests (unmutated they take < 30 s; a mutant that "
+                    "hangs, e.g. a root finder that never brackets, counts as killed)")
     args = ap.parse_args()
     build = os.path.abspath(args.build)
     if not os.path.exists(os.path.join(build, "build.ninja")):
@@ -152,7 +188,10 @@ def main():
     if args.list:
         for m in chosen:
             print(f"{m['id']:28} {m['file']:40} {m['what']}")
-        return 0
+        bad = [problem for m in chosen for problem in [check_applies(m)] if problem]
+        for problem in bad:
+            print(f"mutate: {problem}", file=sys.stderr)
+        return 2 if bad else 0
     ids = [m["id"] for m in MUTATIONS]
     assert len(ids) == len(set(ids)), "duplicate mutation ids"
 
@@ -164,13 +203,14 @@ def main():
         sys.exit("mutate: the unmutated build fails:\n" + log[-3000:])
     baseline_fail = []
     for pair in sorted({tuple(t) for m in chosen for t in m["tests"]}):
-        killed, by = run_tests(build, {"tests": [pair]}, args.timeout)
+        killed, by = run_tests(build, {"tests": [pair]}, args.test_timeout)
         if killed:
             baseline_fail.append(f"{pair[0]} --gtest_filter={pair[1]}: {', '.join(by)}")
     if baseline_fail:
         sys.exit("mutate: tests fail without any mutation:\n  " + "\n  ".join(baseline_fail))
 
     rows = []
+    interrupted = False
     try:
         for i, m in enumerate(chosen, 1):
             t0 = time.monotonic()
@@ -181,7 +221,7 @@ def main():
                     if not ok:
                         status, by = "killed", ["build error"]
                     else:
-                        killed, by = run_tests(build, m, args.timeout - (time.monotonic() - t0))
+                        killed, by = run_tests(build, m, args.test_timeout)
                         status = "killed" if killed else "SURVIVED"
             except ValueError as e:
                 status, by = "not applied", [str(e)]
@@ -192,11 +232,14 @@ def main():
                   flush=True)
     except Interrupted as e:
         print(f"mutate: interrupted ({e}); the file was restored", file=sys.stderr)
+        interrupted = True
     finally:
         # Bring the build back to the unmutated sources.
         ninja(build, targets, args.timeout * 4)
 
     print_table(rows, args.markdown)
+    if interrupted:
+        return 130
     if any(r[2] == "not applied" for r in rows):
         return 2
     return 1 if any(r[2] == "SURVIVED" for r in rows) else 0

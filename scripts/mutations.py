@@ -1,7 +1,8 @@
 """The mutations scripts/mutate.py applies, one at a time.
 
 Each entry: id, file (relative to the repository root), what (one line),
-find (exact text; must occur exactly once in the file), replace, and tests:
+find (exact text; must occur exactly once in the file), replace -- or, for
+one bug made in several places, edits: [(file, find, replace), ...] -- and tests:
 (test executable, gtest filter) pairs -- the executables are the ninja
 targets rebuilt, the filter picks the relevant tests. Plausible bugs only:
 a wrong sign, exponent, factor, a dropped term, swapped indices, the
@@ -9,17 +10,23 @@ thesis's misprints.
 """
 
 SPECTRUM = [("spectrum_test", "*"), ("sea_state_test", "*"), ("ocean_presets_test", "*"),
-            ("ocean_validation_test", "*")]
-OPTICS = [("optics_test", "*")]
-OPTICS_GL = [("glsl_twins_gl_test", "*"), ("lake_gl_test", "*")]
+            ("ocean_validation_test", "*"), ("jonswap_shape_test", "*"), ("spreading_width_test", "*")]
+OPTICS = [("optics_test", "*"), ("fresnel_reference_test", "*")]
+OPTICS_GL = [("lake_gl_test", "*"), ("glsl_twins_gl_test", "*")]
 DISPERSION = [("dispersion_test", "*")] + SPECTRUM
 FFT = [("fft_test", "*"), ("ocean_api_test", "*")]
-OCEAN = [("query_test", "*"), ("ocean_api_test", "*"), ("ocean_validation_test", "*")]
+OCEAN = [("query_test", "*"), ("ocean_api_test", "*"), ("ocean_validation_test", "*"), ("query_inverse_test", "*")]
 FOAM = [("ocean_simulation_gl_test", "*Foam*:*Jacobian*:*GpuFieldsMatch*:*GpuAndCpu*")]
 
 
 def m(id_, file, what, find, replace, tests):
     return {"id": id_, "file": file, "what": what, "find": find, "replace": replace, "tests": tests}
+
+
+def multi(id_, what, edits, tests):
+    """One bug made in several places at once (a formula with two copies)."""
+    return {"id": id_, "file": " + ".join(sorted({e[0] for e in edits})), "what": what, "edits": edits,
+            "tests": tests}
 
 
 MUTATIONS = [
@@ -58,6 +65,9 @@ MUTATIONS = [
       "/ (2.0 * sigma * sigma));", "/ (sigma * sigma));", SPECTRUM),
     m("jonswap.sigma_2s2_table", "src/sim/spectrum.cpp", "JONSWAP peak width 2 sigma^2 -> sigma^2 (I(gamma) table)",
       "/ (2.0 * sigma * sigma));", "/ (sigma * sigma));", SPECTRUM),
+    multi("jonswap.sigma_2s2_both", "JONSWAP peak width 2 sigma^2 -> sigma^2 in both copies (issue 12's survivor)",
+          [("src/sim/spectrum_evaluator.cpp", "/ (2.0 * sigma * sigma));", "/ (sigma * sigma));"),
+           ("src/sim/spectrum.cpp", "/ (2.0 * sigma * sigma));", "/ (sigma * sigma));")], SPECTRUM),
     m("jonswap.sigma_b", "src/sim/spectrum_internal.hpp", "JONSWAP sigma_b 0.09 -> 0.07",
       "kJonswapSigmaAbove = 0.09;", "kJonswapSigmaAbove = 0.07;", SPECTRUM),
     m("jonswap.sigma_swap", "src/sim/spectrum_evaluator.cpp", "JONSWAP sigma_a/sigma_b sides swapped",

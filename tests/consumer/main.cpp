@@ -96,13 +96,15 @@ void check_gl(const marea::Logger& log) {
     // Not uniform: sky above, water below, waves in the water.
     const auto [lo, hi] = std::minmax_element(px.begin(), px.end());
     check(*hi - *lo > 40, "the image has contrast (" + std::to_string(*lo) + ".." + std::to_string(*hi) + ")");
-    // The bottom row (water) differs from the top row (sky).
-    long top = 0, bottom = 0;
+    // The camera looks at the horizon: the first and last rows (sky and sea,
+    // in whichever order read_rgba8 stores them) differ.
+    long first = 0, last = 0;
     for (int x = 0; x < kW; ++x) {
-      top += px[(static_cast<size_t>(kH - 1) * kW + x) * 4 + 2];  // GL rows go bottom-up
-      bottom += px[static_cast<size_t>(x) * 4 + 2];
+      first += px[static_cast<size_t>(x) * 4 + 2];
+      last += px[(static_cast<size_t>(kH - 1) * kW + x) * 4 + 2];
     }
-    check(top != bottom, "sky and sea differ (blue sums " + std::to_string(top) + " vs " + std::to_string(bottom) + ")");
+    check(first != last, "sky and sea differ (blue sums of the first and last rows " + std::to_string(first) + " vs " +
+                             std::to_string(last) + ")");
     check(glGetError() == GL_NO_ERROR, "no GL error");
   }
 }

@@ -12,7 +12,7 @@ thesis's misprints.
 SPECTRUM = [("spectrum_test", "*"), ("sea_state_test", "*"), ("ocean_presets_test", "*"),
             ("ocean_validation_test", "*"), ("jonswap_shape_test", "*"), ("spreading_width_test", "*")]
 OPTICS = [("optics_test", "*"), ("fresnel_reference_test", "*")]
-OPTICS_GL = [("lake_gl_test", "*"), ("glsl_twins_gl_test", "*")]
+OPTICS_GL = [("glsl_twins_gl_test", "*"), ("lake_gl_test", "*")]  # the twin test first: it is the precise one
 DISPERSION = [("dispersion_test", "*")] + SPECTRUM
 FFT = [("fft_test", "*"), ("ocean_api_test", "*")]
 OCEAN = [("query_test", "*"), ("ocean_api_test", "*"), ("ocean_validation_test", "*"), ("query_inverse_test", "*")]

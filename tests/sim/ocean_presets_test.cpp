@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "marea/ocean_presets.hpp"
 #include "marea/spectrum.hpp"
@@ -64,6 +65,33 @@ TEST(OceanPresets, WindSeaHeightFollowsTheWmoTable) {
     }
     EXPECT_GT(s.hs_m, previous_hs) << "Hs grows with the force";
     previous_hs = s.hs_m;
+  }
+}
+
+TEST(OceanPresets, WindSeasFollowTheShoreProtectionManualGrowthCurves) {
+  // An independent fetch-limited growth law: the Shore Protection Manual
+  // (US Army CERC 1984, Eq. 3-33 to 3-35) in the adjusted wind U_A = 0.71
+  // U10^1.23 (m/s): g Hm0 / U_A^2 = 1.6e-3 (g F / U_A^2)^(1/2) and
+  // g Tp / U_A = 0.2857 (g F / U_A^2)^(1/3), below full development at
+  // g F / U_A^2 = 7.12e4. The presets' fetches were chosen from the WMO
+  // heights; the SPM's curves, fitted to other data, agree within 20 % in Hs
+  // and 11 % in Tp (measured: Hs 0.90/2.97/5.56 m vs 0.75/2.86/6.07 m, Tp
+  // 4.0/7.3/9.7 s vs 4.2/7.9/10.9 s).
+  constexpr double g = 9.81;
+  for (const SeaPreset& p : sea_presets()) {
+    if (p.beaufort < 4) continue;
+    SCOPED_TRACE(p.name);
+    SpectrumDesc wind_only = p.ocean_desc().spectrum;
+    wind_only.swell.enabled = false;
+    const SeaState s = sea_state(wind_only);
+    const double ua = 0.71 * std::pow(p.wind_speed_mps, 1.23);
+    const double x = g * p.fetch_km * 1000 / (ua * ua);
+    ASSERT_LT(x, 7.12e4) << "fetch-limited";
+    const double hs_spm = 1.6e-3 * std::sqrt(x) * ua * ua / g;
+    const double tp_spm = 0.2857 * std::cbrt(x) * ua / g;
+    std::printf("  %s: Hs %.2f m (SPM %.2f), Tp %.2f s (SPM %.2f)\n", p.name, s.hs_m, hs_spm, s.peak_period_s, tp_spm);
+    EXPECT_NEAR(s.hs_m / hs_spm, 1.0, 0.25);
+    EXPECT_NEAR(s.peak_period_s / tp_spm, 1.0, 0.15);
   }
 }
 

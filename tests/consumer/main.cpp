@@ -11,6 +11,7 @@
 #include <epoxy/gl.h>
 
 #include <marea/gl/camera.hpp>
+#include <marea/gl/frame.hpp>
 #include <marea/gl/ocean_renderer.hpp>
 #include <marea/gl/ocean_simulation.hpp>
 #include <marea/gl/program.hpp>
@@ -90,7 +91,8 @@ void check_gl(const marea::Logger& log) {
     sim.update(10.0);
     target->bind();
     const auto camera = marea::gl::Camera::look_at({0.0f, 6.0f, 0.0f}, {60.0f, 0.0f, -40.0f});
-    renderer.render(camera, {}, sim, 10.0, kW, kH);
+    // A frame of its own: the whole target, colour and depth cleared.
+    renderer.render(camera, {}, sim, 10.0, {.viewport = {0, 0, kW, kH}, .clear = marea::gl::ClearMode::all});
     const std::vector<uint8_t> px = target->read_rgba8();
     check(px.size() == size_t{kW} * kH * 4, "read back " + std::to_string(px.size()) + " bytes");
     // Not uniform: sky above, water below, waves in the water.

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(marea_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(marea 0.1 REQUIRED)
+find_package(marea 0.1 REQUIRED COMPONENTS sim gl)
 add_executable(consumer main.cpp)
 # GL entry points (and EGL's, for the consumer's own context) come from
 # libepoxy, which marea::gl's installed config already finds.

@@ -1,9 +1,9 @@
 // Uses the installed marea through its public headers only, for real: the
 // simulation core (Ocean, spectrum: create, update, query) and marea::gl (an
 // ocean rendered headless into the consumer's own framebuffer). The GL
-// context is the consumer's own business -- marea never creates one and
-// src/platform is not installed -- so a minimal surfaceless EGL context is
-// made here, as any embedding application would.
+// context is the consumer's own business -- marea::gl never creates one --
+// so a minimal surfaceless EGL context is made here, as an engine with its
+// own context would (the optional marea::platform component is not used).
 //
 // Exit 0 when every check passes; 1 when a check fails; 77 only when no
 // EGL/GL 4.5 context can be made at all (the sim checks still ran).

@@ -12,7 +12,7 @@
 //     std::fprintf(stderr, "[%s] %s: %s\n", marea::to_string(m.level),
 //                  std::string(m.id).c_str(), std::string(m.text).c_str());
 //   }};
-//   marea::Ocean ocean(desc, log);   // components keep a copy of the Logger
+//   auto ocean = marea::Ocean::create(desc, log);   // components keep a copy of the Logger
 //
 // Thread safety: a Logger may be called from several threads at once (the
 // FFT worker pool, for instance); the callback must tolerate that.

@@ -5,9 +5,10 @@
 // that return a Result also log the same Error through their Logger.
 //
 // Usage:
-//   marea::Result<marea::SpectrumDesc> r = marea::validate(desc);
+//   marea::Result<marea::Ocean> r = marea::Ocean::create(desc, log);
 //   if (!r) { show(r.error().message); return; }
-//   use(*r);
+//   r->update(t);                                   // the value, once checked
+//   marea::Result<void> ok = marea::validate(desc.spectrum);  // success or an Error
 #pragma once
 
 #include <cassert>

@@ -2,7 +2,7 @@
 // the lake (a bowl below the water, a sandy shore, grassy slopes rising into
 // rocky hills), with bilinear height and normal queries in world metres.
 //
-// What it is for: the lake scene's terrain mesh (marea/gl/terrain.hpp builds
+// What it is for: the lake scene's terrain mesh (marea/gl/scene.hpp, LakeScene, builds
 // its vertex buffer and a height texture from it), the lake's water depth
 // (depth-darkened refraction), and simulation queries (is this point wet?).
 //

@@ -67,16 +67,32 @@ void check_sim(const marea::Logger& log) {
   check(rms > 0.05 && rms < 5.0, "RMS queried height " + std::to_string(rms) + " m");
 }
 
-// A surfaceless EGL display and a GL 4.5 core context, made current.
-bool make_context() {
+// A surfaceless EGL display and a GL 4.5 core context, made current; the
+// consumer owns them and releases them at the end (release_context), as an
+// application must: marea never creates or destroys a context.
+struct EglContext {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+};
+
+bool make_context(EglContext& out) {
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   EGLDisplay d = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
                              : eglGetDisplay(EGL_DEFAULT_DISPLAY);
   if (d == EGL_NO_DISPLAY || !eglInitialize(d, nullptr, nullptr) || !eglBindAPI(EGL_OPENGL_API)) return false;
+  out.display = d;
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext c = eglCreateContext(d, nullptr, EGL_NO_CONTEXT, attribs);
-  return c != EGL_NO_CONTEXT && eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c);
+  out.context = eglCreateContext(d, nullptr, EGL_NO_CONTEXT, attribs);
+  return out.context != EGL_NO_CONTEXT && eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, out.context);
+}
+
+void release_context(EglContext& c) {
+  if (c.display == EGL_NO_DISPLAY) return;
+  eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  if (c.context != EGL_NO_CONTEXT) eglDestroyContext(c.display, c.context);
+  eglTerminate(c.display);
+  c = {};
 }
 
 void check_gl(const marea::Logger& log) {
@@ -123,11 +139,14 @@ int main() {
   });
   std::printf("marea %s\n", marea::version_string());
   check_sim(log);
-  if (!make_context()) {
+  EglContext egl;
+  if (!make_context(egl)) {
+    release_context(egl);
     std::printf("no EGL/GL 4.5 context: marea::gl not exercised\n");
     return failures ? 1 : 77;
   }
-  check_gl(log);
+  check_gl(log);  // every marea GL object is gone when it returns
+  release_context(egl);
   check(errors == 0, "no errors logged");
   return failures ? 1 : 0;
 }

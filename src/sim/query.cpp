@@ -204,18 +204,20 @@ SurfaceSample query_one(const Ocean::Impl& o, double x, double z, const QueryOpt
   return out;
 }
 
-// Height only. The first iteration is Newton's (displacement and its
-// gradient at x0 = x); after it Broyden's update (Broyden 1965, the "good"
-// rank-one update of the 2x2 Jacobian from the last step and the change of
-// the residual) keeps the convergence superlinear while each iteration
-// samples only the displacement, two fields instead of five. Where a step
-// does not reduce the residual (near folds), the full query takes over.
+// Height only. Broyden's method (Broyden 1965, the "good" rank-one update
+// of the 2x2 Jacobian from the last step and the change of the residual),
+// started from the identity -- so the first step is the fixed-point step
+// x0 = x - D(x) -- converges superlinearly while every iteration samples
+// only the displacement, two fields instead of Newton's five (measured:
+// faster than starting from the synthesised gradient, bench/query_bench).
+// Where a step does not reduce the residual (near folds), the full query
+// takes over.
 double height_one(const Ocean::Impl& o, double x, double z, const QueryOptions& q) {
   const Cascades cs = cascades_of(o, q);
   const double tolerance = tolerance_of(q);
-  const Sum s = sample_all(cs, x, z, kDisplacement);
-  // J = [[a, b], [c, d]]: d(residual)/d(x0, z0).
-  double a = 1.0 + s.dxx, b = s.dxz, c = s.dxz, d = 1.0 + s.dzz;
+  const Sum s = sample_all(cs, x, z, kOffset);
+  // J = [[a, b], [c, d]]: d(residual)/d(x0, z0), first the identity.
+  double a = 1.0, b = 0.0, c = 0.0, d = 1.0;
   double x0 = x, z0 = z, rx = s.dx, rz = s.dz;
   double r = std::hypot(rx, rz);
   for (int it = 0; r > tolerance; ++it) {

@@ -1,9 +1,11 @@
-// The lake's fragment stage (R14, R15, R18): samplerCube lookups of the
-// reflection and the refraction, mixed by the Fresnel term, with animated
+// The lake's fragment stage (R14, R15, R18): the reflection technique's
+// lookups of the reflection and the refraction (shaders/reflection/),
+// mixed by the Fresnel term, with animated
 // ripple normals, a sun glint, and Beer-Lambert depth darkening of what is
 // seen through the water.
 #include "common/optics.glsl"
 #include "common/tonemap.glsl"
+#include "reflection/technique.glsl"
 #include "ripples.glsl"
 in vec3 v_world;
 in vec3 v_incident;
@@ -16,11 +18,6 @@ uniform vec3 u_eye;
 uniform float u_ior = 1.333;
 uniform int u_fresnel_exact = 0;
 uniform float u_water_level = 0.0;
-uniform samplerCube u_reflection;    // linear radiance, kcd/m^2 (times u_reflection_scale)
-uniform samplerCube u_refraction;
-uniform float u_reflection_scale = 1.0;
-uniform int u_refraction_parallax = 0;  // 1: u_refraction was captured at u_refraction_origin
-uniform vec3 u_refraction_origin;
 uniform sampler2D u_heightmap;       // terrain height, m, over the square below
 uniform vec4 u_heightmap_rect;       // x0, z0, 1/size_x, 1/size_z
 uniform vec3 u_extinction;           // 1/m, per channel (absorption + scattering)
@@ -52,7 +49,7 @@ void main() {
   }
   // Reflection: keep the ray above the plane (a rippled normal can send it below).
   if (above) r.y = max(r.y, 0.003);
-  vec3 l_reflect = texture(u_reflection, normalize(r)).rgb * u_reflection_scale;
+  vec3 l_reflect = reflection_radiance(v_world, normalize(r), 0.0);
 
   // Refraction: what lies at the end of t, darkened by the water it crosses.
   vec3 l_refract = vec3(0.0);
@@ -64,14 +61,12 @@ void main() {
     // The sun's light reaches the bed along its own refracted direction.
     float sin_s = sqrt(max(1.0 - u_sun_dir.y * u_sun_dir.y, 0.0)) / u_ior;
     float path_down = depth / sqrt(max(1.0 - sin_s * sin_s, 0.05));
-    vec3 dir = t;
-    if (u_refraction_parallax != 0) dir = (v_world + t * path_up) - u_refraction_origin;
-    vec3 bed = texture(u_refraction, normalize(dir)).rgb * u_reflection_scale;
+    vec3 bed = refraction_radiance(v_world, normalize(t), path_up);
     vec3 trans_up = exp(-u_extinction * path_up);
     vec3 trans = exp(-u_extinction * (path_up + path_down));
     l_refract = bed * trans + u_water_radiance * (1.0 - trans_up);
   } else if (!above) {
-    l_refract = texture(u_reflection, normalize(t)).rgb * u_reflection_scale;
+    l_refract = reflection_radiance(v_world, normalize(t), 0.0);
   }
 
   // Sun glint: normalised Blinn-Phong lobe whose width follows the slope

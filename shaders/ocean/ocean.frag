@@ -9,6 +9,7 @@
 #include "../common/tonemap.glsl"
 #include "../common/lighting.glsl"
 #include "../common/noise.glsl"
+#include "../reflection/technique.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -23,8 +24,6 @@ uniform float u_subsurface = 1.0;  // strength of the light through crests
 uniform float u_sub_mss = 0.0;     // Cox & Munk slope variance below the finest cascade
 uniform float u_hs = 1.0;          // significant wave height of the cascades, m
 uniform vec3 u_sky_irradiance;     // sky irradiance on a horizontal surface, klux
-uniform float u_sky_face = 128.0;  // texels per face of u_sky's level 0
-uniform float u_sky_lods = 7.0;    // its last mip
 uniform float u_foam_intensity = 1.0;
 uniform float u_foam_albedo = 0.75;
 uniform float u_foam_threshold = 0.62;  // summed Jacobian below which crests break
@@ -94,14 +93,12 @@ void main() {
   float fresnel = fresnel_term(ndv, 1.0, u_ior, u_fresnel_exact);
 
   // Sky reflection along the reflected ray, blurred by the unresolved
-  // roughness: the lobe's cone is ~2 alpha wide after reflection; a level-0
-  // texel spans (pi / 2) / face radians.
+  // roughness (the reflection technique picks the matching blur).
   vec3 l_sky = vec3(0.0);
   if (on(2)) {
     vec3 r = reflect(-v, n);
     r.y = max(r.y, 0.01);  // a ray into the sea would see another wave's sky
-    float lod = clamp(log2(2.0 * alpha * u_sky_face / 1.5708), 0.0, u_sky_lods);
-    l_sky = textureLod(u_sky, normalize(r), lod).rgb;
+    l_sky = reflection_radiance(world, normalize(r), alpha);
   }
 
   // The sun: Cook-Torrance with the Beckmann distribution whose variance is

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "gl_state.hpp"
@@ -15,7 +17,22 @@ namespace marea::gl {
 struct LakeSurface::Impl {
   GlObject vbo, ibo, vao;
   GLsizei indices = 0;
-  Program program;
+  // One program per reflection module linked in (switching techniques back
+  // and forth compiles each once); `current` is the one draw() uses.
+  std::map<std::string, Program> programs;
+  std::string current;
+  ShaderLibrary shaders;
+  Logger log;
+
+  const Program& program_for(const std::string& module) {
+    auto it = programs.find(module);
+    if (it == programs.end())
+      it = programs
+               .emplace(module, Program::build({.name = "lake", .stages = {"lake/lake.vert", "lake/lake.frag"}, .defines = {}}, {module}, shaders, log))
+               .first;
+    current = module;
+    return it->second;
+  }
 };
 
 LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
@@ -45,17 +62,20 @@ LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const 
   glVertexArrayVertexBuffer(s.vao.id(), 0, s.vbo.id(), 0, sizeof(glm::vec3));
   glVertexArrayElementBuffer(s.vao.id(), s.ibo.id());
   detail::vertex_attribute(s.vao.id(), 0, 3, 0);
-  s.program =
-      Program::build({.name = "lake", .stages = {"lake/lake.vert", "lake/lake.frag"}, .defines = {}}, shaders, log);
+  s.shaders = shaders;
+  s.log = log;
+  s.program_for(desc.reflection_module);
 }
+
+void LakeSurface::use_reflection_module(const std::string& module) { impl_->program_for(module); }
 
 LakeSurface::~LakeSurface() = default;
 LakeSurface::LakeSurface(LakeSurface&&) noexcept = default;
 LakeSurface& LakeSurface::operator=(LakeSurface&&) noexcept = default;
 
-void LakeSurface::draw(const LakeDrawParams& p) const {
-  const Impl& s = *impl_;
-  const Program& prog = s.program;
+void LakeSurface::draw(const LakeDrawParams& p) {
+  Impl& s = *impl_;
+  const Program& prog = s.program_for(p.reflection ? p.reflection->fragment_module() : s.current);
   prog.use();
   prog.set("u_view_proj", p.view_proj);
   prog.set("u_eye", p.eye);
@@ -67,16 +87,9 @@ void LakeSurface::draw(const LakeDrawParams& p) const {
   // Ripple phases need seconds modulo a long period in float: 2^-10 s
   // resolution up to ~4.6 h is plenty; wrap at an hour.
   prog.set("u_time", static_cast<float>(std::fmod(p.time_s, 3600.0)));
-  const unsigned refl = p.reflection ? p.reflection->cubemap() : 0;
-  const unsigned refr = p.reflection ? p.reflection->refraction_cubemap() : 0;
-  prog.set_texture("u_reflection", 0, GL_TEXTURE_CUBE_MAP, refl);
-  prog.set_texture("u_refraction", 1, GL_TEXTURE_CUBE_MAP, refr);
-  prog.set_texture("u_heightmap", 2, GL_TEXTURE_2D, p.heightmap);
+  prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap);
   prog.set("u_heightmap_rect", p.heightmap_rect);
-  prog.set("u_reflection_scale", p.reflection ? p.reflection->radiance_scale() : 1.0f);
-  const auto origin = p.reflection ? p.reflection->refraction_origin() : std::nullopt;
-  prog.set("u_refraction_parallax", origin ? 1 : 0);
-  prog.set("u_refraction_origin", origin.value_or(glm::vec3(0)));
+  if (p.reflection) p.reflection->bind(prog, 1);
   prog.set("u_extinction", p.extinction_per_m);
   prog.set("u_water_radiance", p.water_radiance);
   prog.set("u_sun_dir", p.sun_dir);
@@ -92,7 +105,13 @@ void LakeSurface::draw(const LakeDrawParams& p) const {
   glBindVertexArray(0);
 }
 
-bool LakeSurface::reload_if_changed() { return impl_->program.reload_if_changed(); }
-bool LakeSurface::ok() const { return impl_->program.ok(); }
+bool LakeSurface::reload_if_changed() {
+  bool any = false;
+  for (auto& [module, program] : impl_->programs) any = program.reload_if_changed() || any;
+  return any;
+}
+bool LakeSurface::ok() const {
+  return std::all_of(impl_->programs.begin(), impl_->programs.end(), [](const auto& p) { return p.second.ok(); });
+}
 
 }  // namespace marea::gl

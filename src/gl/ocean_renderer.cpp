@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -17,10 +18,10 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/ocean_mesh.hpp"
+#include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
 #include "marea/spectrum.hpp"
-#include "ocean_reflection_probe.hpp"
 #include "ocean_renderer_sky.hpp"
 
 namespace marea::gl {
@@ -39,20 +40,36 @@ struct OceanRenderer::Impl {
   Sky sky;
   OceanSky ocean_sky;
   OceanMeshBuffers mesh;
-  Program program;
+  ShaderLibrary shaders;
+  // One program per reflection module linked in (marea/gl/reflection.hpp).
+  std::map<std::string, Program> programs;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
   SceneHook hook;
-  OceanReflectionProbe probe;
+  // Reflection techniques: the ocean's sky as it is; with a scene hook, a
+  // mipmapped mirrored-eye capture of sky and scene; or the caller's.
+  StaticEnvironment sky_reflection;
+  std::unique_ptr<DynamicCubemap> scene_reflection;
+  std::shared_ptr<ReflectionTechnique> injected;
+  const ReflectionTechnique* last_technique = nullptr;
 
-  Impl(const ShaderLibrary& shaders, const Logger& l, const OceanSceneDesc& d)
+  Impl(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
         desc(sanitize(d, l)),
-        sky(shaders, l, desc.sky_face_size),
-        ocean_sky(shaders, l, desc.sky_face_size),
-        mesh(desc.mesh) {
-    program = Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}},
-                             shaders, l);
+        sky(library, l, desc.sky_face_size),
+        ocean_sky(library, l, desc.sky_face_size),
+        mesh(desc.mesh),
+        shaders(library) {
+    program_for(StaticEnvironment::module_path());
+  }
+
+  const Program& program_for(const std::string& module) {
+    auto it = programs.find(module);
+    if (it == programs.end())
+      it = programs
+               .emplace(module, Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}}, {module}, shaders, log))
+               .first;
+    return it->second;
   }
 
   static OceanSceneDesc sanitize(OceanSceneDesc d, const Logger& l) {
@@ -91,13 +108,27 @@ bool OceanRenderer::reload_shaders_if_changed() {
   bool any = impl_->sky.reload_if_changed();
   if (any) impl_->ocean_sky.invalidate();
   if (impl_->ocean_sky.reload_if_changed()) any = true;
-  if (impl_->program.reload_if_changed()) any = true;
+  for (auto& [module, program] : impl_->programs) any = program.reload_if_changed() || any;
+  if (any) {
+    if (impl_->scene_reflection) impl_->scene_reflection->invalidate();
+    if (impl_->injected) impl_->injected->invalidate();
+  }
   return any;
 }
 
 void OceanRenderer::set_scene_hook(SceneHook hook) { impl_->hook = std::move(hook); }
 
-bool OceanRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->ocean_sky.ok() && impl_->program.ok(); }
+void OceanRenderer::set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique) {
+  impl_->injected = std::move(technique);
+  if (impl_->injected) impl_->program_for(impl_->injected->fragment_module());
+}
+
+const ReflectionTechnique* OceanRenderer::reflection_technique() const { return impl_->last_technique; }
+
+bool OceanRenderer::shaders_ok() const {
+  return impl_->sky.ok() && impl_->ocean_sky.ok() &&
+         std::all_of(impl_->programs.begin(), impl_->programs.end(), [](const auto& p) { return p.second.ok(); });
+}
 
 glm::mat4 OceanRenderer::projection(const Camera& camera, float aspect, const DepthConvention& depth) {
   const float near_m = std::isfinite(camera.near_m) ? std::clamp(camera.near_m, 1e-3f, 100.0f) : 0.1f;
@@ -188,12 +219,54 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
   const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
 
-  // The caller's scene in the reflection: a mirrored-eye capture over the
-  // sky, used for the reflection lookups in place of the sky cube map.
-  const bool probe = static_cast<bool>(s.hook);
-  if (probe)
-    s.probe.capture(s.sky, s.ocean_sky.cubemap(), s.ocean_sky.face_size(), eye, st.exposure * kBaseExposure, s.hook);
-  const unsigned reflection_cube = probe ? s.probe.cubemap() : s.ocean_sky.cubemap();
+  // Reflection: the ocean sees only the technique. Built in: the sky as it
+  // is, or with a scene hook a mirrored-eye capture of the sky and the
+  // caller's scene above the water (exact for a flat sea; its mips blur it
+  // as the sky's do), every frame.
+  const float exposure = st.exposure * kBaseExposure;
+  ReflectionTechnique* technique = &s.sky_reflection;
+  s.sky_reflection.set(s.ocean_sky.cubemap(), 1.0f, s.ocean_sky.face_size(), s.ocean_sky.mip_levels());
+  if (s.injected) {
+    technique = s.injected.get();
+  } else if (s.hook) {
+    if (!s.scene_reflection || s.scene_reflection->face_size() != s.ocean_sky.face_size())
+      s.scene_reflection = std::make_unique<DynamicCubemap>(DynamicCubemapDesc{.face_size = s.ocean_sky.face_size(),
+                                                                               .update_every = 1,
+                                                                               .mipmaps = true,
+                                                                               .refraction = false,
+                                                                               .far_m = 20000.0f});
+    technique = s.scene_reflection.get();
+  }
+  if (technique != &s.sky_reflection) {
+    // What a capture sees: the ocean's sky (linear radiance, no disc: the
+    // sun is the shader's lobe), then the caller's scene.
+    ReflectionContext ctx;
+    ctx.view = view;
+    ctx.viewport = vp;
+    ctx.water_level_m = 0.0f;
+    ctx.frame = s.frame;
+    ctx.exposure = exposure;
+    ctx.draw_scene = [&](const ScenePassRequest& request) {
+      s.sky.draw(request.view, request.projection,
+                 {.environment = s.ocean_sky.cubemap(),
+                  .environment_scale = 1.0f,
+                  .sun_disc = false,
+                  .display = false,
+                  .exposure = exposure});
+      if (s.hook) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_CLIP_DISTANCE0);
+        s.hook(request);
+        glDisable(GL_CLIP_DISTANCE0);
+      }
+      detail::set_internal_pass_state();
+    };
+    technique->update(ctx);
+    detail::set_internal_pass_state();
+  }
+  s.last_technique = technique;
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass (the sky captures above restored the binding); clear only if asked.
@@ -203,7 +276,6 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
   glDepthMask(GL_TRUE);
   const glm::mat4& proj = view.projection;
-  const float exposure = st.exposure * kBaseExposure;
   if (st.draw_sky)
     s.sky.draw(view.view, proj,
                {.environment = s.ocean_sky.cubemap(),
@@ -226,7 +298,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   stats.outer_extent_m = layout.outer_half_extent_m;
 
   // Per-frame uniforms.
-  const Program& p = s.program;
+  const Program& p = s.program_for(technique->fragment_module());
   p.use();
   // Camera-relative: positions arrive as P - eye, so the view's own
   // translation cancels (exactly zero for a view built from `eye`).
@@ -270,9 +342,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement().id());
   p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam().id());
-  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, reflection_cube);
-  p.set("u_sky_face", static_cast<float>(s.ocean_sky.face_size()));
-  p.set("u_sky_lods", static_cast<float>(s.ocean_sky.mip_levels() - 1));
+  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
+  technique->bind(p, 3);
   p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
   p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
   p.set("u_sun_dir", glm::vec3(sun_dir));

@@ -28,9 +28,6 @@ OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_siz
   face_size_ = std::clamp(face_size, 16, 1024);
   levels_ = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(face_size_))));
   cubemap_ = detail::make_float_cubemap(face_size_, levels_);
-  GLuint id = 0;
-  glCreateFramebuffers(1, &id);
-  fbo_ = GlObject(id, GlObjectKind::framebuffer);
   vao_ = detail::make_vertex_array();
   program_ = Program::build(
       {.name = "ocean_sky", .stages = {"sky/fullscreen.vert", "ocean/sky_capture.frag"}, .defines = {}}, shaders, log);
@@ -48,26 +45,20 @@ bool OceanSky::update(const Sky& sky, float overcast, bool force) {
   const double lz = 9.0 * e / (7.0 * kPi);
   overcast_irradiance_ = glm::dvec3(kOvercastTint) * e;
 
-  detail::FramebufferScope keep;
   const GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-  glViewport(0, 0, face_size_, face_size_);
   program_.use();
   program_.set_texture("u_clear", 0, GL_TEXTURE_CUBE_MAP, sky.cubemap());
   program_.set("u_overcast", overcast);
   program_.set("u_overcast_zenith", static_cast<float>(lz));
   program_.set("u_overcast_tint", kOvercastTint);
-  const auto views = detail::cube_face_views(glm::vec3(0));
-  const glm::mat4 proj = detail::cube_face_projection(0.1f, 10.0f);
   glBindVertexArray(vao_.id());
-  for (int face = 0; face < 6; ++face) {
-    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, cubemap_.id(), 0, face);
-    program_.set("u_inv_view_proj", glm::inverse(proj * views[static_cast<size_t>(face)]));
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
+  capture_.render({.cubemap = cubemap_.id(), .face_size = face_size_, .mip_levels = levels_},
+                  [&](const CubeFace& face) {
+                    program_.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
+                    glDrawArrays(GL_TRIANGLES, 0, 3);
+                  });
   glBindVertexArray(0);
-  glGenerateTextureMipmap(cubemap_.id());
   if (depth) glEnable(GL_DEPTH_TEST);
   return true;
 }

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "marea/gl/cube_capture.hpp"
 #include "marea/gl/gl_object.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/sky.hpp"
@@ -34,7 +35,8 @@ class OceanSky {
  private:
   Logger log_;
   int face_size_ = 128, levels_ = 1;
-  GlObject cubemap_, fbo_, vao_;
+  GlObject cubemap_, vao_;
+  CubeCapture capture_;
   Program program_;
   bool valid_ = false;
   float overcast_ = -1;

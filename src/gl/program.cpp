@@ -63,7 +63,7 @@ std::string program_info_log(GLuint program) {
 
 // The stage list must make one valid program: one .comp, or a .vert with
 // optional .geom and .frag, each at most once.
-Result<std::vector<ShaderStage>> check_stages(const ProgramDesc& desc) {
+Result<std::vector<ShaderStage>> check_stages(const ProgramDesc& desc, const std::vector<std::string>& modules) {
   const std::string who = display_name(desc);
   if (desc.stages.empty()) return Error{"shader.bad_stages", who + ": no stage files given"};
   std::vector<ShaderStage> stages;
@@ -86,6 +86,15 @@ Result<std::vector<ShaderStage>> check_stages(const ProgramDesc& desc) {
     return Error{"shader.bad_stages", who + ": a compute stage cannot be combined with other stages"};
   if (!contains(ShaderStage::compute) && !contains(ShaderStage::vertex))
     return Error{"shader.bad_stages", who + ": a draw program needs a vertex stage (.vert)"};
+  // Modules: more compilation units of a stage the program has (GLSL links
+  // several shader objects of one stage; exactly one of them has main()).
+  for (const std::string& path : modules) {
+    auto stage = stage_from_path(path);
+    if (!stage || *stage == ShaderStage::compute || !contains(*stage))
+      return Error{"shader.bad_stages", who + ": module '" + path +
+                                            "' must be a .vert, .geom or .frag of a stage the program has"};
+    stages.push_back(*stage);
+  }
   return stages;
 }
 
@@ -136,12 +145,15 @@ struct Built {
 // Builds `desc` from `library` without any fallback. Records in `stamps` every
 // file looked at, found or not, for hot reload. Logs nothing but the
 // compile logs of stages that did compile; the caller logs the error.
-Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, const Logger& log, Stamps& stamps) {
+Result<Built> try_build(const ProgramDesc& desc, const std::vector<std::string>& modules, const ShaderLibrary& library,
+                        const Logger& log, Stamps& stamps) {
   const std::string who = display_name(desc);
   stamps.clear();
   std::map<std::string, std::optional<std::filesystem::file_time_type>> read_mtimes;
   std::vector<std::string> touched;
-  for (const std::string& path : desc.stages) touched.push_back(path);
+  std::vector<std::string> files = desc.stages;  // stages, then modules, in the order check_stages() gives
+  files.insert(files.end(), modules.begin(), modules.end());
+  for (const std::string& path : files) touched.push_back(path);
   // Whatever happens below, the stamps say what to watch.
   struct StampOnExit {
     Stamps& out;
@@ -158,7 +170,7 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
     }
   } stamp_on_exit{stamps, touched, read_mtimes, library};
 
-  auto stages = check_stages(desc);
+  auto stages = check_stages(desc, modules);
   if (!stages) return stages.error();
 
   detail::SourceReader reader{.exists = [&](const std::string& p) { return library.exists(p); },
@@ -176,8 +188,8 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
   const MuteCompilerDebugOutput mute;
   std::vector<GlObject> shaders;
   std::vector<Error> failures;  // one per failing stage, in stage order
-  for (size_t i = 0; i < desc.stages.size(); ++i) {
-    auto source = detail::assemble_glsl(desc.stages[i], desc.defines, reader, &touched);
+  for (size_t i = 0; i < files.size(); ++i) {
+    auto source = detail::assemble_glsl(files[i], desc.defines, reader, &touched);
     if (!source) {
       failures.push_back(source.error());
       continue;
@@ -208,10 +220,10 @@ Result<Built> try_build(const ProgramDesc& desc, const ShaderLibrary& library, c
   glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
   const std::string link_log = program_info_log(program.id());
   if (linked != GL_TRUE) {
-    std::string files;
-    for (const std::string& s : desc.stages) files += (files.empty() ? "" : ", ") + s;
+    std::string names;
+    for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
     return Error{"shader.link_failed",
-                 who + " (" + files + ") does not link:\n" + (link_log.empty() ? "(no log)" : link_log)};
+                 who + " (" + names + ") does not link:\n" + (link_log.empty() ? "(no log)" : link_log)};
   }
   if (!link_log.empty()) log.info("shader.compile_log", who + ": linked with:\n" + link_log);
   return Built{std::move(program), (*stages)[0] == ShaderStage::compute};
@@ -225,14 +237,16 @@ bool changed(const Stamps& stamps, const ShaderLibrary& library) {
 }  // namespace
 
 Program detail::ProgramBuilder::build(const ProgramDesc& desc, const ShaderLibrary& library,
-                                      const ShaderLibrary& fallback_library, const Logger& log) {
+                                      const ShaderLibrary& fallback_library, const Logger& log,
+                                      const std::vector<std::string>& modules) {
   Program p;
   p.impl_ = std::make_unique<detail::ProgramState>();
   p.impl_->desc = desc;
+  p.impl_->modules = modules;
   p.impl_->library = library;
   p.impl_->log = log;
   detail::ProgramState& impl = *p.impl_;
-  auto built = try_build(desc, library, log, impl.watched);
+  auto built = try_build(desc, modules, library, log, impl.watched);
   if (built) {
     impl.program = std::move(built->program);
     impl.compute = built->compute;
@@ -244,7 +258,7 @@ Program detail::ProgramBuilder::build(const ProgramDesc& desc, const ShaderLibra
   impl.last_error = built.error();
   impl.compute = wants_compute(desc);
   Stamps ignored;
-  auto fallback = try_build(impl.compute ? kComputeFallback : kDrawFallback, fallback_library, log, ignored);
+  auto fallback = try_build(impl.compute ? kComputeFallback : kDrawFallback, {}, fallback_library, log, ignored);
   if (fallback) {
     impl.program = std::move(fallback->program);
     log.warning("shader.fallback_used",
@@ -261,6 +275,11 @@ Program detail::ProgramBuilder::build(const ProgramDesc& desc, const ShaderLibra
 Program Program::build(const ProgramDesc& desc, const ShaderLibrary& library, const Logger& log) {
   // The fallback comes from the embedded table only: an override dir cannot break it.
   return detail::ProgramBuilder::build(desc, library, ShaderLibrary(), log);
+}
+
+Program Program::build(const ProgramDesc& desc, const std::vector<std::string>& modules, const ShaderLibrary& library,
+                       const Logger& log) {
+  return detail::ProgramBuilder::build(desc, library, ShaderLibrary(), log, modules);
 }
 
 Program::Program() = default;
@@ -286,7 +305,7 @@ bool Program::reload_if_changed() {
   if (!impl_ || !changed(impl_->watched, impl_->library)) return false;
   detail::ProgramState& impl = *impl_;
   const std::string who = display_name(impl.desc);
-  auto built = try_build(impl.desc, impl.library, impl.log, impl.watched);
+  auto built = try_build(impl.desc, impl.modules, impl.library, impl.log, impl.watched);
   if (!built) {
     impl.log.error(built.error().id, built.error().message);
     impl.log.error("shader.reload_failed", who + ": reload failed (" + built.error().id + "); keeping " +

@@ -16,6 +16,7 @@ namespace marea::gl::detail {
 
 struct ProgramState {
   ProgramDesc desc;
+  std::vector<std::string> modules;  // Program::build's extra compilation units
   ShaderLibrary library;  // a copy: the override dir as it was at build time
   Logger log;
   GlObject program;  // the good program, or the fallback; empty when even the fallback failed
@@ -71,7 +72,7 @@ struct ProgramBuilder {
   // Program::build with the fallback taken from `fallback_library` instead
   // of the embedded-only library: lets a test break the fallback on purpose.
   static Program build(const ProgramDesc& desc, const ShaderLibrary& library, const ShaderLibrary& fallback_library,
-                       const Logger& log);
+                       const Logger& log, const std::vector<std::string>& modules = {});
 };
 
 }  // namespace marea::gl::detail

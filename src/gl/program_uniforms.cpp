@@ -178,8 +178,9 @@ void warn_once(detail::ProgramState& impl, std::string_view what, std::string_vi
 
 // The cached uniform, or nullptr (warned once) when the program has no such
 // active uniform or its type does not take a `k` value.
-const detail::ProgramState::Uniform* find(detail::ProgramState* impl, std::string_view name, Kind k) {
-  if (!impl || !impl->program) return nullptr;
+// The cache entry for `name`, queried on first use (location -1: no such
+// active uniform). Warns about nothing.
+const detail::ProgramState::Uniform& lookup(detail::ProgramState* impl, std::string_view name) {
   auto it = impl->uniforms.find(name);
   if (it == impl->uniforms.end()) {
     const std::string n(name);
@@ -194,7 +195,12 @@ const detail::ProgramState::Uniform* find(detail::ProgramState* impl, std::strin
     }
     it = impl->uniforms.emplace(n, u).first;
   }
-  const detail::ProgramState::Uniform& u = it->second;
+  return it->second;
+}
+
+const detail::ProgramState::Uniform* find(detail::ProgramState* impl, std::string_view name, Kind k) {
+  if (!impl || !impl->program) return nullptr;
+  const detail::ProgramState::Uniform& u = lookup(impl, name);
   if (u.location < 0) {
     // The fallback lacks the real program's uniforms by design: not worth a warning.
     warn_once(*impl, "shader.unknown_uniform", name, impl->ok ? LogLevel::warning : LogLevel::debug,
@@ -364,6 +370,10 @@ int copy_uniform_values(unsigned from, unsigned to, const std::vector<std::strin
 }
 
 }  // namespace detail
+
+bool Program::has_uniform(std::string_view name) const {
+  return impl_ && impl_->program && lookup(impl_.get(), name).location >= 0;
+}
 
 void Program::set(std::string_view name, int v) const {
   if (const auto* u = find(impl_.get(), name, Kind::int1)) glProgramUniform1i(impl_->program.id(), u->location, v);

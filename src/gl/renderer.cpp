@@ -42,6 +42,8 @@ struct LakeRenderer::Impl {
   LakeSurface lake;
   StaticEnvironment static_env;
   DynamicCubemap dynamic;
+  std::shared_ptr<ReflectionTechnique> injected;
+  const ReflectionTechnique* last_technique = nullptr;
   std::optional<Texture> user_env;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
@@ -59,7 +61,10 @@ struct LakeRenderer::Impl {
                             .hill_height_m = 70.0f,
                             .seed = d.seed},
               SceneObjectsDesc{.posts = d.objects, .rock = d.objects, .buoy = d.objects}),
-        lake(shaders, l, LakeSurfaceDesc{.half_extent_m = 1.7f * d.lake_radius_m, .grid = 96}),
+        lake(shaders, l,
+             LakeSurfaceDesc{.half_extent_m = 1.7f * d.lake_radius_m,
+                             .grid = 96,
+                             .reflection_module = DynamicCubemap::module_path()}),
         dynamic(d.reflection_face_size, 1) {}
 
   // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
@@ -105,18 +110,32 @@ void LakeRenderer::clear_environment() {
   impl_->dynamic.invalidate();
 }
 bool LakeRenderer::has_user_environment() const { return impl_->user_env.has_value(); }
-void LakeRenderer::invalidate_reflection() { impl_->dynamic.invalidate(); }
+void LakeRenderer::invalidate_reflection() {
+  impl_->dynamic.invalidate();
+  if (impl_->injected) impl_->injected->invalidate();
+}
+
+void LakeRenderer::set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique) {
+  impl_->injected = std::move(technique);
+  if (impl_->injected) impl_->lake.use_reflection_module(impl_->injected->fragment_module());
+}
+
+const ReflectionTechnique* LakeRenderer::reflection_technique() const { return impl_->last_technique; }
 
 void LakeRenderer::set_scene_hook(SceneHook hook) {
   impl_->user_hook = std::move(hook);
   impl_->dynamic.invalidate();
+  if (impl_->injected) impl_->injected->invalidate();
 }
 
 bool LakeRenderer::reload_shaders_if_changed() {
   bool any = impl_->sky.reload_if_changed();
   any = impl_->scene.reload_if_changed() || any;
   any = impl_->lake.reload_if_changed() || any;
-  if (any) impl_->dynamic.invalidate();
+  if (any) {
+    impl_->dynamic.invalidate();
+    if (impl_->injected) impl_->injected->invalidate();
+  }
   return any;
 }
 
@@ -182,7 +201,10 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                                     .sun_azimuth_deg = st.sun_azimuth_deg,
                                     .turbidity = st.turbidity,
                                     .ground_albedo = 0.2});
-  if (stats.sky_updated) s.dynamic.invalidate();
+  if (stats.sky_updated) {
+    s.dynamic.invalidate();
+    if (s.injected) s.injected->invalidate();
+  }
   const PreethamSky& model = s.sky.model();
   const unsigned env = s.user_env ? s.user_env->id() : s.sky.cubemap();
   const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
@@ -209,24 +231,18 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     s.scene.draw(pass);
   };
   const bool draw_sky = st.draw_sky;
-  auto draw_scene = [&](const ScenePass& pass, const glm::mat4& pass_view, const glm::mat4& pass_proj) {
+  // What a reflection capture sees: the sky, the lake's own terrain and
+  // objects, then the caller's scene (linear radiance).
+  auto draw_scene = [&](const ScenePassRequest& request) {
     if (draw_sky)
-      s.sky.draw(pass_view, pass_proj,
+      s.sky.draw(request.view, request.projection,
                  {.environment = env,
                   .environment_scale = env_scale,
                   .sun_disc = false,
-                  .display = pass.display,
-                  .exposure = pass.exposure,
+                  .display = false,
+                  .exposure = lighting.exposure,
                   .sun_disc_radius_deg = 0.6f});
-    // A capture keeps the camera's side of the water for the reflection,
-    // the far side for the refraction.
-    ScenePassRequest r;
-    r.kind = glm::dot(pass.clip_plane, glm::vec4(view.eye, 1.0f)) >= 0.0f ? ScenePassKind::reflection
-                                                                          : ScenePassKind::refraction;
-    r.view = pass_view;
-    r.projection = pass_proj;
-    r.eye = pass.eye;
-    r.clip_plane = pass.clip_plane;
+    ScenePassRequest r = request;
     r.exposure = lighting.exposure;
     own_objects(r);
     if (s.user_hook) {
@@ -237,29 +253,33 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
       glEnable(GL_CLIP_DISTANCE0);
       s.user_hook(r);
       glDisable(GL_CLIP_DISTANCE0);
-      // Whatever the hook changed, the next draws start from known state.
-      detail::set_internal_pass_state();
-      glEnable(GL_DEPTH_TEST);
     }
+    // Whatever the hook changed, the next draws start from known state.
+    detail::set_internal_pass_state();
   };
 
   // Reflection: the lake sees only the interface.
   ReflectionTechnique* technique = &s.static_env;
-  if (st.reflection == ReflectionMode::dynamic_cubemap) {
+  if (s.injected) {
+    technique = s.injected.get();
+  } else if (st.reflection == ReflectionMode::dynamic_cubemap) {
     s.dynamic.set_update_every(st.reflection_update_every);
     technique = &s.dynamic;
   } else {
     s.static_env.set(env, env_scale);
   }
   {
-    ReflectionUpdate up;
-    up.eye = view.eye;
-    up.water_level_m = kWaterLevel;
-    up.frame = s.frame;
-    up.lighting = lighting;
-    up.draw_scene = draw_scene;
-    stats.reflection_updated = technique->update(up);
+    ReflectionContext ctx;
+    ctx.view = view;
+    ctx.viewport = vp;
+    ctx.water_level_m = kWaterLevel;
+    ctx.frame = s.frame;
+    ctx.exposure = lighting.exposure;
+    ctx.draw_scene = draw_scene;
+    stats.reflection_updated = technique->update(ctx);
+    detail::set_internal_pass_state();
   }
+  s.last_technique = technique;
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass: the captures above restored the binding; clear only if asked.

@@ -9,6 +9,7 @@
 
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "marea/gl/cube_capture.hpp"
 
 namespace marea::gl {
 
@@ -16,7 +17,8 @@ struct Sky::Impl {
   Logger log;
   int face_size = 128;
   int levels = 1;
-  GlObject cubemap, fbo, vao;
+  GlObject cubemap, vao;
+  CubeCapture capture;
   Program cube_program, skybox_program;
   PreethamSky model;
   std::optional<SkyModelDesc> rendered;  // what the cube map currently shows
@@ -53,9 +55,6 @@ Sky::Sky(const ShaderLibrary& shaders, const Logger& log, int face_size) : impl_
   s.face_size = std::clamp(face_size, 16, 1024);
   s.levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(s.face_size))));
   s.cubemap = detail::make_float_cubemap(s.face_size, s.levels);
-  GLuint id = 0;
-  glCreateFramebuffers(1, &id);
-  s.fbo = GlObject(id, GlObjectKind::framebuffer);
   s.vao = detail::make_vertex_array();
   s.cube_program = Program::build(
       {.name = "sky_cube", .stages = {"sky/fullscreen.vert", "sky/sky_cube.frag"}, .defines = {}}, shaders, log);
@@ -80,23 +79,17 @@ bool Sky::update(const SkyModelDesc& desc) {
   s.rendered = desc;
   // Render the six faces: one full-screen triangle each, the direction of a
   // pixel from the inverse of the face's rotation-only view-projection.
-  detail::FramebufferScope keep;
   GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo.id());
-  glViewport(0, 0, s.face_size, s.face_size);
   s.cube_program.use();
   set_model_uniforms(s.cube_program, s.model);
-  const auto views = detail::cube_face_views(glm::vec3(0));
-  const glm::mat4 proj = detail::cube_face_projection(0.1f, 10.0f);
   glBindVertexArray(s.vao.id());
-  for (int face = 0; face < 6; ++face) {
-    glNamedFramebufferTextureLayer(s.fbo.id(), GL_COLOR_ATTACHMENT0, s.cubemap.id(), 0, face);
-    s.cube_program.set("u_inv_view_proj", glm::inverse(proj * views[static_cast<size_t>(face)]));
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
+  s.capture.render({.cubemap = s.cubemap.id(), .face_size = s.face_size, .mip_levels = s.levels},
+                   [&](const CubeFace& face) {
+                     s.cube_program.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
+                     glDrawArrays(GL_TRIANGLES, 0, 3);
+                   });
   glBindVertexArray(0);
-  glGenerateTextureMipmap(s.cubemap.id());
   if (depth) glEnable(GL_DEPTH_TEST);
   return true;
 }

@@ -19,6 +19,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <string>
 
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
@@ -31,6 +32,9 @@ namespace marea::gl {
 struct LakeSurfaceDesc {
   float half_extent_m = 120.0f;  // the water square spans [-e, e]^2 around the origin (hidden under the shore)
   int grid = 96;                 // 2..1024 vertices per side
+  // The reflection technique's GLSL module built in first (others are built
+  // when a draw first uses them): marea/gl/reflection.hpp.
+  std::string reflection_module = StaticEnvironment::module_path();
 };
 
 struct LakeDrawParams {
@@ -65,9 +69,14 @@ class LakeSurface {
 
   // Draws the water with depth testing (LESS, GREATER reversed) and depth
   // writes into the bound framebuffer. Sets depth test and func, the
-  // program, texture units 0..2 and the vertex array (unbound after) without
+  // program, texture units 0.. and the vertex array (unbound after) without
   // restoring them; LakeRenderer::render() restores all.
-  void draw(const LakeDrawParams& params) const;
+  // Links the program with params.reflection's fragment module (built the
+  // first time a module is seen, then kept) and binds the technique to
+  // texture units 1.. (the terrain height map is unit 0).
+  void draw(const LakeDrawParams& params);
+  // Builds (or picks) the program for a reflection module ahead of a draw.
+  void use_reflection_module(const std::string& module);
   bool reload_if_changed();
   bool ok() const;
 

@@ -70,6 +70,7 @@
 #include "marea/gl/frame.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/reflection.hpp"
 #include "marea/gl/scene_hook.hpp"
 #include "marea/gl/renderer.hpp"  // FresnelModel
 #include "marea/log.hpp"
@@ -184,6 +185,17 @@ class OceanRenderer {
   // removes it; renders without a hook are unchanged.
   // @thread_safety GL thread.
   void set_scene_hook(SceneHook hook);
+
+  // An injected reflection technique (marea/gl/reflection.hpp) replaces the
+  // built-in ones (the sky; the mirrored capture while a hook is set) until
+  // reset with nullptr. Its update() is called every frame; draw_scene
+  // draws the ocean's sky (no sun disc: the sun is the water's lobe) and
+  // the scene hook. Its module is linked into the ocean's program the first
+  // time it is seen; its textures take units 3.. .
+  // @thread_safety GL thread.
+  void set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique);
+  // The technique the last render() used (nullptr before the first).
+  const ReflectionTechnique* reflection_technique() const;
 
   const OceanSceneDesc& desc() const;
   bool reload_shaders_if_changed();  // true when a program was rebuilt

@@ -101,6 +101,7 @@ class ShaderLibrary {
 //           single .comp, or a .vert with optional .geom and .frag.
 //   defines: "NAME" or "NAME VALUE", prepended after `#version 450 core` in
 //           every stage, in this order.
+
 // Source rules (docs/shaders.md): `#include "path"` resolves beside the
 // including file first, then from the shaders root; each file is included
 // once per stage; a cycle is an error naming the chain. A stage file may
@@ -136,6 +137,14 @@ class Program {
   // ("shader.compile_log"). The ShaderLibrary is copied into the Program.
   // Thread safety: GL thread only.
   static Program build(const ProgramDesc& desc, const ShaderLibrary& library, const Logger& log);
+  // The same with modules: more files of stages the program has, each
+  // compiled as its own shader object and linked in (GLSL's separate
+  // compilation units): a stage calls functions it declares and a module
+  // defines, e.g. a reflection technique's lookups (marea/gl/reflection.hpp).
+  // A module of a stage the program lacks (or a .comp) is
+  // "shader.bad_stages"; modules are watched for hot reload as stages are.
+  static Program build(const ProgramDesc& desc, const std::vector<std::string>& modules,
+                       const ShaderLibrary& library, const Logger& log);
   Program();  // empty: ok() false, id() 0; defined out of line (ProgramState is incomplete here)
   Program(Program&&) noexcept;
   Program& operator=(Program&&) noexcept;
@@ -159,6 +168,9 @@ class Program {
   // value of the wrong type for the uniform warns once
   // ("shader.uniform_type_mismatch") and is not set, rather than raising a
   // GL error. int also sets sampler and image uniforms.
+  // True when the program has an active uniform `name` (no warning either
+  // way): for code that serves programs which may not use all it could set.
+  bool has_uniform(std::string_view name) const;
   void set(std::string_view name, int v) const;
   void set(std::string_view name, float v) const;
   void set(std::string_view name, const glm::vec2& v) const;

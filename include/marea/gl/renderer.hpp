@@ -42,6 +42,7 @@
 #include "marea/gl/camera.hpp"
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/reflection.hpp"
 #include "marea/gl/scene_hook.hpp"
 #include "marea/gl/texture.hpp"
 #include "marea/log.hpp"
@@ -91,7 +92,7 @@ struct LakeSceneDesc {
 struct FrameStats {
   double cpu_ms = 0;                // time spent in render() on the CPU (submission, not GPU time)
   bool sky_updated = false;         // the sky cube map was re-rendered (sun or turbidity changed)
-  bool reflection_updated = false;  // the dynamic cube map was re-rendered this frame
+  bool reflection_updated = false;  // the reflection technique re-rendered its maps this frame
   uint64_t frame = 0;               // frames rendered so far, this one included
 };
 
@@ -141,6 +142,16 @@ class LakeRenderer {
 
   // Forces the dynamic reflection to update on the next frame.
   void invalidate_reflection();
+
+  // An injected reflection technique (marea/gl/reflection.hpp) replaces the
+  // built-in one LakeSettings::reflection picks, until reset with nullptr.
+  // Its update() is called every frame with the lake's captures (sky,
+  // terrain, objects, then the scene hook) behind draw_scene; its module is
+  // linked into the water program the first time it is seen.
+  // @thread_safety GL thread.
+  void set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique);
+  // The technique the last render() used (nullptr before the first).
+  const ReflectionTechnique* reflection_technique() const;
   // Hot reload of every program; true when at least one was rebuilt.
   bool reload_shaders_if_changed();
   // True when every program built without falling back.

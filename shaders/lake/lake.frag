@@ -6,8 +6,10 @@
 #include "common/optics.glsl"
 #include "common/tonemap.glsl"
 #include "reflection/technique.glsl"
+#include "common/surface_layers.glsl"
 #include "ripples.glsl"
 in vec3 v_world;
+in vec2 v_rest;
 in vec3 v_incident;
 in vec3 v_normal;
 in float v_fresnel;
@@ -36,10 +38,19 @@ void main() {
   vec3 r = v_reflect;
   vec3 t = v_refract;
   float rough_var = 0.0;
-  if (u_ripple_strength > 0.0) {
-    // Per-pixel footprint of the surface, m, for the ripples' filtering.
-    float footprint = max(length(dFdx(v_world.xz)), length(dFdy(v_world.xz)));
-    vec3 rn = ripple_normal(v_world.xz, footprint, rough_var);
+  // Extra layers' slopes (dynamic waves), filtered by the pixel's footprint.
+  vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);
+  vec2 layer_slope = u_layer_count > 0 ? layers_slope(v_rest, rest_dx, rest_dy) : vec2(0.0);
+  bool layered = u_layer_count > 0;
+  if (u_ripple_strength > 0.0 || layered) {
+    vec3 rn = vec3(0.0, 1.0, 0.0);
+    if (u_ripple_strength > 0.0) {
+      // Per-pixel footprint of the surface, m, for the ripples' filtering.
+      float footprint = max(length(dFdx(v_world.xz)), length(dFdy(v_world.xz)));
+      rn = ripple_normal(v_world.xz, footprint, rough_var);
+    }
+    // Slopes add (both small-slope fields): n ~ (-sx, 1, -sz).
+    if (layered) rn = normalize(vec3(rn.x / rn.y - layer_slope.x, 1.0, rn.z / rn.y - layer_slope.y));
     n = above ? rn : -rn;
     // A normal tilted away from the eye would light the back of a wave.
     if (dot(-i, n) < 0.02) n = normalize(n + (0.02 - dot(-i, n)) * -i);

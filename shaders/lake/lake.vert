@@ -3,6 +3,7 @@
 // refraction vectors of the flat water plane. The fragment stage refines
 // them with the ripple normal.
 #include "common/optics.glsl"
+#include "common/surface_layers.glsl"
 layout(location = 0) in vec3 a_position;  // on the plane y = 0, m
 uniform mat4 u_view_proj;
 uniform vec3 u_eye;
@@ -10,6 +11,7 @@ uniform float u_water_level = 0.0;
 uniform float u_ior = 1.333;         // n of water
 uniform int u_fresnel_exact = 0;
 out vec3 v_world;
+out vec2 v_rest;  // rest position on the plane, where the layers are sampled
 out vec3 v_incident;
 out vec3 v_normal;
 out float v_fresnel;
@@ -19,7 +21,10 @@ out vec3 v_refract;
 void main() {
   // R9: world position.
   vec3 p = vec3(a_position.x, u_water_level, a_position.z);
+  // Extra layers (dynamic waves) move the grid; their slopes are per pixel.
+  if (u_layer_count > 0) p += layers_displacement(a_position.xz);
   v_world = p;
+  v_rest = a_position.xz;
   // R10: incidence vector, from the eye to the surface.
   vec3 i = normalize(p - u_eye);
   v_incident = i;

@@ -10,6 +10,7 @@
 #include "../common/lighting.glsl"
 #include "../common/noise.glsl"
 #include "../reflection/technique.glsl"
+#include "../common/surface_layers.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -72,6 +73,9 @@ void main() {
     var_lost += u_slope_var[c] * clamp(lod * 0.693147 / max(u_log_band[c], 1e-3), 0.0, 1.0);
     mss_resolved += u_slope_var[c];
   }
+  // Extra layers' slopes (dynamic waves, deformers), filtered by the pixel's footprint.
+  vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);
+  if (u_layer_count > 0) slope += layers_slope(v_rest, rest_dx, rest_dy);
   if (!on(64)) {
     // Geometry normals only: everything the mesh does not carry is missing.
     slope = v_geo_slope;

@@ -4,6 +4,7 @@
 // prove the ring borders meet exactly), then displaced by every cascade
 // whose waves the local cell can carry: P = (x + lambda Dx, h, z + lambda Dz).
 #include "surface.glsl"
+#include "../common/surface_layers.glsl"
 layout(location = 0) in vec3 a_lattice;  // i, j (0..4M), far (1 = the skirt's far ring)
 
 uniform mat4 u_view_proj_rel;  // projection * view with the camera at the origin (camera-relative rendering)
@@ -48,6 +49,11 @@ void main() {
     vec3 uv = cascade_uv(rest, c);
     p += w * textureLod(u_displacement, uv, lod).xyz;
     slope += w * textureLod(u_slope_foam, uv, lod).xy;
+  }
+  // Extra layers (dynamic waves, deformers) on top, at the same rest position.
+  if (u_layer_count > 0) {
+    p += layers_displacement(rest);
+    slope += layers_slope(rest, vec2(0.0), vec2(0.0));
   }
   v_rest = rest;
   v_height = p.y;

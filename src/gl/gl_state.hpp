@@ -17,7 +17,7 @@
 namespace marea::gl::detail {
 
 // Texture units the renderers' programs use (0..kSavedUnits-1).
-inline constexpr int kSavedUnits = 8;  // 0..2 the renderers' own, 3.. a reflection technique's
+inline constexpr int kSavedUnits = 12;  // the renderers' own, the surface layers', a technique's
 
 class GlStateScope {
  public:

@@ -11,6 +11,7 @@
 
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "surface_layers.hpp"
 
 namespace marea::gl {
 
@@ -89,7 +90,8 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   prog.set("u_time", static_cast<float>(std::fmod(p.time_s, 3600.0)));
   prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap);
   prog.set("u_heightmap_rect", p.heightmap_rect);
-  if (p.reflection) p.reflection->bind(prog, 1);
+  detail::bind_surface_layers(prog, p.layers, 1);
+  if (p.reflection) p.reflection->bind(prog, 1 + detail::kSurfaceLayerUnits);
   prog.set("u_extinction", p.extinction_per_m);
   prog.set("u_water_radiance", p.water_radiance);
   prog.set("u_sun_dir", p.sun_dir);

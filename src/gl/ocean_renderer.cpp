@@ -23,6 +23,7 @@
 #include "marea/sky_model.hpp"
 #include "marea/spectrum.hpp"
 #include "ocean_renderer_sky.hpp"
+#include "surface_layers.hpp"
 
 namespace marea::gl {
 namespace {
@@ -46,6 +47,7 @@ struct OceanRenderer::Impl {
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
   SceneHook hook;
+  bool layers_logged = false;  // "surface.bad_layer" said once
   // Reflection techniques: the ocean's sky as it is; with a scene hook, a
   // mipmapped mirrored-eye capture of sky and scene; or the caller's.
   StaticEnvironment sky_reflection;
@@ -150,7 +152,7 @@ FrameView OceanRenderer::frame_view(const Camera& camera_in, float aspect, const
 }
 
 OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSettings& settings,
-                                      const OceanSimulation& sim, double time_s, const FrameTarget& target) {
+                                      const SurfaceInputs& sim, double time_s, const FrameTarget& target) {
   FrameTarget t = target;
   t.viewport = detail::resolve_viewport(target.viewport);
   const float aspect = t.viewport.w > 0 && t.viewport.z > 0
@@ -160,7 +162,7 @@ OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSet
 }
 
 OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSettings& in,
-                                      const OceanSimulation& sim, double time_s, const FrameTarget& target) {
+                                      const SurfaceInputs& surface, double time_s, const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& s = *impl_;
   OceanFrameStats stats;
@@ -307,19 +309,21 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   p.set("u_eye", eye);
   p.set("u_half2", 2.0f * static_cast<float>(md.ring_half_cells));
   p.set("u_skirt_scale", static_cast<float>(md.skirt_scale));
-  const bool have_textures = sim.displacement().id() != 0 && sim.slope_foam().id() != 0;
-  const int cascades = have_textures ? std::min(sim.cascade_count(), 8) : 0;
-  const int n = std::max(sim.resolution(), 1);
+  const SurfaceCascades sim = surface.cascades();
+  const bool have_textures = sim.displacement && sim.slope_foam;
+  const int cascades = have_textures ? std::min(static_cast<int>(sim.cascades.size()), 8) : 0;
+  const int n = std::max(sim.resolution, 1);
   p.set("u_cascades", cascades);
   p.set("u_resolution", static_cast<float>(n));
   p.set("u_max_lod", static_cast<float>(std::log2(static_cast<double>(n))));
   double m0 = 0;
   for (int c = 0; c < cascades; ++c) {
-    const double patch = sim.patch_size_m(c);
+    const CascadeInfo& info = sim.cascades[static_cast<size_t>(c)];
+    const double patch = info.patch_size_m;
     double k_lo = 2 * kPi / patch, k_hi = kPi * n / patch;
-    if (const Ocean* o = sim.ocean(); o && c < o->cascade_count()) {
-      k_lo = std::max(o->band(c).k_min_rad_per_m, 2 * kPi / patch);
-      k_hi = std::max(o->band(c).k_max_rad_per_m, k_lo * 1.0001);
+    if (info.k_max_rad_per_m > 0) {
+      k_lo = std::max(info.k_min_rad_per_m, 2 * kPi / patch);
+      k_hi = std::max(info.k_max_rad_per_m, k_lo * 1.0001);
     }
     auto element = [c](const char* array) {
       char name[48];
@@ -329,21 +333,23 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     p.set(element("u_inv_patch"), static_cast<float>(1.0 / patch));
     p.set(element("u_texel_m"), static_cast<float>(patch / n));
     p.set(element("u_longest_m"), static_cast<float>(2 * kPi / k_lo));
-    p.set(element("u_slope_var"), static_cast<float>(sim.slope_variance(c)));
+    p.set(element("u_slope_var"), static_cast<float>(info.slope_variance));
     p.set(element("u_log_band"), static_cast<float>(std::log(k_hi / k_lo)));
-    stats.resolved_mss += sim.slope_variance(c);
-    m0 += sim.height_variance_m2(c);
+    stats.resolved_mss += info.slope_variance;
+    m0 += info.height_variance_m2;
   }
   // Cox & Munk's clean-surface mean-square slope is the whole sea's; what
   // the cascades do not hold is the sub-cascade (capillary) band.
-  const double wind = sim.ocean() ? sim.ocean()->desc().spectrum.wind_speed_mps : 0.0;
-  stats.sub_cascade_mss = std::max(cox_munk_mean_square_slope(wind) - stats.resolved_mss, 0.0);
+  stats.sub_cascade_mss = std::max(cox_munk_mean_square_slope(sim.wind_speed_mps) - stats.resolved_mss, 0.0);
   p.set("u_sub_mss", static_cast<float>(stats.sub_cascade_mss));
   p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
-  p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement().id());
-  p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam().id());
+  p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement.id);
+  p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam.id);
   p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
-  technique->bind(p, 3);
+  const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
+  detail::bind_surface_layers(p, layers, 3);
+  stats.surface_layers = static_cast<int>(layers.size());
+  technique->bind(p, 3 + detail::kSurfaceLayerUnits);
   p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
   p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
   p.set("u_sun_dir", glm::vec3(sun_dir));

@@ -2,6 +2,8 @@
 // textures, the flat sea), per-frame dispatch to the chosen path, and
 // accessors. The passes themselves are in ocean_simulation_gpu.cpp and
 // ocean_simulation_cpu.cpp.
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -254,6 +256,31 @@ bool OceanSimulation::reload_shaders_if_changed() {
   for (Program* p : {&g.evolve, &g.foam, &g.pack}) any = p->reload_if_changed() || any;
   any = g.fft->reload_if_changed() || any;
   return any;
+}
+
+SurfaceCascades OceanSimulation::cascades() const {
+  const Impl& s = *impl_;
+  SurfaceCascades c;
+  if (!s.displacement || !s.slope_foam) return c;  // no textures: a flat sea
+  c.displacement = {s.displacement.id(), GL_TEXTURE_2D_ARRAY};
+  c.slope_foam = {s.slope_foam.id(), GL_TEXTURE_2D_ARRAY};
+  c.resolution = std::max(s.n, 1);
+  const bool flat = s.path == OceanSimPath::flat;
+  for (int i = 0; i < s.cascades; ++i) {
+    CascadeInfo info;
+    info.patch_size_m = patch_size_m(i);
+    // The CPU core's band (what the spectrum put in the cascade), not the
+    // staleness-checked ocean(): drawing is not a query.
+    if (s.ocean && i < s.ocean->cascade_count()) {
+      info.k_min_rad_per_m = s.ocean->band(i).k_min_rad_per_m;
+      info.k_max_rad_per_m = s.ocean->band(i).k_max_rad_per_m;
+    }
+    info.slope_variance = flat ? 0.0 : s.slope_variance.at(static_cast<size_t>(i));
+    info.height_variance_m2 = flat ? 0.0 : s.height_variance.at(static_cast<size_t>(i));
+    c.cascades.push_back(info);
+  }
+  c.wind_speed_mps = s.ocean ? s.ocean->desc().spectrum.wind_speed_mps : 0.0;
+  return c;
 }
 
 const Ocean* OceanSimulation::ocean() const {

@@ -13,6 +13,7 @@
 
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "surface_layers.hpp"
 #include "marea/gl/lake.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/scene.hpp"
@@ -44,6 +45,8 @@ struct LakeRenderer::Impl {
   DynamicCubemap dynamic;
   std::shared_ptr<ReflectionTechnique> injected;
   const ReflectionTechnique* last_technique = nullptr;
+  std::vector<SurfaceLayer> layers;
+  bool layers_logged = false;
   std::optional<Texture> user_env;
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
@@ -121,6 +124,10 @@ void LakeRenderer::set_reflection_technique(std::shared_ptr<ReflectionTechnique>
 }
 
 const ReflectionTechnique* LakeRenderer::reflection_technique() const { return impl_->last_technique; }
+
+void LakeRenderer::set_surface_layers(std::vector<SurfaceLayer> layers) {
+  impl_->layers = detail::usable_layers(layers, impl_->log, impl_->layers_logged);
+}
 
 void LakeRenderer::set_scene_hook(SceneHook hook) {
   impl_->user_hook = std::move(hook);
@@ -329,6 +336,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   lp.ripple_strength = st.ripple_strength;
   lp.time_s = time_s;
   lp.reflection = technique;
+  lp.layers = s.layers;
+  stats.surface_layers = static_cast<int>(s.layers.size());
   lp.heightmap = s.scene.heightmap_texture();
   lp.heightmap_rect = s.scene.heightmap_rect();
   // Extinction: pure water absorption at 680/550/440 nm (Pope & Fry 1997:

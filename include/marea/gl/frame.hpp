@@ -23,7 +23,7 @@
 //          (honoured by the draws), the caller's depth buffer (tested, and
 //          written where the water and the renderer's own objects are).
 //   set for the draw, then restored exactly as found: current program,
-//          vertex array, active texture unit, the textures on units 0..7
+//          vertex array, active texture unit, the textures on units 0..11
 //          (2D, 2D array, cube map) and the sampler objects bound there,
 //          GL_DEPTH_TEST, depth func, depth mask, depth clear value,
 //          GL_BLEND (off), GL_CULL_FACE (off), GL_STENCIL_TEST (off),

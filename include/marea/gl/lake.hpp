@@ -20,10 +20,12 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
+#include "marea/gl/surface_inputs.hpp"
 #include "marea/log.hpp"
 #include "marea/view.hpp"
 
@@ -47,6 +49,7 @@ struct LakeDrawParams {
   glm::vec2 wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel
   double time_s = 0.0;
   const ReflectionTechnique* reflection = nullptr;
+  std::vector<SurfaceLayer> layers;  // extra displacement layers (marea/gl/surface_inputs.hpp), usable ones
   unsigned heightmap = 0;          // R32F terrain heights, m
   glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
   glm::vec3 extinction_per_m{0.45f, 0.12f, 0.10f};
@@ -73,7 +76,7 @@ class LakeSurface {
   // restoring them; LakeRenderer::render() restores all.
   // Links the program with params.reflection's fragment module (built the
   // first time a module is seen, then kept) and binds the technique to
-  // texture units 1.. (the terrain height map is unit 0).
+  // texture units 5.. (the terrain height map is unit 0, the layers 1..4).
   void draw(const LakeDrawParams& params);
   // Builds (or picks) the program for a reflection module ahead of a draw.
   void use_reflection_module(const std::string& module);

@@ -72,6 +72,7 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/scene_hook.hpp"
+#include "marea/gl/surface_inputs.hpp"
 #include "marea/gl/renderer.hpp"  // FresnelModel
 #include "marea/log.hpp"
 #include "marea/ocean_mesh.hpp"
@@ -140,6 +141,7 @@ struct OceanFrameStats {
   double sub_cascade_mss = 0;  // Cox & Munk slope variance not held by the cascades
   double resolved_mss = 0;     // sum of the cascades' slope variance
   bool sky_updated = false;    // sky cube maps re-rendered (sun, air or overcast changed)
+  int surface_layers = 0;      // extra displacement layers drawn
   uint64_t frame = 0;
 };
 
@@ -163,10 +165,14 @@ class OceanRenderer {
   // @errors an empty viewport logs "ocean.bad_viewport", a non-finite view
   // "ocean.bad_view"; nothing is drawn. Settings are clamped (see above).
   // @thread_safety GL thread, context current.
-  OceanFrameStats render(const FrameView& view, const OceanRenderSettings& settings,
-                         const OceanSimulation& simulation, double time_s, const FrameTarget& target = {});
+  // `surface` is what shapes the sea (marea/gl/surface_inputs.hpp): an
+  // OceanSimulation's cascades, plus any extra displacement layers (e.g. a
+  // LayeredSurface over the simulation); up to kMaxSurfaceLayers layers,
+  // invalid ones skipped and logged once ("surface.bad_layer").
+  OceanFrameStats render(const FrameView& view, const OceanRenderSettings& settings, const SurfaceInputs& surface,
+                         double time_s, const FrameTarget& target = {});
   // Convenience: frame_view(camera, viewport aspect), then render(FrameView).
-  OceanFrameStats render(const Camera& camera, const OceanRenderSettings& settings, const OceanSimulation& simulation,
+  OceanFrameStats render(const Camera& camera, const OceanRenderSettings& settings, const SurfaceInputs& surface,
                          double time_s, const FrameTarget& target = {});
 
   // The FrameView render(Camera) uses: the eye kept 0.5 m above the mean

@@ -79,6 +79,7 @@
 
 #include "marea/gl/gl_object.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/surface_inputs.hpp"
 #include "marea/log.hpp"
 #include "marea/ocean.hpp"
 
@@ -134,7 +135,7 @@ struct OceanSimTimings {
   bool cpu_clock = false;
 };
 
-class OceanSimulation {
+class OceanSimulation final : public SurfaceInputs {
  public:
   // Never fails: always returns a simulation whose textures can be bound
   // (at worst the flat path). Errors are logged:
@@ -152,7 +153,7 @@ class OceanSimulation {
   OceanSimulation();  // empty: flat, no textures
   OceanSimulation(OceanSimulation&&) noexcept;
   OceanSimulation& operator=(OceanSimulation&&) noexcept;
-  ~OceanSimulation();
+  ~OceanSimulation() override;
 
   // Synthesises every cascade at time t (s) into the textures, mipmaps
   // included, and advances the foam by t - t_prev (first call: no foam
@@ -176,6 +177,10 @@ class OceanSimulation {
   double slope_variance(int cascade) const;
   // Height variance m0 of the cascade's band (m^2).
   double height_variance_m2(int cascade) const;
+
+  // The cascades as a renderer reads them (marea/gl/surface_inputs.hpp):
+  // both textures, n, and each cascade's patch, band and variances.
+  SurfaceCascades cascades() const override;
 
   const GlObject& displacement() const;  // GL_TEXTURE_2D_ARRAY, layout above
   const GlObject& slope_foam() const;    // GL_TEXTURE_2D_ARRAY, layout above

@@ -38,12 +38,14 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "marea/gl/camera.hpp"
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/scene_hook.hpp"
+#include "marea/gl/surface_inputs.hpp"
 #include "marea/gl/texture.hpp"
 #include "marea/log.hpp"
 #include "marea/view.hpp"
@@ -93,6 +95,7 @@ struct FrameStats {
   double cpu_ms = 0;                // time spent in render() on the CPU (submission, not GPU time)
   bool sky_updated = false;         // the sky cube map was re-rendered (sun or turbidity changed)
   bool reflection_updated = false;  // the reflection technique re-rendered its maps this frame
+  int surface_layers = 0;           // extra displacement layers drawn
   uint64_t frame = 0;               // frames rendered so far, this one included
 };
 
@@ -152,6 +155,12 @@ class LakeRenderer {
   void set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique);
   // The technique the last render() used (nullptr before the first).
   const ReflectionTechnique* reflection_technique() const;
+
+  // Extra displacement layers on the water (marea/gl/surface_inputs.hpp:
+  // dynamic waves, a deformer), drawn from the next render() on until
+  // replaced; {} removes them. Textures are not owned: keep them alive.
+  // Invalid layers are skipped and logged once ("surface.bad_layer").
+  void set_surface_layers(std::vector<SurfaceLayer> layers);
   // Hot reload of every program; true when at least one was rebuilt.
   bool reload_shaders_if_changed();
   // True when every program built without falling back.

@@ -1,0 +1,29 @@
+// Binding extra displacement layers (marea/gl/surface_inputs.hpp) to a
+// water program that includes shaders/common/surface_layers.glsl (internal
+// to marea::gl).
+#pragma once
+
+#include <span>
+
+#include "marea/gl/program.hpp"
+#include "marea/gl/surface_inputs.hpp"
+#include "marea/log.hpp"
+
+namespace marea::gl::detail {
+
+// Units the layers take: two per layer slot, used or not (every sampler
+// needs a unit of its own: samplers of different types on one unit are a
+// draw-time GL error).
+inline constexpr int kSurfaceLayerUnits = 2 * kMaxSurfaceLayers;
+
+// The layers that can be drawn: a layer without a displacement texture, of
+// the wrong target, or with a non-finite or empty rectangle is skipped and
+// logged once per reason in `logged` ("surface.bad_layer"); past
+// kMaxSurfaceLayers, "surface.too_many_layers".
+std::vector<SurfaceLayer> usable_layers(std::span<const SurfaceLayer> layers, const Logger& log, bool& logged);
+
+// Binds `layers` (usable ones, at most kMaxSurfaceLayers) to units
+// first_unit .. first_unit + kSurfaceLayerUnits - 1 and sets the uniforms.
+void bind_surface_layers(const Program& program, std::span<const SurfaceLayer> layers, int first_unit);
+
+}  // namespace marea::gl::detail

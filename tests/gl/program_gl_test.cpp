@@ -221,6 +221,31 @@ TEST_F(ProgramGLTest, BadStageListsFallBack) {
   expect_fallback(escape, "shader.bad_path", {"../outside.frag"});
 }
 
+TEST_F(ProgramGLTest, ModulesAreLinkedBesideTheirStage) {
+  // The stage declares module_colour(); the module defines it (and reads a
+  // uniform the program can set).
+  Program p = Program::build({.name = "test", .stages = {"test/fullscreen.vert", "test/module_main.frag"}, .defines = {}},
+                             {"test/module_red.frag"}, test_library(), logger());
+  ASSERT_TRUE(p.ok()) << captured.dump();
+  EXPECT_TRUE(is_solid(draw(p), {0, 255, 0, 255})) << describe(draw(p));
+  EXPECT_TRUE(p.has_uniform("u_color"));
+  EXPECT_FALSE(p.has_uniform("u_not_there"));
+  EXPECT_FALSE(captured.has("shader.unknown_uniform")) << "has_uniform() warns about nothing";
+  p.set("u_color", glm::vec4(1, 0, 0, 1));
+  EXPECT_TRUE(is_solid(draw(p), {255, 0, 0, 255}));
+  // Without the module the stage does not link, and the log says so.
+  Program alone = build({"test/fullscreen.vert", "test/module_main.frag"});
+  expect_fallback(alone, "shader.link_failed", {"test/module_main.frag", "module_colour"});
+  // A module must belong to a stage the program has.
+  Program compute_module =
+      Program::build({.name = "test", .stages = {"test/fullscreen.vert", "test/module_main.frag"}, .defines = {}},
+                     {"test/fill.comp"}, test_library(), logger());
+  expect_fallback(compute_module, "shader.bad_stages", {"module 'test/fill.comp'"});
+  Program no_such_stage = Program::build({.name = "test", .stages = {"test/fullscreen.vert"}, .defines = {}},
+                                         {"test/module_red.frag"}, test_library(), logger());
+  expect_fallback(no_such_stage, "shader.bad_stages", {"module 'test/module_red.frag'"});
+}
+
 TEST_F(ProgramGLTest, DefinesArePrependedAfterVersion) {
   Program blue = build({"test/fullscreen.vert", "test/define.frag"});
   ASSERT_TRUE(blue.ok()) << captured.dump();

@@ -17,8 +17,8 @@ void add_spectrum_flags(CLI::App& cmd, SpectrumDesc& d, SpectrumFlags& flags) {
       ->check(CLI::IsMember({"phillips", "pierson-moskowitz", "pm", "jonswap", "tma"}, CLI::ignore_case))
       ->default_val("jonswap");
   cmd.add_option("--wind", d.wind_speed_mps, "wind speed 10 m above the sea U10, m/s [0, 75]")->default_val(10.0);
-  cmd.add_option("--direction", d.wind_direction_deg, "direction the wind blows toward, deg from +x toward +z")
-      ->default_val(0.0);
+  cmd.add_option("--direction", d.wind_direction_deg, "direction the wind blows toward, compass degrees clockwise from north (-z): 90 = +x")
+      ->default_val(90.0);
   cmd.add_option("--fetch", d.fetch_km, "fetch, km (0, 10000] (JONSWAP, TMA)")->default_val(100.0);
   cmd.add_option("--depth", d.depth_m, "water depth, m (0, 11000] (TMA and dispersion)")->default_val(1000.0);
   cmd.add_option("--spreading", flags.spreading_name, "wind-sea spreading: cos2s | donelan-banner | hasselmann")
@@ -36,7 +36,7 @@ void add_spectrum_flags(CLI::App& cmd, SpectrumDesc& d, SpectrumFlags& flags) {
   flags.swell_flags = {
       cmd.add_option("--swell-height", d.swell.height_m, "add a swell of this Hs, m [0, 30]")->default_val(1.0),
       cmd.add_option("--swell-period", d.swell.period_s, "swell peak period, s [2, 40]")->default_val(12.0),
-      cmd.add_option("--swell-direction", d.swell.direction_deg, "swell direction of travel, deg")->default_val(30.0),
+      cmd.add_option("--swell-direction", d.swell.direction_deg, "swell direction of travel, compass degrees (90 = +x)")->default_val(120.0),
       cmd.add_option("--swell-spreading", d.swell.spreading_s, "swell cos-2s exponent, (0, 1000]")->default_val(40.0),
       cmd.add_option("--swell-gamma", d.swell.peak_gamma, "swell peak enhancement, [1, 20]")->default_val(7.0)};
 }

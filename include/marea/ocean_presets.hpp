@@ -43,7 +43,7 @@ struct SeaPreset {
   const char* description = "";   // one line for menus
   int beaufort = 0;               // Beaufort force the wind speed is the midpoint of
   double wind_speed_mps = 0;      // U10
-  double wind_direction_deg = 0;  // toward, from +x toward +z
+  double wind_direction_deg = 90;  // blows toward, compass azimuth (marea/azimuth.hpp: 90 = +x)
   double fetch_km = 0;            // JONSWAP fetch
   double choppiness = 1;          // lambda of x + lambda D
   SwellDesc swell{};              // a distant swell (the calm sea is not a mirror)

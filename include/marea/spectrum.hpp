@@ -10,7 +10,8 @@
 //
 // Conventions: SI units throughout (m, s, rad, m/s). Horizontal plane is
 // (x, z), y is up. Wind/wave directions are the direction the wind blows
-// TOWARD, measured from +x toward +z, in degrees. g = 9.81 m/s^2.
+// TOWARD, as compass bearings in degrees (marea/azimuth.hpp: clockwise from
+// north = -z; 90 = +x). g = 9.81 m/s^2.
 //
 // Variance convention (the one thing a synthesis must get right):
 // directional_spectrum_k(desc, kx, kz) is a variance DENSITY in the k-plane,
@@ -67,7 +68,7 @@ struct SwellDesc {
   bool enabled = false;
   double height_m = 1.0;        // significant wave height of the swell alone, [0, 30] m
   double period_s = 12.0;       // peak period, [2, 40] s
-  double direction_deg = 30.0;  // direction of travel (toward), any finite value
+  double direction_deg = 120.0;  // travels toward, compass azimuth (marea/azimuth.hpp); any finite value
   double spreading_s = 40.0;    // cos-2s exponent: large = narrow, (0, 1000]
   double peak_gamma = 7.0;      // JONSWAP peak enhancement of the swell, [1, 20]
 };
@@ -77,7 +78,7 @@ struct SwellDesc {
 struct SpectrumDesc {
   SpectrumType type = SpectrumType::jonswap;
   double wind_speed_mps = 10.0;                     // U10, wind speed 10 m above the sea, [0, 75] m/s
-  double wind_direction_deg = 0.0;                  // toward, from +x toward +z; any finite value
+  double wind_direction_deg = 90.0;                 // blows toward, compass azimuth (marea/azimuth.hpp: 90 = +x)
   double fetch_km = 100.0;                          // JONSWAP/TMA: distance the wind blows over, (0, 10000] km
   double depth_m = 1000.0;                          // water depth (TMA spectrum and dispersion), (0, 11000] m
   Spreading spreading = Spreading::donelan_banner;  // wind sea (not Phillips)

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "marea/azimuth.hpp"
 #include "marea/spectrum.hpp"
 #include "spectrum_internal.hpp"
 
@@ -40,7 +41,7 @@ SpectrumEvaluator::SpectrumEvaluator(const SpectrumDesc& d) : desc_(d) {
   assert(validate(d).ok() && "SpectrumEvaluator: the SpectrumDesc must pass marea::validate()");
   const double u = d.wind_speed_mps;
   wind_ = u > 0;
-  wind_dir_rad_ = d.wind_direction_deg * detail::kDegToRad;
+  wind_dir_rad_ = azimuth_to_xz_angle_rad(d.wind_direction_deg);  // compass bearing -> angle from +x
   cos2s_log_norm_ = cos2s_log_norm(d.spreading_s);
   if (wind_) {
     // Phillips: L = V^2 / g (Tessendorf Eq. 40); l defaults to 1e-3 L.
@@ -87,7 +88,7 @@ SpectrumEvaluator::SpectrumEvaluator(const SpectrumDesc& d) : desc_(d) {
     swell_prefactor_ = s.height_m * s.height_m / 16.0 / (swell_omega_ * detail::jonswap_shape_integral(s.peak_gamma));
     swell_log_gamma_ = std::log(s.peak_gamma);
     swell_log_norm_ = cos2s_log_norm(s.spreading_s);
-    swell_dir_rad_ = s.direction_deg * detail::kDegToRad;
+    swell_dir_rad_ = azimuth_to_xz_angle_rad(s.direction_deg);
   }
 }
 

@@ -130,8 +130,9 @@ TEST(SeaState, SlopeComponentsFromTheThetaQuadrature) {
   }
   // A swell crossing at 90 degrees adds to the crosswind slopes only.
   SpectrumDesc d{.type = SpectrumType::jonswap, .wind_speed_mps = 12, .spreading = Spreading::cos2s};
+  d.wind_direction_deg = 90;  // toward +x
   const SeaState base = sea_state(d);
-  d.swell = {.enabled = true, .height_m = 3, .period_s = 10, .direction_deg = 90, .spreading_s = 1000};
+  d.swell = {.enabled = true, .height_m = 3, .period_s = 10, .direction_deg = 180, .spreading_s = 1000};  // toward +z
   const SeaState crossed = sea_state(d);
   EXPECT_GT(crossed.mss_crosswind - base.mss_crosswind, 50 * (crossed.mss_upwind - base.mss_upwind));
 }

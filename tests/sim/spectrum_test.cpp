@@ -111,7 +111,8 @@ TEST(Spreading, DescChoosesAndNormalises) {
 
 TEST(Phillips, ShapeIsTessendorfs) {
   // F(k) = A exp(-1/(kL)^2) / k^4 |k.w|^2 exp(-k^2 l^2) (Tessendorf 2001, Eq. 40-41).
-  SpectrumDesc d{.type = SpectrumType::phillips, .wind_speed_mps = 10, .wind_direction_deg = 30};
+  // Compass azimuth 120 is 30 degrees from +x toward +z (marea/azimuth.hpp).
+  SpectrumDesc d{.type = SpectrumType::phillips, .wind_speed_mps = 10, .wind_direction_deg = 120};
   const double L = 100.0 / kGravity, l = 1e-3 * L, A = d.phillips_amplitude;
   const double wd = 30 * kPi / 180;
   for (double k : {0.05, 0.3, 2.0}) {
@@ -175,7 +176,7 @@ TEST(DirectionalSpectrum, PointwiseIsSTimesDTimesJacobian) {
       for (bool cap : {false, true}) {
         const SpectrumDesc d{.type = t,
                              .wind_speed_mps = 11,
-                             .wind_direction_deg = 20,
+                             .wind_direction_deg = 110,  // compass: 20 deg from +x toward +z
                              .fetch_km = 40,
                              .depth_m = 6,
                              .spreading = sp,
@@ -274,16 +275,16 @@ TEST(Tma, LessThanJonswapInShallowWaterEqualInDeep) {
 TEST(Swell, HasItsOwnHeightPeriodAndDirection) {
   for (double gamma : {1.0, 3.3, 7.0, 15.0}) {
     SpectrumDesc d{.wind_speed_mps = 0};
-    d.swell = {.enabled = true, .height_m = 2.0, .period_s = 14, .direction_deg = -45, .peak_gamma = gamma};
+    d.swell = {.enabled = true, .height_m = 2.0, .period_s = 14, .direction_deg = 45, .peak_gamma = gamma};
     const SeaState s = sea_state(d);
     EXPECT_NEAR(s.hs_m / 2.0, 1.0, 5e-3) << "gamma " << gamma;
     EXPECT_NEAR(s.peak_period_s / 14.0, 1.0, 0.01) << "gamma " << gamma;
   }
   // The swell's energy travels along its direction, spread by cos-2s.
   SpectrumDesc d{.wind_speed_mps = 0};
-  d.swell = {.enabled = true, .height_m = 2.0, .period_s = 14, .direction_deg = -45};
+  d.swell = {.enabled = true, .height_m = 2.0, .period_s = 14, .direction_deg = 45};  // compass: north-east
   const double k = dispersion_k(2 * kPi / 14, d.depth_m);
-  const double a = -45 * kPi / 180;
+  const double a = -45 * kPi / 180;  // the same direction from +x toward +z: (x, z) = (0.71, -0.71)
   const double along = directional_spectrum_k(d, k * std::cos(a), k * std::sin(a));
   const double side = directional_spectrum_k(d, k * std::cos(a + 0.5), k * std::sin(a + 0.5));
   EXPECT_NEAR(side / along, std::pow(std::cos(0.25), 80.0), 1e-9);

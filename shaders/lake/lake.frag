@@ -7,6 +7,7 @@
 #include "common/tonemap.glsl"
 #include "reflection/technique.glsl"
 #include "common/surface_layers.glsl"
+#include "common/scene_refraction.glsl"
 #include "ripples.glsl"
 in vec3 v_world;
 in vec2 v_rest;
@@ -73,6 +74,15 @@ void main() {
     float sin_s = sqrt(max(1.0 - u_sun_dir.y * u_sun_dir.y, 0.0)) / u_ior;
     float path_down = depth / sqrt(max(1.0 - sin_s * sin_s, 0.05));
     vec3 bed = refraction_radiance(v_world, normalize(t), path_up);
+    // The caller's scene under the water (FrameTarget's scene textures),
+    // where it lies in front of the lake's own bed along the ray.
+    vec3 l_scene;
+    float scene_path, scene_depth;
+    if (scene_refracted(v_world - u_eye, normalize(t), l_scene, scene_path, scene_depth) && scene_path < path_up) {
+      bed = l_scene;
+      path_up = scene_path;
+      path_down = scene_depth / sqrt(max(1.0 - sin_s * sin_s, 0.05));
+    }
     vec3 trans_up = exp(-u_extinction * path_up);
     vec3 trans = exp(-u_extinction * (path_up + path_down));
     l_refract = bed * trans + u_water_radiance * (1.0 - trans_up);

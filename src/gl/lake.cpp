@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "scene_refraction.hpp"
 #include "surface_layers.hpp"
 
 namespace marea::gl {
@@ -24,6 +26,7 @@ struct LakeSurface::Impl {
   std::string current;
   ShaderLibrary shaders;
   Logger log;
+  std::set<std::string> scene_logged;  // scene-texture problems said once
 
   const Program& program_for(const std::string& module) {
     auto it = programs.find(module);
@@ -91,7 +94,10 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap);
   prog.set("u_heightmap_rect", p.heightmap_rect);
   detail::bind_surface_layers(prog, p.layers, 1);
-  if (p.reflection) p.reflection->bind(prog, 1 + detail::kSurfaceLayerUnits);
+  constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
+  detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
+                                s.scene_logged);
+  if (p.reflection) p.reflection->bind(prog, kSceneUnit + detail::kSceneRefractionUnits);
   prog.set("u_extinction", p.extinction_per_m);
   prog.set("u_water_radiance", p.water_radiance);
   prog.set("u_sun_dir", p.sun_dir);

@@ -23,6 +23,7 @@
 #include "marea/sky_model.hpp"
 #include "marea/spectrum.hpp"
 #include "ocean_renderer_sky.hpp"
+#include "scene_refraction.hpp"
 #include "surface_layers.hpp"
 
 namespace marea::gl {
@@ -47,7 +48,8 @@ struct OceanRenderer::Impl {
   uint64_t frame = 0;
   std::set<std::string> clamp_logged;
   SceneHook hook;
-  bool layers_logged = false;  // "surface.bad_layer" said once
+  bool layers_logged = false;          // "surface.bad_layer" said once
+  std::set<std::string> scene_logged;  // scene-texture problems said once
   // Reflection techniques: the ocean's sky as it is; with a scene hook, a
   // mipmapped mirrored-eye capture of sky and scene; or the caller's.
   StaticEnvironment sky_reflection;
@@ -349,7 +351,10 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
   detail::bind_surface_layers(p, layers, 3);
   stats.surface_layers = static_cast<int>(layers.size());
-  technique->bind(p, 3 + detail::kSurfaceLayerUnits);
+  constexpr int kSceneUnit = 3 + detail::kSurfaceLayerUnits;
+  detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
+                                view.depth, kSceneUnit, s.log, s.scene_logged);
+  technique->bind(p, kSceneUnit + detail::kSceneRefractionUnits);
   p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
   p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
   p.set("u_sun_dir", glm::vec3(sun_dir));

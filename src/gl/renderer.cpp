@@ -337,6 +337,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   lp.time_s = time_s;
   lp.reflection = technique;
   lp.layers = s.layers;
+  lp.scene_colour = target.scene_colour;
+  lp.scene_depth = target.scene_depth;
   stats.surface_layers = static_cast<int>(s.layers.size());
   lp.heightmap = s.scene.heightmap_texture();
   lp.heightmap_rect = s.scene.heightmap_rect();

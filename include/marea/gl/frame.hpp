@@ -49,6 +49,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "marea/gl/gl_object.hpp"  // TextureRef
+
 namespace marea::gl {
 
 // What render() clears inside the viewport before drawing.
@@ -71,6 +73,22 @@ struct FrameTarget {
   glm::ivec4 viewport{0};
   ClearMode clear = ClearMode::none;
   OutputEncoding output = OutputEncoding::display_srgb;
+  // The caller's opaque scene, for refraction: what lies under the water is
+  // seen through it, bent at the surface and dimmed by the water it
+  // crosses. Optional (both or neither); GL_TEXTURE_2D copies of the
+  // framebuffer the water is drawn into, the same size -- never its bound
+  // attachments (reading what is written is undefined; refused and logged
+  // as "frame.scene_texture_bound").
+  //   scene_colour  in this frame's `output` encoding (display sRGB:
+  //                 decoded through the inverse tone curve; linear HDR:
+  //                 divided by the exposure)
+  //   scene_depth   a depth texture (any depth format, compare mode none)
+  //                 in FrameView::depth's convention; the far value means
+  //                 "nothing there"
+  // Screen-space: a refracted ray that leaves the screen or meets something
+  // above the water falls back to the unbent pixel. See docs/embedding.md.
+  TextureRef scene_colour = {};
+  TextureRef scene_depth = {};
 };
 
 }  // namespace marea::gl

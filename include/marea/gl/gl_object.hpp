@@ -13,6 +13,14 @@
 
 namespace marea::gl {
 
+// A GL texture by name and target, not owned: a typed handle, so the target
+// travels with the name and a receiver can check what it is given.
+struct TextureRef {
+  unsigned id = 0;
+  unsigned target = 0;  // e.g. GL_TEXTURE_2D (0x0DE1), GL_TEXTURE_2D_ARRAY (0x8C1A), GL_TEXTURE_CUBE_MAP (0x8513)
+  explicit operator bool() const { return id != 0; }
+};
+
 enum class GlObjectKind { texture, buffer, framebuffer, renderbuffer, vertex_array, program, shader, query, sampler };
 
 class GlObject {

@@ -50,6 +50,7 @@ struct LakeDrawParams {
   double time_s = 0.0;
   const ReflectionTechnique* reflection = nullptr;
   std::vector<SurfaceLayer> layers;  // extra displacement layers (marea/gl/surface_inputs.hpp), usable ones
+  TextureRef scene_colour, scene_depth;  // the caller's scene for refraction (FrameTarget), or none
   unsigned heightmap = 0;          // R32F terrain heights, m
   glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
   glm::vec3 extinction_per_m{0.45f, 0.12f, 0.10f};
@@ -76,7 +77,8 @@ class LakeSurface {
   // restoring them; LakeRenderer::render() restores all.
   // Links the program with params.reflection's fragment module (built the
   // first time a module is seen, then kept) and binds the technique to
-  // texture units 5.. (the terrain height map is unit 0, the layers 1..4).
+  // texture units 7.. (the terrain height map is unit 0, the layers 1..4,
+  // the scene textures 5..6).
   void draw(const LakeDrawParams& params);
   // Builds (or picks) the program for a reflection module ahead of a draw.
   void use_reflection_module(const std::string& module);

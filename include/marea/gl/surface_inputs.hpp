@@ -33,18 +33,12 @@
 
 #include <glm/vec2.hpp>
 
+#include "marea/gl/gl_object.hpp"  // TextureRef
+
 #include <utility>
 #include <vector>
 
 namespace marea::gl {
-
-// A GL texture by name and target, not owned (a typed handle: the target
-// travels with the name, so a renderer can check what it is given).
-struct TextureRef {
-  unsigned id = 0;
-  unsigned target = 0;  // e.g. GL_TEXTURE_2D (0x0DE1), GL_TEXTURE_2D_ARRAY (0x8C1A)
-  explicit operator bool() const { return id != 0; }
-};
 
 inline constexpr int kMaxSurfaceLayers = 2;
 

@@ -1,0 +1,520 @@
+// wave_field.cpp -- the dynamic wave field of marea/waves.hpp: creation,
+// validation, the internal step (spectral rotation of every mode, spatial
+// mask and margin), the refresh of the output fields, sampling and energy.
+// Sources and the moving window are in wave_field_sources.cpp.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "logged_error.hpp"
+#include "marea/spectrum.hpp"
+#include "wave_field_impl.hpp"
+
+namespace marea {
+
+using detail::logged_error;
+
+namespace {
+
+bool finite(double v) { return std::isfinite(v); }
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+Error bad(const char* field, double value, const char* why) {
+  return Error{"waves.bad_desc", std::string(field) + " = " + num(value) + ": " + why};
+}
+
+}  // namespace
+
+Result<void> validate(const WaveFieldDesc& d) {
+  if (!finite(d.size_m) || !(d.size_m > 0) || d.size_m > 1e5) return bad("size_m", d.size_m, "must be in (0, 1e5] m");
+  const int n = d.resolution;
+  if (n < 16 || n > 2048 || (n & (n - 1)) != 0)
+    return bad("resolution", n, "must be a power of two in [16, 2048]");
+  if (!finite(d.center_x_m) || std::abs(d.center_x_m) > 1e9) return bad("center_x_m", d.center_x_m, "must be finite, |.| <= 1e9 m");
+  if (!finite(d.center_z_m) || std::abs(d.center_z_m) > 1e9) return bad("center_z_m", d.center_z_m, "must be finite, |.| <= 1e9 m");
+  if (!finite(d.depth_m) || !(d.depth_m > 0) || d.depth_m > 11000) return bad("depth_m", d.depth_m, "must be in (0, 11000] m");
+  if (d.depth_bands_m.size() > static_cast<size_t>(kMaxWaveDepthBands))
+    return bad("depth_bands_m.size()", static_cast<double>(d.depth_bands_m.size()), "at most 8 bands");
+  for (size_t b = 0; b < d.depth_bands_m.size(); ++b) {
+    const double v = d.depth_bands_m[b];
+    const std::string f = "depth_bands_m[" + std::to_string(b) + "]";
+    if (!finite(v) || !(v > 0) || v > 11000) return Error{"waves.bad_desc", f + " = " + num(v) + ": must be in (0, 11000] m"};
+    if (b > 0 && !(v > d.depth_bands_m[b - 1]))
+      return Error{"waves.bad_desc", f + " = " + num(v) + ": bands must be strictly increasing"};
+  }
+  if (!finite(d.time_step_s) || !(d.time_step_s > 0) || d.time_step_s > 1) return bad("time_step_s", d.time_step_s, "must be in (0, 1] s");
+  if (!finite(d.viscosity_m2ps) || d.viscosity_m2ps < 0 || d.viscosity_m2ps > 1) return bad("viscosity_m2ps", d.viscosity_m2ps, "must be in [0, 1] m^2/s");
+  if (!finite(d.extra_damping_per_s) || d.extra_damping_per_s < 0 || d.extra_damping_per_s > 100)
+    return bad("extra_damping_per_s", d.extra_damping_per_s, "must be in [0, 100] 1/s");
+  if (d.margin_texels != -1 && (d.margin_texels < 0 || d.margin_texels > n / 4))
+    return bad("margin_texels", d.margin_texels, "must be -1 (default) or in [0, resolution/4]");
+  if (!finite(d.margin_absorption_per_s) || d.margin_absorption_per_s < 0 || d.margin_absorption_per_s > 1e4)
+    return bad("margin_absorption_per_s", d.margin_absorption_per_s, "must be in [0, 1e4] 1/s (0 = default)");
+  if (!finite(d.choppiness) || d.choppiness < 0 || d.choppiness > 10) return bad("choppiness", d.choppiness, "must be in [0, 10]");
+  if (!finite(d.density_kgm3) || !(d.density_kgm3 > 0) || d.density_kgm3 > 1e5) return bad("density_kgm3", d.density_kgm3, "must be in (0, 1e5] kg/m^3");
+  if (d.threads > 256) return bad("threads", d.threads, "must be in [0, 256]");
+  if (d.max_steps_per_advance < 1) return bad("max_steps_per_advance", d.max_steps_per_advance, "must be >= 1");
+  return {};
+}
+
+// --- Creation ---------------------------------------------------------------
+
+Result<WaveField> WaveField::create(const WaveFieldDesc& desc_in, const Logger& log) {
+  if (auto ok = validate(desc_in); !ok) return logged_error(log, ok.error().id.c_str(), ok.error().message);
+  auto fft = Fft2d::create(desc_in.resolution, log);
+  if (!fft) return fft.error();
+
+  auto impl = std::make_unique<Impl>(std::move(*fft));
+  Impl& m = *impl;
+  m.log = log;
+  m.desc = desc_in;
+  WaveFieldDesc& d = m.desc;
+  const int n = d.resolution;
+  m.n = n;
+  m.texel = d.size_m / n;
+  if (d.depth_bands_m.empty()) d.depth_bands_m = {d.depth_m};
+  if (d.margin_texels < 0) d.margin_texels = std::max(4, n / 16);
+  if (d.margin_absorption_per_s == 0 && d.margin_texels > 0) {
+    // Default absorption: the angular frequency of a wave as long as the
+    // margin is wide, at the deepest band; such a wave crossing the margin
+    // and back is damped by about exp(-omega W / c_g) = exp(-4 pi) in
+    // deep water (docs/interaction.md measures what really comes back).
+    const double k_margin = 2 * kWavePi / (d.margin_texels * m.texel);
+    d.margin_absorption_per_s = dispersion_omega(k_margin, d.depth_bands_m.back(), d.capillary);
+  }
+  if (d.threads != 1) m.pool = std::make_unique<WorkerPool>(d.threads);
+  // The origin: whole texels, the centre as near as they allow.
+  m.origin_ix = static_cast<int64_t>(std::llround(d.center_x_m / m.texel)) - n / 2;
+  m.origin_iz = static_cast<int64_t>(std::llround(d.center_z_m / m.texel)) - n / 2;
+
+  const size_t nn = static_cast<size_t>(n) * n;
+  m.state.assign(nn, {});
+  m.spec.assign(nn, {});
+  m.pressure.assign(nn, 0.0f);
+  m.pressure_spec.assign(nn, {});
+  m.pending_height.assign(nn, 0.0f);
+  m.rate.assign(nn, 0.0f);
+  m.scratch_a.assign(nn, {});
+  m.scratch_b.assign(nn, {});
+  m.band_out.resize(d.depth_bands_m.size() - 1);
+  for (auto& b : m.band_out) b.assign(nn, {});
+  m.fields.height.assign(nn, 0.0f);
+  m.fields.vertical_velocity.assign(nn, 0.0f);
+  if (d.slopes) {
+    m.fields.slope_x.assign(nn, 0.0f);
+    m.fields.slope_z.assign(nn, 0.0f);
+  }
+  if (d.choppiness > 0) {
+    m.fields.displacement_x.assign(nn, 0.0f);
+    m.fields.displacement_z.assign(nn, 0.0f);
+  }
+  m.build_mode_tables();
+  m.build_sponge();
+  m.world_mask.assign(nn, 1.0f);
+  m.band_lo.assign(nn, 0);
+  m.band_t.assign(nn, 0.0f);
+  m.update_world_texels(0, 0, n, n);
+  m.update_attenuation();
+  m.spec_valid = true;  // the spectrum of the zero state is zero
+  log.debug("waves.created", "wave field " + std::to_string(n) + "^2 over " + num(d.size_m) + " m, " +
+                                 std::to_string(d.depth_bands_m.size()) + " depth band(s), margin " +
+                                 std::to_string(d.margin_texels) + " texels at " + num(d.margin_absorption_per_s) +
+                                 " 1/s");
+  return WaveField(std::move(impl));
+}
+
+WaveField::WaveField(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+WaveField::WaveField(WaveField&&) noexcept = default;
+WaveField& WaveField::operator=(WaveField&&) noexcept = default;
+WaveField::~WaveField() = default;
+
+const WaveFieldDesc& WaveField::desc() const { return impl_->desc; }
+WaveWindow WaveField::window() const { return impl_->window(); }
+double WaveField::time_s() const { return static_cast<double>(impl_->steps) * impl_->desc.time_step_s; }
+int64_t WaveField::steps() const { return impl_->steps; }
+int WaveField::margin_texels() const { return impl_->desc.margin_texels; }
+double WaveField::margin_absorption_per_s() const { return impl_->desc.margin_absorption_per_s; }
+const WaveFields& WaveField::fields() const { return impl_->fields; }
+
+WaveWindow WaveField::Impl::window() const {
+  WaveWindow w;
+  w.texel_m = texel;
+  w.size_m = desc.size_m;
+  w.resolution = n;
+  w.origin_index_x = origin_ix;
+  w.origin_index_z = origin_iz;
+  w.origin_x_m = static_cast<double>(origin_ix) * texel;
+  w.origin_z_m = static_cast<double>(origin_iz) * texel;
+  return w;
+}
+
+// Wavenumber of FFT index i (standard order), rad/m.
+double WaveField::Impl::wavenumber(int i) const {
+  const int f = i < n / 2 ? i : i - n;
+  return 2 * kWavePi * f / desc.size_m;
+}
+
+// Per-mode coefficients of the exact rotation (header, step 3) for each
+// depth band, with the damping folded in:
+//   c  = D cos(omega dt), sw = D sin(omega dt) / omega, ws = D omega sin(omega dt),
+//   D  = exp(-(2 nu k^2 + extra) dt)   (Lamb 1932, sec. 348: the amplitude
+//        of a free wave decays as exp(-2 nu k^2 t))
+// and the equilibrium factor of the pressure head, g / (g + sigma/rho k^2)
+// (1 without capillarity): a static pressure head s depresses mode k by
+// s g / (g + sigma k^2 / rho).
+void WaveField::Impl::build_mode_tables() {
+  const size_t nn = static_cast<size_t>(n) * n;
+  const double dt = desc.time_step_s;
+  const size_t bands = desc.depth_bands_m.size();
+  coef.assign(bands, {});
+  for (auto& b : coef) b.assign(nn * 3, 0.0f);
+  equilibrium.assign(nn, 1.0f);
+  for (int j = 0; j < n; ++j) {
+    const double kz = wavenumber(j);
+    for (int i = 0; i < n; ++i) {
+      const double kx = wavenumber(i);
+      const double k = std::sqrt(kx * kx + kz * kz);
+      const size_t p = static_cast<size_t>(j) * n + i;
+      const double damp = std::exp(-(2 * desc.viscosity_m2ps * k * k + desc.extra_damping_per_s) * dt);
+      if (desc.capillary) equilibrium[p] = static_cast<float>(kGravity / (kGravity + kWaveCapillaryCoeff * k * k));
+      for (size_t b = 0; b < bands; ++b) {
+        const double w = dispersion_omega(k, desc.depth_bands_m[b], desc.capillary);
+        const double c = std::cos(w * dt), s = std::sin(w * dt);
+        const double sw = w > 0 ? s / w : dt;  // sin(w dt)/w -> dt as w -> 0
+        coef[b][3 * p + 0] = static_cast<float>(damp * c);
+        coef[b][3 * p + 1] = static_cast<float>(damp * sw);
+        coef[b][3 * p + 2] = static_cast<float>(damp * w * s);
+      }
+    }
+  }
+}
+
+// The margin's per-step factor exp(-sigma dt), sigma = A (ramp(dx) +
+// ramp(dz)), ramp(d) = sin^2(pi/2 (W - d) / W) for d < W texels from the
+// edge, else 0: smooth at its inner edge so the ramp itself reflects little
+// (Israeli & Orszag 1981, "Approximation of radiation boundary conditions").
+void WaveField::Impl::build_sponge() {
+  sponge_1d.assign(static_cast<size_t>(n), 0.0f);
+  const int W = desc.margin_texels;
+  for (int i = 0; i < n; ++i) {
+    const int d = std::min(i, n - 1 - i);
+    double r = 0;
+    if (d < W) {
+      const double s = std::sin(0.5 * kWavePi * (W - d) / W);
+      r = s * s;
+    }
+    sponge_1d[static_cast<size_t>(i)] = static_cast<float>(r * desc.margin_absorption_per_s);
+  }
+  const double dt = desc.time_step_s;
+  sponge_factor.resize(static_cast<size_t>(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      sponge_factor[static_cast<size_t>(j) * n + i] = static_cast<float>(
+          std::exp(-(static_cast<double>(sponge_1d[static_cast<size_t>(i)]) + static_cast<double>(sponge_1d[static_cast<size_t>(j)])) * dt));
+}
+
+void WaveField::Impl::update_attenuation() {
+  const size_t nn = static_cast<size_t>(n) * n;
+  atten.resize(nn);
+  bool identity = desc.depth_bands_m.size() == 1;
+  for (size_t p = 0; p < nn; ++p) {
+    const float a = sponge_factor[p] * world_mask[p];
+    atten[p] = a;
+    if (a != 1.0f) identity = false;
+  }
+  spatial_identity = identity;
+  fields.mask = world_mask;
+}
+
+// Mask and depth-band weights of the texels [i0, i1) x [j0, j1) from the
+// world: the obstacles and depth_at_m.
+void WaveField::Impl::update_world_texels(int i0, int j0, int i1, int j1) {
+  const WaveWindow w = window();
+  const auto& bands = desc.depth_bands_m;
+  for (int j = j0; j < j1; ++j) {
+    const double z = w.origin_z_m + j * texel;
+    for (int i = i0; i < i1; ++i) {
+      const double x = w.origin_x_m + i * texel;
+      const size_t p = static_cast<size_t>(j) * n + i;
+      double depth = desc.depth_m;
+      if (desc.depth_at_m) depth = desc.depth_at_m(x, z);
+      bool wet = std::isfinite(depth) && depth > 0;
+      for (const WaveObstacle& o : obstacles) {
+        const double dx = x - o.x_m, dz = z - o.z_m;
+        if (dx * dx + dz * dz < o.radius_m * o.radius_m) wet = false;
+      }
+      world_mask[p] = wet ? 1.0f : 0.0f;
+      // Linear blend in depth between the bands around the local depth.
+      uint8_t lo = 0;
+      float t = 0;
+      if (bands.size() > 1 && wet) {
+        if (depth >= bands.back()) {
+          lo = static_cast<uint8_t>(bands.size() - 2);
+          t = 1;
+        } else if (depth > bands.front()) {
+          size_t b = 0;
+          while (depth >= bands[b + 1]) ++b;
+          lo = static_cast<uint8_t>(b);
+          t = static_cast<float>((depth - bands[b]) / (bands[b + 1] - bands[b]));
+        }
+      }
+      band_lo[p] = lo;
+      band_t[p] = t;
+    }
+  }
+}
+
+// --- The step ---------------------------------------------------------------
+
+// The rotation of header step 3 for the mode pairs (k, -k) of rows j in
+// [j_begin, j_end) of 0..n/2: rows j and n - j together, rows 0 and n/2
+// with themselves. Z = FFT(eta + i w) gives, with Zm = conj(Z(-k)),
+//   eta^ = (Z + Zm) / 2,  w^ = (Z - Zm) / (2 i)
+// (both fields are real); the new pair is written back as Z' = eta' + i w'
+// at k and conj(eta') + i conj(w') at -k. `press` is FFT(s) or null.
+void WaveField::Impl::rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press,
+                                  cf* out) const {
+  const int half = n / 2;
+  for (size_t jj = j_begin; jj < j_end; ++jj) {
+    const int j = static_cast<int>(jj);
+    const int jm = (n - j) % n;
+    const bool self_row = (j == 0 || j == half);
+    const int i_end = self_row ? half + 1 : n;
+    for (int i = 0; i < i_end; ++i) {
+      const int im = (n - i) % n;
+      const size_t p = static_cast<size_t>(j) * n + i;
+      const size_t q = static_cast<size_t>(jm) * n + im;
+      const float zr = in[p].real(), zi = in[p].imag();
+      const float mr = in[q].real(), mi = -in[q].imag();  // conj(Z(-k))
+      const float er = 0.5f * (zr + mr), ei = 0.5f * (zi + mi);
+      // (Z - Zm) / (2i) = -i (Z - Zm) / 2
+      const float wr = 0.5f * (zi - mi), wi = -0.5f * (zr - mr);
+      float sr = 0, si = 0;
+      if (press) {
+        const float e = equilibrium[p];
+        sr = press[p].real() * e;
+        si = press[p].imag() * e;
+      }
+      const float c = co[3 * p], sw = co[3 * p + 1], ws = co[3 * p + 2];
+      const float ar = er + sr, ai = ei + si;  // deviation from the equilibrium -s
+      const float er2 = -sr + ar * c + wr * sw, ei2 = -si + ai * c + wi * sw;
+      const float wr2 = -ar * ws + wr * c, wi2 = -ai * ws + wi * c;
+      // Z'(k) = eta' + i w',  Z'(-k) = conj(eta') + i conj(w')
+      out[p] = cf(er2 - wi2, ei2 + wr2);
+      out[q] = cf(er2 + wi2, -ei2 + wr2);
+    }
+  }
+}
+
+void WaveField::Impl::run_step() {
+  const int64_t nn = static_cast<int64_t>(n) * n;
+  const double t0 = static_cast<double>(steps) * desc.time_step_s;
+  const double t_mid = t0 + 0.5 * desc.time_step_s;
+
+  // 1. Sources in space: due impulses and the queued volume.
+  if (apply_due_sources(t0)) spec_valid = false;
+
+  // 2. The pressure head of this step (disturbances at mid-step and the
+  // bodies' pressure sources), and its spectrum.
+  const bool has_pressure = fill_pressure(t_mid);
+  if (has_pressure) {
+    for (int64_t p = 0; p < nn; ++p) pressure_spec[static_cast<size_t>(p)] = cf(pressure[static_cast<size_t>(p)], 0.0f);
+    fft.forward(pressure_spec.data(), pool.get());
+  }
+  if (!spec_valid) {
+    std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
+    fft.forward(spec.data(), pool.get());
+  }
+
+  // 3. Rotate every mode, one output per depth band.
+  const size_t bands = coef.size();
+  for (size_t b = 0; b < bands; ++b) {
+    cf* out = b == 0 ? state.data() : band_out[b - 1].data();
+    const float* co = coef[b].data();
+    const cf* press = has_pressure ? pressure_spec.data() : nullptr;
+    parallel_for(pool.get(), static_cast<size_t>(n / 2 + 1),
+                 [&](size_t jb, size_t je) { rotate_rows(jb, je, co, spec.data(), press, out); });
+  }
+  // Without a spatial pass the rotated spectrum is the next state's.
+  if (spatial_identity) std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
+  spec_valid = spatial_identity;
+
+  // 4. Back to space (one inverse per band), 5. blend the bands, mask and
+  // absorb; the 1/n^2 of the unscaled inverse is folded in.
+  fft.inverse(state.data(), pool.get());
+  for (auto& b : band_out) fft.inverse(b.data(), pool.get());
+  const float scale = 1.0f / static_cast<float>(nn);
+  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+    for (size_t j = jb; j < je; ++j) {
+      cf* row = state.data() + j * static_cast<size_t>(n);
+      const float* at = atten.data() + j * static_cast<size_t>(n);
+      if (bands == 1) {
+        for (int i = 0; i < n; ++i) row[i] *= at[i] * scale;
+      } else {
+        const uint8_t* lo = band_lo.data() + j * static_cast<size_t>(n);
+        const float* tt = band_t.data() + j * static_cast<size_t>(n);
+        for (int i = 0; i < n; ++i) {
+          const size_t p = j * static_cast<size_t>(n) + static_cast<size_t>(i);
+          const cf a = lo[i] == 0 ? row[i] : band_out[lo[i] - 1][p];
+          const cf b = band_out[lo[i]][p];
+          row[i] = (a * (1.0f - tt[i]) + b * tt[i]) * (at[i] * scale);
+        }
+      }
+    }
+  });
+  ++steps;
+}
+
+// Height and vertical velocity from the state; slopes and displacement
+// from the height's spectrum: slope = IFFT(i k eta^), D = IFFT(-i k/|k|
+// eta^) (Tessendorf 2001, Eq. 37 and 29), two real fields per complex
+// inverse. The Nyquist row and column are left out of these odd fields
+// (their i k has no Hermitian partner).
+void WaveField::Impl::refresh() {
+  const size_t nn = static_cast<size_t>(n) * n;
+  for (size_t p = 0; p < nn; ++p) {
+    fields.height[p] = state[p].real();
+    fields.vertical_velocity[p] = state[p].imag();
+  }
+  const bool chop = desc.choppiness > 0;
+  if (!desc.slopes && !chop) return;
+  if (!spec_valid) {
+    std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * nn);
+    fft.forward(spec.data(), pool.get());
+    spec_valid = true;
+  }
+  const float scale = 1.0f / static_cast<float>(nn);
+  const auto build = [&](bool displacement) {
+    parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+      for (size_t jj = jb; jj < je; ++jj) {
+        const int j = static_cast<int>(jj);
+        const int jm = (n - j) % n;
+        const double kz = wavenumber(j);
+        for (int i = 0; i < n; ++i) {
+          const size_t p = jj * static_cast<size_t>(n) + static_cast<size_t>(i);
+          const size_t q = static_cast<size_t>(jm) * n + static_cast<size_t>((n - i) % n);
+          const double kx = wavenumber(i);
+          if (i == n / 2 || j == n / 2 || (i == 0 && j == 0)) {
+            scratch_a[p] = scratch_b[p] = cf(0, 0);
+            continue;
+          }
+          // eta^ = (Z(k) + conj Z(-k)) / 2
+          const cf eta = 0.5f * (spec[p] + std::conj(spec[q])) * scale;
+          float fx = static_cast<float>(kx), fz = static_cast<float>(kz);
+          if (displacement) {
+            const double inv_k = -desc.choppiness / std::sqrt(kx * kx + kz * kz);
+            fx = static_cast<float>(kx * inv_k);
+            fz = static_cast<float>(kz * inv_k);
+          }
+          // i f eta^
+          scratch_a[p] = cf(-fx * eta.imag(), fx * eta.real());
+          scratch_b[p] = cf(-fz * eta.imag(), fz * eta.real());
+        }
+      }
+    });
+  };
+  if (desc.slopes) {
+    build(false);
+    fft.inverse_two_real(scratch_a.data(), scratch_b.data(), fields.slope_x.data(), fields.slope_z.data(), pool.get());
+  }
+  if (chop) {
+    build(true);
+    fft.inverse_two_real(scratch_a.data(), scratch_b.data(), fields.displacement_x.data(), fields.displacement_z.data(),
+                         pool.get());
+  }
+}
+
+void WaveField::step() {
+  impl_->queue_rates(impl_->desc.time_step_s);
+  impl_->run_step();
+  impl_->refresh();
+}
+
+Result<void> WaveField::advance(double dt_s) {
+  Impl& m = *impl_;
+  if (!std::isfinite(dt_s) || dt_s < 0)
+    return logged_error(m.log, "waves.bad_time", "advance(dt_s = " + num(dt_s) + "): must be finite and >= 0 s");
+  const double dt = m.desc.time_step_s;
+  m.caller_time_s += dt_s;
+  // Whole steps due by the caller's clock; the 1e-6 step of slack keeps a
+  // sum of 1/144 s steps that rounds just below a step boundary from
+  // losing that step (so 30, 60 and 144 Hz callers run the same steps).
+  int64_t target = static_cast<int64_t>(std::floor(m.caller_time_s / dt + 1e-6));
+  int64_t todo = target - m.steps;
+  if (todo > m.desc.max_steps_per_advance) {
+    const int64_t dropped = todo - m.desc.max_steps_per_advance;
+    m.log.warning("waves.behind", "advance(" + num(dt_s) + " s) would run " + std::to_string(todo) +
+                                      " steps; dropped " + std::to_string(dropped) + " (" +
+                                      num(static_cast<double>(dropped) * dt) + " s of caller time)");
+    m.caller_time_s -= static_cast<double>(dropped) * dt;
+    todo = m.desc.max_steps_per_advance;
+  }
+  m.queue_rates(dt_s);
+  for (int64_t s = 0; s < todo; ++s) m.run_step();
+  if (todo > 0) m.refresh();
+  return {};
+}
+
+// --- Queries ----------------------------------------------------------------
+
+WaveSample WaveField::sample(double x_m, double z_m) const {
+  const Impl& m = *impl_;
+  WaveSample s;
+  const WaveWindow w = m.window();
+  const double u = (x_m - w.origin_x_m) / m.texel, v = (z_m - w.origin_z_m) / m.texel;
+  if (!(u >= 0 && v >= 0 && u <= m.n - 1 && v <= m.n - 1)) return s;
+  const int i0 = std::min(static_cast<int>(u), m.n - 2), j0 = std::min(static_cast<int>(v), m.n - 2);
+  const double fu = u - i0, fv = v - j0;
+  const auto bil = [&](const std::vector<float>& f) {
+    if (f.empty()) return 0.0;
+    const size_t p = static_cast<size_t>(j0) * m.n + i0;
+    const double a = f[p], b = f[p + 1], c = f[p + m.n], d = f[p + m.n + 1];
+    return (a * (1 - fu) + b * fu) * (1 - fv) + (c * (1 - fu) + d * fu) * fv;
+  };
+  s.inside = true;
+  s.height_m = bil(m.fields.height);
+  s.vertical_velocity_mps = bil(m.fields.vertical_velocity);
+  s.slope_x = bil(m.fields.slope_x);
+  s.slope_z = bil(m.fields.slope_z);
+  s.displacement_x_m = bil(m.fields.displacement_x);
+  s.displacement_z_m = bil(m.fields.displacement_z);
+  return s;
+}
+
+double WaveField::energy_J() const {
+  const Impl& m = *impl_;
+  const size_t nn = static_cast<size_t>(m.n) * m.n;
+  std::vector<Impl::cf> z(m.state);
+  m.fft.forward(z.data(), m.pool.get());
+  const double depth = m.desc.depth_bands_m.front();
+  double sum = 0;
+  for (int j = 0; j < m.n; ++j) {
+    const double kz = m.wavenumber(j);
+    const int jm = (m.n - j) % m.n;
+    for (int i = 0; i < m.n; ++i) {
+      const double kx = m.wavenumber(i);
+      const double k = std::sqrt(kx * kx + kz * kz);
+      const size_t p = static_cast<size_t>(j) * m.n + i;
+      const size_t q = static_cast<size_t>(jm) * m.n + static_cast<size_t>((m.n - i) % m.n);
+      const std::complex<double> zp(z[p]), zm = std::conj(std::complex<double>(z[q]));
+      const std::complex<double> eta = 0.5 * (zp + zm), w = (zp - zm) / std::complex<double>(0, 2);
+      const double restoring = kGravity + (m.desc.capillary ? kWaveCapillaryCoeff * k * k : 0.0);
+      double e = std::norm(eta);
+      const double omega = dispersion_omega(k, depth, m.desc.capillary);
+      if (omega > 0) e += std::norm(w) / (omega * omega);
+      sum += restoring * e;
+    }
+  }
+  // Parseval: sum_x |f|^2 = sum_k |F|^2 / n^2; energy density times texel area.
+  return 0.5 * m.desc.density_kgm3 * sum / static_cast<double>(nn) * m.texel * m.texel;
+}
+
+}  // namespace marea

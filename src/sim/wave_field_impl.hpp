@@ -1,0 +1,95 @@
+// wave_field_impl.hpp (internal) -- the state of a WaveField, shared by
+// wave_field.cpp (step, refresh, queries) and wave_field_sources.cpp
+// (sources, obstacles, the moving window).
+//
+// Buffers (n*n elements each unless said otherwise, row-major [j * n + i]):
+//   state           complex eta + i w in space, m and m/s
+//   spec            FFT(state), unscaled; valid only while spec_valid
+//   pressure        pressure head s of the current step, m (real)
+//   pressure_spec   FFT(s)
+//   pending_height  volume queued for the next step, as height, m
+//   rate            height rate of the current frame's sources, m/s
+//   band_out[b]     the state evolved at depth band b + 1 (band 0 is state)
+//   coef[b]         3 floats a mode: D cos, D sin / omega, D omega sin
+//   atten           per-step factor: mask x exp(-sigma dt) of the margin
+#pragma once
+
+#include <complex>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "marea/fft.hpp"
+#include "marea/spectrum.hpp"
+#include "marea/waves.hpp"
+#include "marea/worker_pool.hpp"
+
+namespace marea {
+
+inline constexpr int kMaxWaveDepthBands = 8;
+inline constexpr double kWavePi = 3.14159265358979323846;
+// sigma / rho of the capillary term, m^3/s^2, as in dispersion_omega().
+inline constexpr double kWaveCapillaryCoeff = kSurfaceTension / kWaterDensity;
+
+struct WaveField::Impl {
+  using cf = std::complex<float>;
+
+  explicit Impl(Fft2d f) : fft(std::move(f)) {}
+
+  Fft2d fft;
+  std::unique_ptr<WorkerPool> pool;
+  Logger log;
+  WaveFieldDesc desc;
+  int n = 0;
+  double texel = 0;                     // m
+  int64_t origin_ix = 0, origin_iz = 0; // window origin in whole texels
+  int64_t steps = 0;
+  double caller_time_s = 0;  // sum of advance() dts (less any dropped time)
+
+  std::vector<cf> state, spec, pressure_spec, scratch_a, scratch_b;
+  std::vector<std::vector<cf>> band_out;
+  std::vector<float> pressure, pending_height, rate;
+  bool spec_valid = false;
+  bool pending_nonzero = false, rate_nonzero = false;
+
+  std::vector<std::vector<float>> coef;
+  std::vector<float> equilibrium;
+  std::vector<float> sponge_1d;  // margin absorption rate by texel index, 1/s
+  std::vector<float> sponge_factor;  // exp(-sigma dt) of the margin, n*n
+  std::vector<float> world_mask, atten, band_t;
+  std::vector<uint8_t> band_lo;
+  bool spatial_identity = false;
+
+  struct Disturbance {
+    WaveDisturbanceId id = 0;
+    WaveDisturbance d;
+  };
+  std::vector<Disturbance> disturbances;
+  WaveDisturbanceId next_id = 1;
+  std::vector<WaveImpulse> impulses;  // queued, in the order added
+  std::vector<WavePointSource> pressure_sources;
+  std::vector<WaveObstacle> obstacles;
+
+  WaveFields fields;
+
+  WaveWindow window() const;
+  double wavenumber(int i) const;
+  void build_mode_tables();
+  void build_sponge();
+  void update_attenuation();
+  void update_world_texels(int i0, int j0, int i1, int j1);
+  void rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press, cf* out) const;
+  void run_step();
+  void refresh();
+
+  // wave_field_sources.cpp
+  bool apply_due_sources(double t_step_start_s);
+  bool fill_pressure(double t_s);
+  void queue_rates(double dt_s);
+  // Adds amp * exp(-r^2 / radius^2) around world (x, z) to `field` (texels
+  // within 4 radii, clipped to the window); returns the sum of the weights.
+  double splat_gaussian(std::vector<float>& field, double x_m, double z_m, double radius_m, double amp,
+                        bool normalise_volume);
+};
+
+}  // namespace marea

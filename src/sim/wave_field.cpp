@@ -98,8 +98,9 @@ Result<WaveField> WaveField::create(const WaveFieldDesc& desc_in, const Logger& 
   const size_t nn = static_cast<size_t>(n) * n;
   m.state.assign(nn, {});
   m.spec.assign(nn, {});
-  m.pressure.assign(nn, 0.0f);
   m.pressure_spec.assign(nn, {});
+  m.pressure_ax.assign(static_cast<size_t>(n), {});
+  m.pressure_az.assign(static_cast<size_t>(n), {});
   m.pending_height.assign(nn, 0.0f);
   m.rate.assign(nn, 0.0f);
   m.scratch_a.assign(nn, {});
@@ -175,23 +176,27 @@ void WaveField::Impl::build_mode_tables() {
   const double dt = desc.time_step_s;
   const size_t bands = desc.depth_bands_m.size();
   coef.assign(bands, {});
-  for (auto& b : coef) b.assign(nn * 3, 0.0f);
+  for (auto& b : coef) b.assign(nn * 3, 0.0f);  // planes: c, sw, ws
   equilibrium.assign(nn, 1.0f);
+  kx_table.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) kx_table[static_cast<size_t>(i)] = static_cast<float>(wavenumber(i));
+  inv_k_table.assign(nn, 0.0f);
   for (int j = 0; j < n; ++j) {
     const double kz = wavenumber(j);
     for (int i = 0; i < n; ++i) {
       const double kx = wavenumber(i);
       const double k = std::sqrt(kx * kx + kz * kz);
       const size_t p = static_cast<size_t>(j) * n + i;
+      if (k > 0) inv_k_table[p] = static_cast<float>(1.0 / k);
       const double damp = std::exp(-(2 * desc.viscosity_m2ps * k * k + desc.extra_damping_per_s) * dt);
       if (desc.capillary) equilibrium[p] = static_cast<float>(kGravity / (kGravity + kWaveCapillaryCoeff * k * k));
       for (size_t b = 0; b < bands; ++b) {
         const double w = dispersion_omega(k, desc.depth_bands_m[b], desc.capillary);
         const double c = std::cos(w * dt), s = std::sin(w * dt);
         const double sw = w > 0 ? s / w : dt;  // sin(w dt)/w -> dt as w -> 0
-        coef[b][3 * p + 0] = static_cast<float>(damp * c);
-        coef[b][3 * p + 1] = static_cast<float>(damp * sw);
-        coef[b][3 * p + 2] = static_cast<float>(damp * w * s);
+        coef[b][p] = static_cast<float>(damp * c);
+        coef[b][nn + p] = static_cast<float>(damp * sw);
+        coef[b][2 * nn + p] = static_cast<float>(damp * w * s);
       }
     }
   }
@@ -274,42 +279,77 @@ void WaveField::Impl::update_world_texels(int i0, int j0, int i1, int j1) {
 
 // --- The step ---------------------------------------------------------------
 
-// The rotation of header step 3 for the mode pairs (k, -k) of rows j in
-// [j_begin, j_end) of 0..n/2: rows j and n - j together, rows 0 and n/2
-// with themselves. Z = FFT(eta + i w) gives, with Zm = conj(Z(-k)),
-//   eta^ = (Z + Zm) / 2,  w^ = (Z - Zm) / (2 i)
-// (both fields are real); the new pair is written back as Z' = eta' + i w'
-// at k and conj(eta') + i conj(w') at -k. `press` is FFT(s) or null.
+// The rotation of header step 3 for rows [j_begin, j_end). Z = FFT(eta +
+// i w) gives, with Zm = conj(Z(-k)) (both fields are real),
+//   eta^ = (Z + Zm) / 2,  w^ = (Z - Zm) / (2 i);
+// the rotated pair is written as Z'(k) = eta' + i w'. Each k reads its
+// partner -k (row n - j, column n - i: a reversed row) and writes only
+// itself, so the loop has no scatter and vectorises. `press` is FFT(s) or
+// null; co holds the planes c, sw, ws of one band (n*n each).
+// Vectorised at run time like cascade_evolve.cpp: an AVX2 clone where the
+// CPU has it; both clones do the same IEEE operations in the same order (no
+// FMA contraction in ISO C++ mode), so results do not depend on the CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define MAREA_WAVES_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MAREA_WAVES_CLONES
+#endif
+
+namespace {
+template <bool kPressure>
+MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const float* eq, const float* zrow_in, const float* mrow_in,
+                const float* prow_in, float* orow_in, size_t row_offset, float* rev) {
+  const float* __restrict c = co + row_offset;
+  const float* __restrict sw = co + nn + row_offset;
+  const float* __restrict ws = co + 2 * nn + row_offset;
+  const float* __restrict e = eq + row_offset;
+  const float* __restrict zrow = zrow_in;
+  const float* __restrict prow = prow_in;
+  float* __restrict orow = orow_in;
+  // The partner row, reversed into `rev` (n complex): rev[i] = Z(-k) for
+  // column i, so the main loop reads everything forward.
+  float* __restrict m = rev;
+  m[0] = mrow_in[0];
+  m[1] = mrow_in[1];
+  for (int i = 1; i < n; ++i) {
+    m[2 * i] = mrow_in[2 * (n - i)];
+    m[2 * i + 1] = mrow_in[2 * (n - i) + 1];
+  }
+  for (int i = 0; i < n; ++i) {
+    const float zr = zrow[2 * i], zi = zrow[2 * i + 1];
+    const float mr = m[2 * i], mi = -m[2 * i + 1];  // conj(Z(-k))
+    const float er = 0.5f * (zr + mr), ei = 0.5f * (zi + mi);
+    const float wr = 0.5f * (zi - mi), wi = -0.5f * (zr - mr);  // -i (Z - Zm) / 2
+    float sr = 0, si = 0;
+    if constexpr (kPressure) {
+      sr = prow[2 * i] * e[i];
+      si = prow[2 * i + 1] * e[i];
+    }
+    const float ar = er + sr, ai = ei + si;  // deviation from the equilibrium -s
+    const float er2 = -sr + ar * c[i] + wr * sw[i], ei2 = -si + ai * c[i] + wi * sw[i];
+    const float wr2 = -ar * ws[i] + wr * c[i], wi2 = -ai * ws[i] + wi * c[i];
+    orow[2 * i] = er2 - wi2;  // eta' + i w'
+    orow[2 * i + 1] = ei2 + wr2;
+  }
+}
+}  // namespace
+
 void WaveField::Impl::rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press,
                                   cf* out) const {
-  const int half = n / 2;
-  for (size_t jj = j_begin; jj < j_end; ++jj) {
-    const int j = static_cast<int>(jj);
-    const int jm = (n - j) % n;
-    const bool self_row = (j == 0 || j == half);
-    const int i_end = self_row ? half + 1 : n;
-    for (int i = 0; i < i_end; ++i) {
-      const int im = (n - i) % n;
-      const size_t p = static_cast<size_t>(j) * n + i;
-      const size_t q = static_cast<size_t>(jm) * n + im;
-      const float zr = in[p].real(), zi = in[p].imag();
-      const float mr = in[q].real(), mi = -in[q].imag();  // conj(Z(-k))
-      const float er = 0.5f * (zr + mr), ei = 0.5f * (zi + mi);
-      // (Z - Zm) / (2i) = -i (Z - Zm) / 2
-      const float wr = 0.5f * (zi - mi), wi = -0.5f * (zr - mr);
-      float sr = 0, si = 0;
-      if (press) {
-        const float e = equilibrium[p];
-        sr = press[p].real() * e;
-        si = press[p].imag() * e;
-      }
-      const float c = co[3 * p], sw = co[3 * p + 1], ws = co[3 * p + 2];
-      const float ar = er + sr, ai = ei + si;  // deviation from the equilibrium -s
-      const float er2 = -sr + ar * c + wr * sw, ei2 = -si + ai * c + wi * sw;
-      const float wr2 = -ar * ws + wr * c, wi2 = -ai * ws + wi * c;
-      // Z'(k) = eta' + i w',  Z'(-k) = conj(eta') + i conj(w')
-      out[p] = cf(er2 - wi2, ei2 + wr2);
-      out[q] = cf(er2 + wi2, -ei2 + wr2);
+  const size_t nn = static_cast<size_t>(n) * n;
+  const float* z = reinterpret_cast<const float*>(in);
+  const float* ps = reinterpret_cast<const float*>(press);
+  float* o = reinterpret_cast<float*>(out);
+  std::vector<float> rev(2 * static_cast<size_t>(n));
+  for (size_t j = j_begin; j < j_end; ++j) {
+    const size_t jm = (static_cast<size_t>(n) - j) % static_cast<size_t>(n);
+    const size_t off = j * static_cast<size_t>(n);
+    const float* zrow = z + 2 * off;
+    const float* mrow = z + 2 * jm * static_cast<size_t>(n);
+    if (press) {
+      rotate_row<true>(n, co, nn, equilibrium.data(), zrow, mrow, ps + 2 * off, o + 2 * off, off, rev.data());
+    } else {
+      rotate_row<false>(n, co, nn, equilibrium.data(), zrow, mrow, zrow, o + 2 * off, off, rev.data());
     }
   }
 }
@@ -322,13 +362,9 @@ void WaveField::Impl::run_step() {
   // 1. Sources in space: due impulses and the queued volume.
   if (apply_due_sources(t0)) spec_valid = false;
 
-  // 2. The pressure head of this step (disturbances at mid-step and the
-  // bodies' pressure sources), and its spectrum.
+  // 2. The spectrum of the pressure head of this step (disturbances at
+  // mid-step and the bodies' pressure sources).
   const bool has_pressure = fill_pressure(t_mid);
-  if (has_pressure) {
-    for (int64_t p = 0; p < nn; ++p) pressure_spec[static_cast<size_t>(p)] = cf(pressure[static_cast<size_t>(p)], 0.0f);
-    fft.forward(pressure_spec.data(), pool.get());
-  }
   if (!spec_valid) {
     std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
     fft.forward(spec.data(), pool.get());
@@ -340,7 +376,7 @@ void WaveField::Impl::run_step() {
     cf* out = b == 0 ? state.data() : band_out[b - 1].data();
     const float* co = coef[b].data();
     const cf* press = has_pressure ? pressure_spec.data() : nullptr;
-    parallel_for(pool.get(), static_cast<size_t>(n / 2 + 1),
+    parallel_for(pool.get(), static_cast<size_t>(n),
                  [&](size_t jb, size_t je) { rotate_rows(jb, je, co, spec.data(), press, out); });
   }
   // Without a spatial pass the rotated spectrum is the next state's.
@@ -356,8 +392,16 @@ void WaveField::Impl::run_step() {
     for (size_t j = jb; j < je; ++j) {
       cf* row = state.data() + j * static_cast<size_t>(n);
       const float* at = atten.data() + j * static_cast<size_t>(n);
+      float* hrow = fields.height.data() + j * static_cast<size_t>(n);
+      float* wrow = fields.vertical_velocity.data() + j * static_cast<size_t>(n);
       if (bands == 1) {
-        for (int i = 0; i < n; ++i) row[i] *= at[i] * scale;
+        for (int i = 0; i < n; ++i) {
+          const float f = at[i] * scale;
+          const float re = row[i].real() * f, im = row[i].imag() * f;
+          row[i] = cf(re, im);
+          hrow[i] = re;
+          wrow[i] = im;
+        }
       } else {
         const uint8_t* lo = band_lo.data() + j * static_cast<size_t>(n);
         const float* tt = band_t.data() + j * static_cast<size_t>(n);
@@ -366,11 +410,62 @@ void WaveField::Impl::run_step() {
           const cf a = lo[i] == 0 ? row[i] : band_out[lo[i] - 1][p];
           const cf b = band_out[lo[i]][p];
           row[i] = (a * (1.0f - tt[i]) + b * tt[i]) * (at[i] * scale);
+          hrow[i] = row[i].real();
+          wrow[i] = row[i].imag();
         }
       }
     }
   });
+  heights_current = true;
   ++steps;
+}
+
+namespace {
+// Row j of A = i f_x eta^, B = i f_z eta^ (f = k, or -lambda k/|k| when
+// lambda != 0), eta^ = (Z(k) + conj Z(-k)) / (2 n^2); the partner row is
+// reversed into `rev` first so the loop reads forward and vectorises.
+MAREA_WAVES_CLONES void odd_products(int n, const float* zrow_in, const float* mrow_in, const float* kx_in, float kz,
+                                     const float* inv_k_in, float lambda, float half_scale, float* arow_in,
+                                     float* brow_in, float* rev) {
+  const float* __restrict zrow = zrow_in;
+  const float* __restrict kx = kx_in;
+  const float* __restrict inv_k = inv_k_in;
+  float* __restrict arow = arow_in;
+  float* __restrict brow = brow_in;
+  float* __restrict m = rev;
+  m[0] = mrow_in[0];
+  m[1] = mrow_in[1];
+  for (int i = 1; i < n; ++i) {
+    m[2 * i] = mrow_in[2 * (n - i)];
+    m[2 * i + 1] = mrow_in[2 * (n - i) + 1];
+  }
+  for (int i = 0; i < n; ++i) {
+    const float er = half_scale * (zrow[2 * i] + m[2 * i]);
+    const float ei = half_scale * (zrow[2 * i + 1] - m[2 * i + 1]);
+    const float s = lambda != 0.0f ? lambda * inv_k[i] : 1.0f;
+    const float fx = kx[i] * s, fz = kz * s;
+    arow[2 * i] = -fx * ei;
+    arow[2 * i + 1] = fx * er;
+    brow[2 * i] = -fz * ei;
+    brow[2 * i + 1] = fz * er;
+  }
+}
+}  // namespace
+
+void WaveField::Impl::odd_products_row(int nn_side, size_t j, size_t jm, float lambda, float* rev) {
+  const size_t off = j * static_cast<size_t>(nn_side);
+  const size_t nn = static_cast<size_t>(nn_side) * static_cast<size_t>(nn_side);
+  float* arow = reinterpret_cast<float*>(scratch_a.data() + off);
+  float* brow = reinterpret_cast<float*>(scratch_b.data() + off);
+  odd_products(nn_side, reinterpret_cast<const float*>(spec.data() + off),
+               reinterpret_cast<const float*>(spec.data() + jm * static_cast<size_t>(nn_side)), kx_table.data(),
+               kx_table[j], inv_k_table.data() + off, lambda, 0.5f / static_cast<float>(nn), arow, brow, rev);
+  // The Nyquist row and column have no Hermitian partner for i k.
+  if (j == static_cast<size_t>(nn_side / 2)) {
+    std::fill(arow, arow + 2 * nn_side, 0.0f);
+    std::fill(brow, brow + 2 * nn_side, 0.0f);
+  }
+  arow[nn_side] = arow[nn_side + 1] = brow[nn_side] = brow[nn_side + 1] = 0.0f;
 }
 
 // Height and vertical velocity from the state; slopes and displacement
@@ -380,9 +475,12 @@ void WaveField::Impl::run_step() {
 // (their i k has no Hermitian partner).
 void WaveField::Impl::refresh() {
   const size_t nn = static_cast<size_t>(n) * n;
-  for (size_t p = 0; p < nn; ++p) {
-    fields.height[p] = state[p].real();
-    fields.vertical_velocity[p] = state[p].imag();
+  if (!heights_current) {
+    for (size_t p = 0; p < nn; ++p) {
+      fields.height[p] = state[p].real();
+      fields.vertical_velocity[p] = state[p].imag();
+    }
+    heights_current = true;
   }
   const bool chop = desc.choppiness > 0;
   if (!desc.slopes && !chop) return;
@@ -391,33 +489,16 @@ void WaveField::Impl::refresh() {
     fft.forward(spec.data(), pool.get());
     spec_valid = true;
   }
-  const float scale = 1.0f / static_cast<float>(nn);
+  // Both products at once: A = i f_x eta^, B = i f_z eta^ with f = k
+  // (slopes) or f = -lambda k/|k| (displacement); eta^ = (Z(k) + conj
+  // Z(-k)) / 2 / n^2. Plain float arithmetic (no std::complex operators)
+  // so the row loop vectorises.
   const auto build = [&](bool displacement) {
     parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+      std::vector<float> rev(2 * static_cast<size_t>(n));
       for (size_t jj = jb; jj < je; ++jj) {
-        const int j = static_cast<int>(jj);
-        const int jm = (n - j) % n;
-        const double kz = wavenumber(j);
-        for (int i = 0; i < n; ++i) {
-          const size_t p = jj * static_cast<size_t>(n) + static_cast<size_t>(i);
-          const size_t q = static_cast<size_t>(jm) * n + static_cast<size_t>((n - i) % n);
-          const double kx = wavenumber(i);
-          if (i == n / 2 || j == n / 2 || (i == 0 && j == 0)) {
-            scratch_a[p] = scratch_b[p] = cf(0, 0);
-            continue;
-          }
-          // eta^ = (Z(k) + conj Z(-k)) / 2
-          const cf eta = 0.5f * (spec[p] + std::conj(spec[q])) * scale;
-          float fx = static_cast<float>(kx), fz = static_cast<float>(kz);
-          if (displacement) {
-            const double inv_k = -desc.choppiness / std::sqrt(kx * kx + kz * kz);
-            fx = static_cast<float>(kx * inv_k);
-            fz = static_cast<float>(kz * inv_k);
-          }
-          // i f eta^
-          scratch_a[p] = cf(-fx * eta.imag(), fx * eta.real());
-          scratch_b[p] = cf(-fz * eta.imag(), fz * eta.real());
-        }
+        const size_t jm = (static_cast<size_t>(n) - jj) % static_cast<size_t>(n);
+        odd_products_row(n, jj, jm, displacement ? static_cast<float>(-desc.choppiness) : 0.0f, rev.data());
       }
     });
   };

@@ -5,12 +5,12 @@
 // Buffers (n*n elements each unless said otherwise, row-major [j * n + i]):
 //   state           complex eta + i w in space, m and m/s
 //   spec            FFT(state), unscaled; valid only while spec_valid
-//   pressure        pressure head s of the current step, m (real)
-//   pressure_spec   FFT(s)
+//   pressure_spec   FFT(s) of the pressure head s of the current step (s in m),
+//                   built analytically (pressure_ax/az: n each, separable factors)
 //   pending_height  volume queued for the next step, as height, m
 //   rate            height rate of the current frame's sources, m/s
 //   band_out[b]     the state evolved at depth band b + 1 (band 0 is state)
-//   coef[b]         3 floats a mode: D cos, D sin / omega, D omega sin
+//   coef[b]         3 planes of n*n: D cos, D sin / omega, D omega sin
 //   atten           per-step factor: mask x exp(-sigma dt) of the margin
 #pragma once
 
@@ -48,12 +48,16 @@ struct WaveField::Impl {
 
   std::vector<cf> state, spec, pressure_spec, scratch_a, scratch_b;
   std::vector<std::vector<cf>> band_out;
-  std::vector<float> pressure, pending_height, rate;
+  std::vector<cf> pressure_ax, pressure_az;
+  std::vector<float> pending_height, rate;
   bool spec_valid = false;
   bool pending_nonzero = false, rate_nonzero = false;
 
   std::vector<std::vector<float>> coef;
   std::vector<float> equilibrium;
+  std::vector<float> kx_table;     // wavenumber of FFT index i, rad/m (n; the same for z)
+  std::vector<float> inv_k_table;  // 1 / |k| (0 at k = 0), n*n
+  bool heights_current = true;     // fields.height / vertical_velocity hold the state
   std::vector<float> sponge_1d;  // margin absorption rate by texel index, 1/s
   std::vector<float> sponge_factor;  // exp(-sigma dt) of the margin, n*n
   std::vector<float> world_mask, atten, band_t;
@@ -81,6 +85,7 @@ struct WaveField::Impl {
   void rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press, cf* out) const;
   void run_step();
   void refresh();
+  void odd_products_row(int n_side, size_t j, size_t jm, float lambda, float* rev);
 
   // wave_field_sources.cpp
   bool apply_due_sources(double t_step_start_s);

@@ -124,20 +124,55 @@ bool WaveField::Impl::apply_due_sources(double t0) {
   return true;
 }
 
-// Header step 2: the pressure head of the moving disturbances at time t and
-// of the bodies' pressure sources. Returns whether there is any.
+// Header step 2: the spectrum of the pressure head of the moving
+// disturbances at time t and of the bodies' pressure sources, written
+// directly in Fourier space (no FFT): each is a Gaussian A exp(-r^2/R^2)
+// centred at c (relative to the window's origin), whose DFT on the
+// periodic grid is, up to aliasing (negligible for R >= a texel),
+//   S(k) = A pi R^2 / texel^2 exp(-k^2 R^2 / 4) e^{-i k.c},
+// separable in kx and kz. A source forces the waves while its centre is
+// inside the window (its tail across an edge wraps into the opposite
+// margin). The Nyquist row and column are left out (their modes have no
+// Hermitian partner). Returns whether there is any pressure.
 bool WaveField::Impl::fill_pressure(double t) {
-  std::fill(pressure.begin(), pressure.end(), 0.0f);
   bool any = false;
+  const WaveWindow win = window();
+  std::vector<cf>& ax = pressure_ax;
+  std::vector<cf>& az = pressure_az;
+  const auto add = [&](double x, double z, double radius, double amp) {
+    const double cx = x - win.origin_x_m, cz = z - win.origin_z_m;
+    if (!(cx >= 0 && cx < desc.size_m && cz >= 0 && cz < desc.size_m) || amp == 0) return;
+    if (!any) {
+      std::fill(pressure_spec.begin(), pressure_spec.end(), cf(0, 0));
+      any = true;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double k = wavenumber(i);
+      const double g = i == n / 2 ? 0.0 : std::exp(-0.25 * k * k * radius * radius);
+      ax[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * cx)), static_cast<float>(-g * std::sin(k * cx)));
+      az[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * cz)), static_cast<float>(-g * std::sin(k * cz)));
+    }
+    const float a = static_cast<float>(amp * kWavePi * radius * radius / (texel * texel));
+    parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+      for (size_t j = jb; j < je; ++j) {
+        const float zr = a * az[j].real(), zi = a * az[j].imag();
+        float* row = reinterpret_cast<float*>(pressure_spec.data() + j * static_cast<size_t>(n));
+        const float* xs = reinterpret_cast<const float*>(ax.data());
+        for (int i = 0; i < n; ++i) {
+          const float xr = xs[2 * i], xi = xs[2 * i + 1];
+          row[2 * i] += zr * xr - zi * xi;
+          row[2 * i + 1] += zr * xi + zi * xr;
+        }
+      }
+    });
+  };
   for (const Disturbance& e : disturbances) {
     const WaveDisturbance& d = e.d;
     if (!(t >= d.start_s && t - d.start_s < d.duration_s)) continue;
-    const double x = d.x_m + d.velocity_x_mps * (t - d.start_s);
-    const double z = d.z_m + d.velocity_z_mps * (t - d.start_s);
-    if (splat_gaussian(pressure, x, z, d.radius_m, d.strength_m, false) > 0) any = true;
+    add(d.x_m + d.velocity_x_mps * (t - d.start_s), d.z_m + d.velocity_z_mps * (t - d.start_s), d.radius_m,
+        d.strength_m);
   }
-  for (const WavePointSource& s : pressure_sources)
-    if (splat_gaussian(pressure, s.x_m, s.z_m, s.radius_m, s.value, false) > 0) any = true;
+  for (const WavePointSource& s : pressure_sources) add(s.x_m, s.z_m, s.radius_m, s.value);
   return any;
 }
 
@@ -285,6 +320,7 @@ Result<void> WaveField::set_state(std::span<const float> height_m, std::span<con
   for (size_t p = 0; p < nn; ++p)
     m.state[p] = Impl::cf(height_m[p] * m.world_mask[p], vertical_velocity_mps[p] * m.world_mask[p]);
   m.spec_valid = false;
+  m.heights_current = false;
   m.refresh();
   return {};
 }
@@ -318,6 +354,7 @@ Result<bool> WaveField::follow(double x_m, double z_m) {
   }
   m.update_attenuation();
   m.spec_valid = false;
+  m.heights_current = false;
   m.refresh();
   return true;
 }

@@ -264,7 +264,7 @@ std::vector<double> azimuthal_average(const WaveField& f, double x0, double z0, 
 TEST(WaveFieldRings, CauchyPoissonZeroCrossingsFollowGtSquaredOver4r) {
   // A 0.3 m Gaussian depression in deep still water, 128 m window of 25 cm
   // texels. At t the asymptotic Cauchy-Poisson wave has the phase
-  // g t^2 / (4 r) (Lamb 1932, sec. 238-255), so consecutive zero crossings
+  // g t^2 / (4 r) (Lamb 1932, ch. IX, sec. 238-255), so consecutive zero crossings
   // r_a < r_b satisfy g t^2 / 4 (1/r_a - 1/r_b) = pi. Crossings are used
   // where the local wavenumber g t^2/(4 r^2) is resolved (below a third of
   // Nyquist) and the phase g t^2/(4 r) is past 2 pi (the asymptotic range).
@@ -295,7 +295,7 @@ TEST(WaveFieldRings, CauchyPoissonZeroCrossingsFollowGtSquaredOver4r) {
     }
     std::printf("rings t %.3f s: %zu crossings, worst %.2f %%\n", t, zeros.size(), 100 * worst);
   }
-  write_pgm("waves_rings.pgm", f.fields().height, 512, 0.002);
+  write_pgm("waves_rings.pgm", f.fields().height, 512, 0.001);
 }
 
 // The wake of a pressure patch of radius R moving at U along +x in deep
@@ -363,7 +363,7 @@ Wake run_wake(double U, double R, double duration, double r1_m, double r2_m, int
 // its outermost peak, falls to (Ai(0)/max Ai)^2 = 0.44 of that peak: the
 // Airy function that describes the field at the caustic has its maximum
 // inside the caustic and 0.66 of that maximum on it (Lighthill 1978,
-// "Waves in Fluids", sec. 3.10 and 4.11). Also the angle of the overall
+// "Waves in Fluids", ch. 3 and 4). Also the angle of the overall
 // peak amplitude.
 std::pair<double, double> cusp_and_peak_deg(const std::vector<double>& e) {
   size_t peak = 0;
@@ -396,7 +396,7 @@ TEST(WaveFieldWake, KelvinCuspHalfAngleAndTransverseWavelength) {
               U, cusp, peak, w.transverse_wavelength_m, lambda_t, 100 * (w.transverse_wavelength_m / lambda_t - 1));
   EXPECT_NEAR(cusp, std::asin(1.0 / 3.0) * 180 / kPi, 1.5);
   EXPECT_NEAR(w.transverse_wavelength_m / lambda_t, 1.0, 0.05);
-  write_pgm("waves_wake.pgm", w.height, w.n, 0.004);
+  write_pgm("waves_wake.pgm", w.height, w.n, 0.003);
 
   // A patch much wider than U^2/g (R = 1.2 m, Froude 0.58) filters out the
   // short diverging waves: the transverse waves on the track dominate.

@@ -14,8 +14,9 @@
 // w = d eta / dt at each texel. Each internal step of fixed length dt:
 //   1. sources in space: impulses that are due, queued volume (m^3) from
 //      add_volume_rate()/add_height_rate();
-//   2. one forward FFT of eta + i w (and one of the pressure head s, only
-//      while a pressure source exists);
+//   2. one forward FFT of eta + i w (skipped when its spectrum is already
+//      known); the pressure head's spectrum s^ is written analytically
+//      (every pressure source is a Gaussian: no FFT);
 //   3. every Fourier mode k is rotated exactly through omega dt about its
 //      equilibrium -s^(k) (linear pressure forcing, Lamb 1932 sec. 242):
 //        eta' = -s + (eta + s) cos(w dt) + (w / omega) sin(w dt)
@@ -101,9 +102,9 @@ struct WaveFieldDesc {
   // margin_absorption_per_s at the edge. 0 = no margin (the field is then
   // periodic: what leaves one side enters the other). [0, n/4].
   int margin_texels = -1;                // -1 = default: max(4, n/16)
-  double margin_absorption_per_s = 0.0;  // [0, 1e4]; 0 = default: 12 omega(2 pi / margin width) ... see docs
+  double margin_absorption_per_s = 0.0;  // [0, 1e4]; 0 = default: omega of a wave as long as the margin is wide
   double choppiness = 0.0;               // lambda of the horizontal displacement, as in the ocean core; 0 = none, [0, 10]
-  bool slopes = true;                    // keep slope fields (one more inverse FFT per advance)
+  bool slopes = true;                    // keep slope fields (a forward and a packed inverse FFT per advance)
   double density_kgm3 = 1000.0;          // rho, for energy_J only, (0, 1e5]
   unsigned threads = 1;                  // worker threads counting the caller; 0 = all cores
   int max_steps_per_advance = 240;       // advance() drops older time beyond this ("waves.behind"), >= 1
@@ -157,7 +158,8 @@ struct WaveImpulse {
 // (a static depression of strength_m, Lamb 1932 sec. 242) whose centre
 // moves as (x, z) + velocity (t - start_s) for start_s <= t < start_s +
 // duration_s (field time; start_s = -inf: from now). Evaluated at the
-// middle of each internal step.
+// middle of each internal step; it forces the waves while its centre is
+// inside the window.
 struct WaveDisturbance {
   double x_m = 0, z_m = 0;  // position at start_s (at the current time when start_s = -inf)
   double velocity_x_mps = 0, velocity_z_mps = 0;  // finite, |.| <= 1000

@@ -292,6 +292,14 @@ TEST(WaveFieldRings, CauchyPoissonZeroCrossingsFollowGtSquaredOver4r) {
                   zeros[z - 1], zeros[z], v, 100 * (v / kPi - 1));
       worst = std::max(worst, std::abs(v / kPi - 1));
       EXPECT_NEAR(v / kPi, 1.0, 0.05) << "t " << t << " r " << zeros[z - 1] << ", " << zeros[z];
+      // Energy moves out at the group velocity: the local wavenumber
+      // k = pi / (r_b - r_a) is the one whose deep-water group velocity
+      // (1/2) sqrt(g/k) carries it from the impulse to the middle radius in t.
+      const double k_local = kPi / (zeros[z] - zeros[z - 1]), r_mid = 0.5 * (zeros[z] + zeros[z - 1]);
+      const double cg_t = 0.5 * std::sqrt(g / k_local) * t;
+      std::printf("rings t %.3f s: k %.3f rad/m at r %.3f m; c_g(k) t = %.3f m (%+.2f %%)\n", t, k_local, r_mid, cg_t,
+                  100 * (cg_t / r_mid - 1));
+      EXPECT_NEAR(cg_t / r_mid, 1.0, 0.05);
     }
     std::printf("rings t %.3f s: %zu crossings, worst %.2f %%\n", t, zeros.size(), 100 * worst);
   }
@@ -716,5 +724,22 @@ TEST(WaveFieldErrors, FallingBehindDropsTimeWithAWarning) {
   EXPECT_EQ(warnings[0], "waves.behind");
   ASSERT_TRUE(f->advance(1.0 / 120).ok());
   EXPECT_EQ(f->steps(), 11);
+}
+
+// The "Usage" lines of marea/waves.hpp, compiled and run.
+TEST(WaveFieldHeader, UsageCompilesAndRuns) {
+  marea::Logger log;
+  const double frame_dt_s = 1.0 / 60, x = 3.1, z = -2.2;
+  auto field = marea::WaveField::create({.size_m = 64, .resolution = 256}, log);
+  ASSERT_TRUE(field.ok());
+  ASSERT_TRUE(field->add_impulse({.x_m = 3, .z_m = -2, .radius_m = 0.3, .strength_m = 0.05}).ok());
+  auto boat = field->add_disturbance({.x_m = -20, .velocity_x_mps = 3, .radius_m = 0.4, .strength_m = 0.05});
+  ASSERT_TRUE(boat.ok());
+  ASSERT_TRUE(field->advance(frame_dt_s).ok());
+  marea::WaveSample s = field->sample(x, z);
+  const marea::WaveFields& f = field->fields();
+  EXPECT_TRUE(s.inside);
+  EXPECT_NE(s.height_m, 0.0);
+  EXPECT_EQ(f.height.size(), 256u * 256u);
 }
 }  // namespace

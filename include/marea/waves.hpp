@@ -79,7 +79,7 @@ using WaterDepthFunction = std::function<double(double x_m, double z_m)>;
 // Every field has a default; zero-initialised fields mean the default only
 // where the comment says so.
 struct WaveFieldDesc {
-  double size_m = 64.0;       // S, side of the square window, (0, 1e5] m
+  double size_m = 64.0;       // S, side of the square window, [1e-3, 1e5] m
   int resolution = 256;       // n, texels per side: power of two, 16..2048
   double center_x_m = 0.0;    // initial centre (snapped to whole texels)
   double center_z_m = 0.0;
@@ -206,7 +206,8 @@ class WaveField {
   // max_steps_per_advance steps run; older time is dropped with the
   // warning "waves.behind". @errors "waves.bad_time" (nothing changes).
   Result<void> advance(double dt_s);
-  // Exactly one internal step, then fields() are refreshed.
+  // Exactly one internal step (as advance(time_step_s)), then fields() are
+  // refreshed.
   void step();
 
   // Moves the window so that (x, z) is as near its centre as whole texels
@@ -250,7 +251,8 @@ class WaveField {
 
   // Wave energy in the window, J: (rho/2) sum_k (g + sigma/rho k^2)
   // (|eta^(k)|^2 + |w^(k)|^2 / omega^2) over the modes of the first depth
-  // band (potential + kinetic of linear waves); one forward FFT a call.
+  // band (potential + kinetic of linear waves); one forward FFT a call, on
+  // the calling thread only.
   double energy_J() const;
 
   struct Impl;

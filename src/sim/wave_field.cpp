@@ -34,7 +34,7 @@ Error bad(const char* field, double value, const char* why) {
 }  // namespace
 
 Result<void> validate(const WaveFieldDesc& d) {
-  if (!finite(d.size_m) || !(d.size_m > 0) || d.size_m > 1e5) return bad("size_m", d.size_m, "must be in (0, 1e5] m");
+  if (!finite(d.size_m) || !(d.size_m >= 1e-3) || d.size_m > 1e5) return bad("size_m", d.size_m, "must be in [1e-3, 1e5] m");
   const int n = d.resolution;
   if (n < 16 || n > 2048 || (n & (n - 1)) != 0)
     return bad("resolution", n, "must be a power of two in [16, 2048]");
@@ -514,6 +514,7 @@ void WaveField::Impl::refresh() {
 }
 
 void WaveField::step() {
+  impl_->caller_time_s += impl_->desc.time_step_s;  // keeps advance()'s clock in step
   impl_->queue_rates(impl_->desc.time_step_s);
   impl_->run_step();
   impl_->refresh();
@@ -574,7 +575,7 @@ double WaveField::energy_J() const {
   const Impl& m = *impl_;
   const size_t nn = static_cast<size_t>(m.n) * m.n;
   std::vector<Impl::cf> z(m.state);
-  m.fft.forward(z.data(), m.pool.get());
+  m.fft.forward(z.data(), nullptr);  // not the pool: const calls may run concurrently
   const double depth = m.desc.depth_bands_m.front();
   double sum = 0;
   for (int j = 0; j < m.n; ++j) {

@@ -17,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "marea/terrain.hpp"
 #include "marea/waves.hpp"
 
 namespace {
@@ -741,5 +742,33 @@ TEST(WaveFieldHeader, UsageCompilesAndRuns) {
   EXPECT_TRUE(s.inside);
   EXPECT_NE(s.height_m, 0.0);
   EXPECT_EQ(f.height.size(), 256u * 256u);
+}
+
+// The lake scene's basin as the world: depth = -terrain height. A stone in
+// the lake makes rings; nothing moves on land.
+TEST(WaveFieldWalls, TheLakeTerrainMasksDryLand) {
+  const marea::Heightfield hf = marea::make_lake_basin({.resolution = 128});
+  WaveField f = make({.size_m = 200,
+                      .resolution = 256,
+                      .depth_at_m = [&hf](double x, double z) {
+                        return -static_cast<double>(hf.height_at(static_cast<float>(x), static_cast<float>(z)));
+                      },
+                      .depth_bands_m = {0.5, 2.0, 6.0},
+                      .slopes = false});
+  ASSERT_TRUE(f.add_impulse({.x_m = 10, .z_m = -5, .radius_m = 0.5, .strength_m = 0.1}).ok());
+  run_for(f, 20.0);
+  size_t dry = 0, wet_moving = 0;
+  const auto& m = f.fields().mask;
+  for (size_t p = 0; p < m.size(); ++p) {
+    if (m[p] == 0) {
+      ++dry;
+      ASSERT_EQ(f.fields().height[p], 0.0f);
+    } else if (std::abs(f.fields().height[p]) > 1e-6f) {
+      ++wet_moving;
+    }
+  }
+  std::printf("lake basin: %zu dry texels of %zu, %zu wet texels moving after 20 s\n", dry, m.size(), wet_moving);
+  EXPECT_GT(dry, m.size() / 4);
+  EXPECT_GT(wet_moving, 1000u);
 }
 }  // namespace

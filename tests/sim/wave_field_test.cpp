@@ -123,6 +123,41 @@ TEST(WaveFieldDispersion, EveryWavelengthFromFourTexelsToTheWindowTravelsAtItsPh
   }
 }
 
+TEST(WaveFieldDispersion, CapillaryWavesTravelAtTheirGravityCapillarySpeed) {
+  // 1.28 m window of 1 cm texels with surface tension: c^2 = g/k + sigma/rho k
+  // (Lamb 1932, sec. 267), sigma = 0.074 N/m, rho = 1025 kg/m^3 (as the ocean core).
+  WaveField f = make({.size_m = 1.28, .resolution = 128, .capillary = true, .margin_texels = 0, .slopes = false});
+  for (int m : {32, 16, 4}) {  // 4, 8 and 32 cm
+    const double k = 2 * kPi * m / 1.28;
+    const double c_ref = std::sqrt(g / k + 0.074 / 1025.0 * k);
+    const double w = k * c_ref;
+    // set_plane_wave with the capillary omega
+    const int n = 128;
+    std::vector<float> h(static_cast<size_t>(n) * n), wv(h.size());
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double ph = k * tx(f, i);
+        h[static_cast<size_t>(j) * n + i] = static_cast<float>(1e-3 * std::cos(ph));
+        wv[static_cast<size_t>(j) * n + i] = static_cast<float>(1e-3 * w * std::sin(ph));
+      }
+    ASSERT_TRUE(f.set_state(h, wv).ok());
+    double phase = project(f, k, 0).second, travelled = 0;
+    const int steps = 240;
+    for (int s = 0; s < steps; ++s) {
+      f.step();
+      const double p = project(f, k, 0).second;
+      double d = p - phase;
+      while (d > kPi) d -= 2 * kPi;
+      while (d < -kPi) d += 2 * kPi;
+      travelled += d;
+      phase = p;
+    }
+    const double c = travelled / (k * steps * f.desc().time_step_s);
+    std::printf("capillary lambda %.3f m: c %.5f m/s, ref %.5f (gravity only %.5f)\n", 2 * kPi / k, c, c_ref, std::sqrt(g / k));
+    EXPECT_NEAR(c / c_ref, 1.0, 0.01) << "lambda " << 2 * kPi / k;
+  }
+}
+
 TEST(WaveFieldDispersion, ShallowDepthBandsSlowTheWaves) {
   // Depth 5 m everywhere from the world, evolved with bands at 2, 5 and 1000 m:
   // the blend must pick the 5 m band, so waves travel at their 5 m speed.

@@ -57,6 +57,10 @@ namespace marea {
 enum class FftIsa { portable, avx2, avx512 };
 const char* to_string(FftIsa isa);
 
+namespace detail {
+struct Fft2dState;  // src/sim/fft.cpp
+}  // namespace detail
+
 class Fft2d {
  public:
   // n must be a power of two in [16, 2048]; otherwise returns (and logs)
@@ -99,9 +103,8 @@ class Fft2d {
   void inverse_c2r(const std::complex<float>* half, float* out, WorkerPool* pool = nullptr) const;
 
  private:
-  struct Impl;
-  explicit Fft2d(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit Fft2d(std::unique_ptr<detail::Fft2dState> impl);
+  std::unique_ptr<detail::Fft2dState> impl_;
 };
 
 }  // namespace marea

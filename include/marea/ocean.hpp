@@ -151,6 +151,10 @@ inline constexpr QueryOptions kHeightQueryDefaults{.max_cascades = kMaxCascades,
 
 struct CascadeSpectrumData;  // marea/ocean_export.hpp
 
+namespace detail {
+struct OceanState;  // src/sim/ocean_impl.hpp
+}  // namespace detail
+
 class Ocean {
  public:
   // Validates `desc`, draws the amplitudes and synthesises t = 0.
@@ -203,13 +207,12 @@ class Ocean {
   Result<void> query_heights(std::span<const QueryPoint> points, std::span<double> heights_m,
                              const QueryOptions& options = kHeightQueryDefaults) const;
 
-  struct Impl;  // opaque; public only so the library's own files can name it
   // Reads the cascades' creation-time amplitudes (no recomputation).
   friend CascadeSpectrumData cascade_spectrum(const Ocean& ocean, int cascade);
 
  private:
-  explicit Ocean(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit Ocean(std::unique_ptr<detail::OceanState> impl);
+  std::unique_ptr<detail::OceanState> impl_;
 };
 
 }  // namespace marea

@@ -185,6 +185,10 @@ struct WaveObstacle {
   double radius_m = 0.5;  // > 0
 };
 
+namespace detail {
+struct WaveFieldState;  // src/sim/wave_field_impl.hpp
+}  // namespace detail
+
 class WaveField {
  public:
   // @errors "waves.bad_desc", "fft.bad_size". @thread_safety any thread.
@@ -255,11 +259,10 @@ class WaveField {
   // the calling thread only.
   double energy_J() const;
 
-  struct Impl;
 
  private:
-  explicit WaveField(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit WaveField(std::unique_ptr<detail::WaveFieldState> impl);
+  std::unique_ptr<detail::WaveFieldState> impl_;
 };
 
 }  // namespace marea

@@ -31,6 +31,10 @@
 
 namespace marea {
 
+namespace detail {
+struct WorkerPoolState;  // src/sim/worker_pool.cpp
+}  // namespace detail
+
 class WorkerPool {
  public:
   // `threads` counts the calling thread too: 1 means run inline, 0 means
@@ -48,8 +52,7 @@ class WorkerPool {
   void parallel_for(size_t count, const std::function<void(size_t begin, size_t end)>& body);
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::WorkerPoolState> impl_;
 };
 
 // Runs body over [0, count) on `pool`, or inline when pool is nullptr.

@@ -17,7 +17,7 @@
 
 namespace marea::gl {
 
-struct LakeSurface::Impl {
+struct detail::LakeSurfaceState {
   GlObject vbo, ibo, vao;
   GLsizei indices = 0;
   // One program per reflection module linked in (switching techniques back
@@ -40,8 +40,8 @@ struct LakeSurface::Impl {
 };
 
 LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
+    : impl_(std::make_unique<detail::LakeSurfaceState>()) {
+  detail::LakeSurfaceState& s = *impl_;
   const int n = std::clamp(desc.grid, 2, 1024);
   const float e = std::isfinite(desc.half_extent_m) ? std::clamp(desc.half_extent_m, 1.0f, 1e5f) : 120.0f;
   // A grid, so the per-vertex terms (R9-R13) vary across the surface as the
@@ -78,7 +78,7 @@ LakeSurface::LakeSurface(LakeSurface&&) noexcept = default;
 LakeSurface& LakeSurface::operator=(LakeSurface&&) noexcept = default;
 
 void LakeSurface::draw(const LakeDrawParams& p) {
-  Impl& s = *impl_;
+  detail::LakeSurfaceState& s = *impl_;
   const Program& prog = s.program_for(p.reflection ? p.reflection->fragment_module() : s.current);
   prog.use();
   prog.set("u_view_proj", p.view_proj);

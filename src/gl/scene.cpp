@@ -11,7 +11,7 @@
 
 namespace marea::gl {
 
-struct LakeScene::Impl {
+struct detail::LakeSceneState {
   Heightfield hf;
   GlObject terrain_vbo, terrain_ibo, terrain_vao, objects_vbo, objects_ibo, objects_vao, heightmap;
   GLsizei terrain_indices = 0, object_indices = 0;
@@ -51,8 +51,8 @@ void set_pass(const Program& p, const ScenePass& pass) {
 
 LakeScene::LakeScene(const ShaderLibrary& shaders, const Logger& log, const LakeBasinDesc& basin,
                      const SceneObjectsDesc& objects)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
+    : impl_(std::make_unique<detail::LakeSceneState>()) {
+  detail::LakeSceneState& s = *impl_;
   s.hf = make_lake_basin(basin);
   const detail::MeshData terrain = detail::terrain_mesh(s.hf);
   upload(terrain, s.terrain_vbo, s.terrain_ibo, s.terrain_vao);
@@ -83,7 +83,7 @@ LakeScene::LakeScene(LakeScene&&) noexcept = default;
 LakeScene& LakeScene::operator=(LakeScene&&) noexcept = default;
 
 void LakeScene::draw(const ScenePass& pass) const {
-  const Impl& s = *impl_;
+  const detail::LakeSceneState& s = *impl_;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(detail::depth_less(pass.depth));
   glDepthMask(GL_TRUE);

@@ -13,7 +13,7 @@
 
 namespace marea::gl {
 
-struct Sky::Impl {
+struct detail::SkyState {
   Logger log;
   int face_size = 128;
   int levels = 1;
@@ -49,8 +49,8 @@ void set_model_uniforms(const Program& p, const PreethamSky& m) {
 
 }  // namespace
 
-Sky::Sky(const ShaderLibrary& shaders, const Logger& log, int face_size) : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
+Sky::Sky(const ShaderLibrary& shaders, const Logger& log, int face_size) : impl_(std::make_unique<detail::SkyState>()) {
+  detail::SkyState& s = *impl_;
   s.log = log;
   s.face_size = std::clamp(face_size, 16, 1024);
   s.levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(s.face_size))));
@@ -73,7 +73,7 @@ int Sky::mip_levels() const { return impl_->levels; }
 bool Sky::ok() const { return impl_->cube_program.ok() && impl_->skybox_program.ok(); }
 
 bool Sky::update(const SkyModelDesc& desc) {
-  Impl& s = *impl_;
+  detail::SkyState& s = *impl_;
   if (s.rendered && same(*s.rendered, desc)) return false;
   s.model = PreethamSky(desc);
   s.rendered = desc;
@@ -95,7 +95,7 @@ bool Sky::update(const SkyModelDesc& desc) {
 }
 
 void Sky::draw(const glm::mat4& view, const glm::mat4& projection, const SkyDrawParams& p) const {
-  const Impl& s = *impl_;
+  const detail::SkyState& s = *impl_;
   glm::mat4 rot = view;
   rot[3] = glm::vec4(0, 0, 0, 1);  // rotation only: the sky is at infinity
   GLboolean depth = glIsEnabled(GL_DEPTH_TEST);

@@ -142,7 +142,7 @@ const float* as_floats(const std::complex<float>* p) { return reinterpret_cast<c
 
 }  // namespace
 
-struct Fft2d::Impl {
+struct detail::Fft2dState {
   int n = 0;
   FftIsa isa = FftIsa::portable;
   const fd::FftKernels* k = nullptr;
@@ -218,7 +218,7 @@ struct Fft2d::Impl {
   }
 };
 
-Fft2d::Fft2d(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Fft2d::Fft2d(std::unique_ptr<detail::Fft2dState> impl) : impl_(std::move(impl)) {}
 Fft2d::Fft2d(Fft2d&&) noexcept = default;
 Fft2d& Fft2d::operator=(Fft2d&&) noexcept = default;
 Fft2d::~Fft2d() = default;
@@ -238,7 +238,7 @@ Result<Fft2d> Fft2d::create(int n, const Logger& log, FftIsa isa) {
       break;
     }
   }
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<detail::Fft2dState>();
   impl->n = n;
   impl->isa = chosen;
   impl->k = &kernels_for(chosen);
@@ -270,7 +270,7 @@ void Fft2d::inverse(std::complex<float>* data, WorkerPool* pool) const {
 
 void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<float>* B, float* a, float* b,
                              WorkerPool* pool) const {
-  const Impl& m = *impl_;
+  const detail::Fft2dState& m = *impl_;
   const int n = m.n;
   const size_t un = static_cast<size_t>(n);
   assert(A && B && a && b && "Fft2d::inverse_two_real: null buffer");
@@ -297,7 +297,7 @@ void Fft2d::inverse_two_real(const std::complex<float>* A, const std::complex<fl
 }
 
 void Fft2d::inverse_c2r(const std::complex<float>* half, float* out, WorkerPool* pool) const {
-  const Impl& m = *impl_;
+  const detail::Fft2dState& m = *impl_;
   const int n = m.n;
   const int h = n / 2;
   const size_t un = static_cast<size_t>(n);

@@ -114,7 +114,7 @@ std::vector<CascadeBand> cascade_bands(const OceanDesc& desc) {
   return bands;
 }
 
-Ocean::Ocean(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Ocean::Ocean(std::unique_ptr<detail::OceanState> impl) : impl_(std::move(impl)) {}
 Ocean::Ocean(Ocean&&) noexcept = default;
 Ocean& Ocean::operator=(Ocean&&) noexcept = default;
 Ocean::~Ocean() = default;
@@ -124,7 +124,7 @@ Result<Ocean> Ocean::create(const OceanDesc& desc_in, const Logger& log) {
     log.error(ok.error().id, ok.error().message);
     return ok.error();
   }
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<detail::OceanState>();
   impl->desc = desc_in;
   impl->desc.patch_sizes_m = patches_of(desc_in);
   impl->log = log;

@@ -12,7 +12,7 @@
 
 namespace marea {
 
-struct Ocean::Impl {
+struct detail::OceanState {
   OceanDesc desc;
   Logger log;
   std::vector<detail::Cascade> cascades;

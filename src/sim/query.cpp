@@ -105,7 +105,7 @@ struct Cascades {
   size_t count;
 };
 
-Cascades cascades_of(const Ocean::Impl& o, const QueryOptions& q) {
+Cascades cascades_of(const detail::OceanState& o, const QueryOptions& q) {
   const size_t n = o.cascades.size();
   const size_t want = q.max_cascades < 1 ? 1 : static_cast<size_t>(q.max_cascades);
   return {o.cascades.data(), std::min(n, want)};
@@ -124,7 +124,7 @@ Sum sample_all(Cascades cs, double x0, double z0, int set) {
 // Newton's step budget.
 constexpr int kMaxIterations = 32;
 
-SurfaceSample query_one(const Ocean::Impl& o, double x, double z, const QueryOptions& q) {
+SurfaceSample query_one(const detail::OceanState& o, double x, double z, const QueryOptions& q) {
   SurfaceSample out;
   const Cascades cs = cascades_of(o, q);
   const double tolerance = tolerance_of(q);
@@ -212,7 +212,7 @@ SurfaceSample query_one(const Ocean::Impl& o, double x, double z, const QueryOpt
 // faster than starting from the synthesised gradient, bench/query_bench).
 // Where a step does not reduce the residual (near folds), the full query
 // takes over.
-double height_one(const Ocean::Impl& o, double x, double z, const QueryOptions& q) {
+double height_one(const detail::OceanState& o, double x, double z, const QueryOptions& q) {
   const Cascades cs = cascades_of(o, q);
   const double tolerance = tolerance_of(q);
   const Sum s = sample_all(cs, x, z, kOffset);

@@ -72,8 +72,8 @@ Result<WaveField> WaveField::create(const WaveFieldDesc& desc_in, const Logger& 
   auto fft = Fft2d::create(desc_in.resolution, log);
   if (!fft) return fft.error();
 
-  auto impl = std::make_unique<Impl>(std::move(*fft));
-  Impl& m = *impl;
+  auto impl = std::make_unique<detail::WaveFieldState>(std::move(*fft));
+  detail::WaveFieldState& m = *impl;
   m.log = log;
   m.desc = desc_in;
   WaveFieldDesc& d = m.desc;
@@ -132,7 +132,7 @@ Result<WaveField> WaveField::create(const WaveFieldDesc& desc_in, const Logger& 
   return WaveField(std::move(impl));
 }
 
-WaveField::WaveField(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+WaveField::WaveField(std::unique_ptr<detail::WaveFieldState> impl) : impl_(std::move(impl)) {}
 WaveField::WaveField(WaveField&&) noexcept = default;
 WaveField& WaveField::operator=(WaveField&&) noexcept = default;
 WaveField::~WaveField() = default;
@@ -145,7 +145,7 @@ int WaveField::margin_texels() const { return impl_->desc.margin_texels; }
 double WaveField::margin_absorption_per_s() const { return impl_->desc.margin_absorption_per_s; }
 const WaveFields& WaveField::fields() const { return impl_->fields; }
 
-WaveWindow WaveField::Impl::window() const {
+WaveWindow detail::WaveFieldState::window() const {
   WaveWindow w;
   w.texel_m = texel;
   w.size_m = desc.size_m;
@@ -158,7 +158,7 @@ WaveWindow WaveField::Impl::window() const {
 }
 
 // Wavenumber of FFT index i (standard order), rad/m.
-double WaveField::Impl::wavenumber(int i) const {
+double detail::WaveFieldState::wavenumber(int i) const {
   const int f = i < n / 2 ? i : i - n;
   return 2 * kWavePi * f / desc.size_m;
 }
@@ -171,7 +171,7 @@ double WaveField::Impl::wavenumber(int i) const {
 // and the equilibrium factor of the pressure head, g / (g + sigma/rho k^2)
 // (1 without capillarity): a static pressure head s depresses mode k by
 // s g / (g + sigma k^2 / rho).
-void WaveField::Impl::build_mode_tables() {
+void detail::WaveFieldState::build_mode_tables() {
   const size_t nn = static_cast<size_t>(n) * n;
   const double dt = desc.time_step_s;
   const size_t bands = desc.depth_bands_m.size();
@@ -206,7 +206,7 @@ void WaveField::Impl::build_mode_tables() {
 // ramp(dz)), ramp(d) = sin^2(pi/2 (W - d) / W) for d < W texels from the
 // edge, else 0: smooth at its inner edge so the ramp itself reflects little
 // (Israeli & Orszag 1981, "Approximation of radiation boundary conditions").
-void WaveField::Impl::build_sponge() {
+void detail::WaveFieldState::build_sponge() {
   sponge_1d.assign(static_cast<size_t>(n), 0.0f);
   const int W = desc.margin_texels;
   for (int i = 0; i < n; ++i) {
@@ -226,7 +226,7 @@ void WaveField::Impl::build_sponge() {
           std::exp(-(static_cast<double>(sponge_1d[static_cast<size_t>(i)]) + static_cast<double>(sponge_1d[static_cast<size_t>(j)])) * dt));
 }
 
-void WaveField::Impl::update_attenuation() {
+void detail::WaveFieldState::update_attenuation() {
   const size_t nn = static_cast<size_t>(n) * n;
   atten.resize(nn);
   bool identity = desc.depth_bands_m.size() == 1;
@@ -241,7 +241,7 @@ void WaveField::Impl::update_attenuation() {
 
 // Mask and depth-band weights of the texels [i0, i1) x [j0, j1) from the
 // world: the obstacles and depth_at_m.
-void WaveField::Impl::update_world_texels(int i0, int j0, int i1, int j1) {
+void detail::WaveFieldState::update_world_texels(int i0, int j0, int i1, int j1) {
   const WaveWindow w = window();
   const auto& bands = desc.depth_bands_m;
   for (int j = j0; j < j1; ++j) {
@@ -334,7 +334,7 @@ MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const floa
 }
 }  // namespace
 
-void WaveField::Impl::rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press,
+void detail::WaveFieldState::rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press,
                                   cf* out) const {
   const size_t nn = static_cast<size_t>(n) * n;
   const float* z = reinterpret_cast<const float*>(in);
@@ -354,7 +354,7 @@ void WaveField::Impl::rotate_rows(size_t j_begin, size_t j_end, const float* co,
   }
 }
 
-void WaveField::Impl::run_step() {
+void detail::WaveFieldState::run_step() {
   const int64_t nn = static_cast<int64_t>(n) * n;
   const double t0 = static_cast<double>(steps) * desc.time_step_s;
   const double t_mid = t0 + 0.5 * desc.time_step_s;
@@ -452,7 +452,7 @@ MAREA_WAVES_CLONES void odd_products(int n, const float* zrow_in, const float* m
 }
 }  // namespace
 
-void WaveField::Impl::odd_products_row(int nn_side, size_t j, size_t jm, float lambda, float* rev) {
+void detail::WaveFieldState::odd_products_row(int nn_side, size_t j, size_t jm, float lambda, float* rev) {
   const size_t off = j * static_cast<size_t>(nn_side);
   const size_t nn = static_cast<size_t>(nn_side) * static_cast<size_t>(nn_side);
   float* arow = reinterpret_cast<float*>(scratch_a.data() + off);
@@ -473,7 +473,7 @@ void WaveField::Impl::odd_products_row(int nn_side, size_t j, size_t jm, float l
 // eta^) (Tessendorf 2001, Eq. 37 and 29), two real fields per complex
 // inverse. The Nyquist row and column are left out of these odd fields
 // (their i k has no Hermitian partner).
-void WaveField::Impl::refresh() {
+void detail::WaveFieldState::refresh() {
   const size_t nn = static_cast<size_t>(n) * n;
   if (!heights_current) {
     for (size_t p = 0; p < nn; ++p) {
@@ -521,7 +521,7 @@ void WaveField::step() {
 }
 
 Result<void> WaveField::advance(double dt_s) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   if (!std::isfinite(dt_s) || dt_s < 0)
     return logged_error(m.log, "waves.bad_time", "advance(dt_s = " + num(dt_s) + "): must be finite and >= 0 s");
   const double dt = m.desc.time_step_s;
@@ -548,7 +548,7 @@ Result<void> WaveField::advance(double dt_s) {
 // --- Queries ----------------------------------------------------------------
 
 WaveSample WaveField::sample(double x_m, double z_m) const {
-  const Impl& m = *impl_;
+  const detail::WaveFieldState& m = *impl_;
   WaveSample s;
   const WaveWindow w = m.window();
   const double u = (x_m - w.origin_x_m) / m.texel, v = (z_m - w.origin_z_m) / m.texel;
@@ -572,9 +572,9 @@ WaveSample WaveField::sample(double x_m, double z_m) const {
 }
 
 double WaveField::energy_J() const {
-  const Impl& m = *impl_;
+  const detail::WaveFieldState& m = *impl_;
   const size_t nn = static_cast<size_t>(m.n) * m.n;
-  std::vector<Impl::cf> z(m.state);
+  std::vector<detail::WaveFieldState::cf> z(m.state);
   m.fft.forward(z.data(), nullptr);  // not the pool: const calls may run concurrently
   const double depth = m.desc.depth_bands_m.front();
   double sum = 0;

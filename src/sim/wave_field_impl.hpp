@@ -31,10 +31,10 @@ inline constexpr double kWavePi = 3.14159265358979323846;
 // sigma / rho of the capillary term, m^3/s^2, as in dispersion_omega().
 inline constexpr double kWaveCapillaryCoeff = kSurfaceTension / kWaterDensity;
 
-struct WaveField::Impl {
+struct detail::WaveFieldState {
   using cf = std::complex<float>;
 
-  explicit Impl(Fft2d f) : fft(std::move(f)) {}
+  explicit WaveFieldState(Fft2d f) : fft(std::move(f)) {}
 
   Fft2d fft;
   std::unique_ptr<WorkerPool> pool;

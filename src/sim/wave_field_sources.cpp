@@ -58,7 +58,7 @@ void shift(std::vector<T>& a, int n, int64_t sx, int64_t sz, T fill) {
 
 }  // namespace
 
-double WaveField::Impl::splat_gaussian(std::vector<float>& field, double x_m, double z_m, double radius_m, double amp,
+double detail::WaveFieldState::splat_gaussian(std::vector<float>& field, double x_m, double z_m, double radius_m, double amp,
                                        bool normalise_volume) {
   const WaveWindow w = window();
   const double reach = 4 * radius_m;
@@ -102,7 +102,7 @@ double WaveField::Impl::splat_gaussian(std::vector<float>& field, double x_m, do
 // Header step 1: impulses whose time has come and the queued volume enter
 // the height (blocked texels receive nothing). Returns whether the state
 // changed.
-bool WaveField::Impl::apply_due_sources(double t0) {
+bool detail::WaveFieldState::apply_due_sources(double t0) {
   const double slack = 1e-9 * desc.time_step_s;
   for (size_t k = 0; k < impulses.size();) {
     const WaveImpulse& im = impulses[k];
@@ -134,7 +134,7 @@ bool WaveField::Impl::apply_due_sources(double t0) {
 // inside the window (its tail across an edge wraps into the opposite
 // margin). The Nyquist row and column are left out (their modes have no
 // Hermitian partner). Returns whether there is any pressure.
-bool WaveField::Impl::fill_pressure(double t) {
+bool detail::WaveFieldState::fill_pressure(double t) {
   bool any = false;
   const WaveWindow win = window();
   std::vector<cf>& ax = pressure_ax;
@@ -177,7 +177,7 @@ bool WaveField::Impl::fill_pressure(double t) {
 }
 
 // The frame's height rates count for dt_s of caller time.
-void WaveField::Impl::queue_rates(double dt_s) {
+void detail::WaveFieldState::queue_rates(double dt_s) {
   if (!rate_nonzero) return;
   const size_t nn = static_cast<size_t>(n) * n;
   for (size_t p = 0; p < nn; ++p) {
@@ -189,7 +189,7 @@ void WaveField::Impl::queue_rates(double dt_s) {
 }
 
 Result<void> WaveField::add_impulse(const WaveImpulse& im) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   std::string why = check_point("impulse", im.x_m, im.z_m, im.radius_m, m.desc.size_m);
   if (why.empty()) why = check_value("impulse", "strength_m", im.strength_m, 100);
   if (why.empty() && (std::isnan(im.time_s) || im.time_s == std::numeric_limits<double>::infinity()))
@@ -217,7 +217,7 @@ std::string check_disturbance(const WaveDisturbance& d, double size_m) {
 }  // namespace
 
 Result<WaveDisturbanceId> WaveField::add_disturbance(const WaveDisturbance& d_in) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   if (std::string why = check_disturbance(d_in, m.desc.size_m); !why.empty())
     return logged_error(m.log, "waves.bad_source", why);
   WaveDisturbance d = d_in;
@@ -231,7 +231,7 @@ Result<WaveDisturbanceId> WaveField::add_disturbance(const WaveDisturbance& d_in
 }
 
 Result<void> WaveField::update_disturbance(WaveDisturbanceId id, const WaveDisturbance& d_in) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   auto it = std::find_if(m.disturbances.begin(), m.disturbances.end(), [&](const auto& e) { return e.id == id; });
   if (it == m.disturbances.end())
     return logged_error(m.log, "waves.bad_id", "update_disturbance: no disturbance " + std::to_string(id));
@@ -243,7 +243,7 @@ Result<void> WaveField::update_disturbance(WaveDisturbanceId id, const WaveDistu
 }
 
 Result<void> WaveField::remove_disturbance(WaveDisturbanceId id) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   auto it = std::find_if(m.disturbances.begin(), m.disturbances.end(), [&](const auto& e) { return e.id == id; });
   if (it == m.disturbances.end())
     return logged_error(m.log, "waves.bad_id", "remove_disturbance: no disturbance " + std::to_string(id));
@@ -252,7 +252,7 @@ Result<void> WaveField::remove_disturbance(WaveDisturbanceId id) {
 }
 
 Result<void> WaveField::add_volume_rate(std::span<const WavePointSource> sources) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   for (size_t k = 0; k < sources.size(); ++k) {
     const std::string what = "sources[" + std::to_string(k) + "]";
     std::string why = check_point(what.c_str(), sources[k].x_m, sources[k].z_m, sources[k].radius_m, m.desc.size_m);
@@ -266,7 +266,7 @@ Result<void> WaveField::add_volume_rate(std::span<const WavePointSource> sources
 }
 
 Result<void> WaveField::add_height_rate(std::span<const float> rate_mps) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   const size_t nn = static_cast<size_t>(m.n) * m.n;
   if (rate_mps.size() != nn)
     return logged_error(m.log, "waves.bad_span", "add_height_rate: " + std::to_string(rate_mps.size()) +
@@ -280,7 +280,7 @@ Result<void> WaveField::add_height_rate(std::span<const float> rate_mps) {
 }
 
 Result<void> WaveField::set_pressure_sources(std::span<const WavePointSource> sources) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   for (size_t k = 0; k < sources.size(); ++k) {
     const std::string what = "sources[" + std::to_string(k) + "]";
     std::string why = check_point(what.c_str(), sources[k].x_m, sources[k].z_m, sources[k].radius_m, m.desc.size_m);
@@ -292,7 +292,7 @@ Result<void> WaveField::set_pressure_sources(std::span<const WavePointSource> so
 }
 
 Result<void> WaveField::set_obstacles(std::span<const WaveObstacle> obstacles) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   for (size_t k = 0; k < obstacles.size(); ++k) {
     const WaveObstacle& o = obstacles[k];
     const std::string what = "obstacles[" + std::to_string(k) + "]";
@@ -308,7 +308,7 @@ Result<void> WaveField::set_obstacles(std::span<const WaveObstacle> obstacles) {
 }
 
 Result<void> WaveField::set_state(std::span<const float> height_m, std::span<const float> vertical_velocity_mps) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   const size_t nn = static_cast<size_t>(m.n) * m.n;
   if (height_m.size() != nn || vertical_velocity_mps.size() != nn)
     return logged_error(m.log, "waves.bad_span", "set_state: " + std::to_string(height_m.size()) + " heights and " +
@@ -318,7 +318,7 @@ Result<void> WaveField::set_state(std::span<const float> height_m, std::span<con
     if (!std::isfinite(height_m[p]) || !std::isfinite(vertical_velocity_mps[p]))
       return logged_error(m.log, "waves.bad_source", "set_state: texel " + std::to_string(p) + " is not finite");
   for (size_t p = 0; p < nn; ++p)
-    m.state[p] = Impl::cf(height_m[p] * m.world_mask[p], vertical_velocity_mps[p] * m.world_mask[p]);
+    m.state[p] = detail::WaveFieldState::cf(height_m[p] * m.world_mask[p], vertical_velocity_mps[p] * m.world_mask[p]);
   m.spec_valid = false;
   m.heights_current = false;
   m.refresh();
@@ -326,7 +326,7 @@ Result<void> WaveField::set_state(std::span<const float> height_m, std::span<con
 }
 
 Result<bool> WaveField::follow(double x_m, double z_m) {
-  Impl& m = *impl_;
+  detail::WaveFieldState& m = *impl_;
   if (!std::isfinite(x_m) || !std::isfinite(z_m) || std::abs(x_m) > 1e9 || std::abs(z_m) > 1e9)
     return logged_error(m.log, "waves.bad_source", "follow(" + num(x_m) + ", " + num(z_m) + "): must be finite, |.| <= 1e9 m");
   const int n = m.n;
@@ -335,7 +335,7 @@ Result<bool> WaveField::follow(double x_m, double z_m) {
   const int64_t sx = ix - m.origin_ix, sz = iz - m.origin_iz;
   if (sx == 0 && sz == 0) return false;
   // The waves and the queued sources keep their world positions.
-  shift(m.state, n, sx, sz, Impl::cf(0, 0));
+  shift(m.state, n, sx, sz, detail::WaveFieldState::cf(0, 0));
   shift(m.pending_height, n, sx, sz, 0.0f);
   shift(m.rate, n, sx, sz, 0.0f);
   shift(m.world_mask, n, sx, sz, 1.0f);

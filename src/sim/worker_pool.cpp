@@ -12,7 +12,7 @@
 
 namespace marea {
 
-struct WorkerPool::Impl {
+struct detail::WorkerPoolState {
   unsigned size = 1;  // threads in all, the caller included
   std::vector<std::thread> threads;
 
@@ -67,7 +67,7 @@ struct WorkerPool::Impl {
   }
 };
 
-WorkerPool::WorkerPool(unsigned threads) : impl_(std::make_unique<Impl>()) {
+WorkerPool::WorkerPool(unsigned threads) : impl_(std::make_unique<detail::WorkerPoolState>()) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   impl_->size = threads;
   impl_->threads.reserve(threads - 1);
@@ -106,7 +106,7 @@ void WorkerPool::parallel_for(size_t count, const std::function<void(size_t begi
 
   // The caller runs chunk 0 while the workers run theirs.
   size_t begin = 0, end = 0;
-  Impl::chunk_range(count, chunks, 0, &begin, &end);
+  detail::WorkerPoolState::chunk_range(count, chunks, 0, &begin, &end);
   std::exception_ptr caught;
   try {
     body(begin, end);

@@ -64,6 +64,10 @@ struct LakeDrawParams {
   float exposure = 0.08f;
 };
 
+namespace detail {
+struct LakeSurfaceState;  // src/gl/lake.cpp
+}  // namespace detail
+
 class LakeSurface {
  public:
   LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc = {});
@@ -86,8 +90,7 @@ class LakeSurface {
   bool ok() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::LakeSurfaceState> impl_;
 };
 
 }  // namespace marea::gl

@@ -49,6 +49,10 @@ struct SceneObjectsDesc {
   bool buoy = true;
 };
 
+namespace detail {
+struct LakeSceneState;  // src/gl/scene.cpp
+}  // namespace detail
+
 class LakeScene {
  public:
   LakeScene(const ShaderLibrary& shaders, const Logger& log, const LakeBasinDesc& basin,
@@ -75,8 +79,7 @@ class LakeScene {
   bool ok() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::LakeSceneState> impl_;
 };
 
 }  // namespace marea::gl

@@ -40,6 +40,10 @@ struct SkyDrawParams {
   float sun_disc_radius_deg = 0.6f;  // drawn radius (the real sun is 0.27 deg; larger reads better on screen)
 };
 
+namespace detail {
+struct SkyState;  // src/gl/sky.cpp
+}  // namespace detail
+
 class Sky {
  public:
   Sky(const ShaderLibrary& shaders, const Logger& log, int face_size = 128);
@@ -66,8 +70,7 @@ class Sky {
   bool ok() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::SkyState> impl_;
 };
 
 }  // namespace marea::gl

@@ -8,6 +8,8 @@ if(CMAKE_CROSSCOMPILING AND WIN32)
   return()
 endif()
 find_package(PkgConfig REQUIRED)
+# stb: its header is compiled into marea::sim (src/sim/image_stb.cpp); the
+# library (Debian's libstb) serves the tests' image files and comparisons.
 pkg_check_modules(MAREA_DEP_STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 find_package(tinyexr REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # JSON of bakes (header-only, private to marea::sim)

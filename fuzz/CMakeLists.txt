@@ -1,6 +1,9 @@
-# libFuzzer targets (MAREA_BUILD_FUZZ, clang only): the GL-free input parsers
-# of marea::gl, compiled straight from their sources so no GL context or
-# driver is involved. scripts/fuzz.sh configures, builds and runs them.
+# libFuzzer targets (MAREA_BUILD_FUZZ, clang only): the input parsers of
+# marea::sim (image decoding, the GLSL preprocessor), GL-free. Each compiles
+# the sources it tests straight from src/sim/ rather than linking marea_sim,
+# so exactly the parser (and stb_image) is built with the fuzzer's
+# instrumentation, not the whole core (FFT kernels and all, which clang
+# would also hold to -Werror). scripts/fuzz.sh configures, builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "MAREA_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -14,11 +17,12 @@ function(marea_fuzz_target name)
   target_link_libraries(${name} PRIVATE marea_warnings)
 endfunction()
 
-# Image probes and decoders; stb_image built from source (instrumented).
-marea_fuzz_target(fuzz_image fuzz_image.cpp stb_image_impl.cpp ${PROJECT_SOURCE_DIR}/src/gl/image.cpp)
-target_include_directories(fuzz_image PRIVATE ${MAREA_DEP_STB_INCLUDE_DIRS})
+# Image probes and decoders; stb_image built from source (instrumented) as
+# marea::sim builds it (src/sim/image_stb.cpp).
+marea_fuzz_target(fuzz_image fuzz_image.cpp ${PROJECT_SOURCE_DIR}/src/sim/image.cpp
+                  ${PROJECT_SOURCE_DIR}/src/sim/image_stb.cpp)
 # stb_image.h's own code is not held to marea's warnings.
-set_source_files_properties(stb_image_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/image_stb.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # GLSL preprocessor: #include/#version/#define assembly and log mapping.
 marea_fuzz_target(fuzz_glsl_preprocess fuzz_glsl_preprocess.cpp ${PROJECT_SOURCE_DIR}/src/gl/glsl_preprocess.cpp)

@@ -1,5 +1,6 @@
 # Tests. One executable per file, found by name:
-#   tests/sim/<concept>_test.cpp      GL-free, link marea::sim only
+#   tests/sim/<concept>_test.cpp      GL-free, link marea::sim only (and stb to write test images)
+#   tests/support/                    helpers shared by both kinds
 #   tests/gl/<concept>_gl_test.cpp    need a GL context (headless EGL)
 #   tests/app/*.cmake                 smoke runs of the marea executable
 if(NOT (CMAKE_CROSSCOMPILING AND WIN32))  # there: googletest built from source (MareaWindowsDependencies)
@@ -25,7 +26,7 @@ foreach(src IN LISTS MAREA_SIM_TESTS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   marea_test_defaults(${name})
-  target_link_libraries(${name} PRIVATE marea_sim GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE marea_sim GTest::gtest_main PkgConfig::MAREA_DEP_STB)  # stb: test image files
   if(CMAKE_CROSSCOMPILING AND WIN32)
     # Under Wine: one ctest entry per executable (each start costs a second).
     add_test(NAME ${name} COMMAND ${name})

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "gl/read_accounting.hpp"
 #include "marea/gl/program.hpp"
+#include "support/read_accounting.hpp"
 
 namespace marea::test {
 namespace {

@@ -10,13 +10,12 @@
 #include <random>
 
 #include "gl/gl_test_support.hpp"
-#include "gl/texture_test_images.hpp"
 #include "marea/gl/texture.hpp"
+#include "support/test_images.hpp"
 
 namespace marea::test {
 namespace {
 
-using gl::Image;
 using gl::Texture;
 using gl::TextureOptions;
 
@@ -163,7 +162,7 @@ TEST_F(TextureGLTest, HdrIsHalfFloatByDefaultAndFullFloatOnRequest) {
   Image src = solid_float(6, 4, 0, 0, 0);
   for (size_t i = 0; i < src.rgba32f.size(); i += 4) src.rgba32f[i] = 0.5f + float(i), src.rgba32f[i + 1] = 0.125f;
   const auto path = write_hdr(test_dir_ / "a.hdr", src);
-  const auto decoded = gl::load_image(path);
+  const auto decoded = load_image(path);
   ASSERT_TRUE(decoded);
   Texture half = Texture::load_2d(path, logger(), {.flip_y = false});
   ASSERT_FALSE(half.fallback()) << captured.dump();
@@ -280,7 +279,7 @@ TEST_F(TextureGLTest, BadUnsupportedGifAndText) {
 std::array<fs::path, 6> write_faces(const fs::path& dir, int size, const char* ext = ".png") {
   std::array<fs::path, 6> paths;
   for (size_t f = 0; f < 6; ++f) {
-    paths[f] = dir / (std::string(gl::kCubeFaceNames[f]) + ext);
+    paths[f] = dir / (std::string(kCubeFaceNames[f]) + ext);
     const Image img = pattern_image(size, size, false, unsigned(f) + 1);
     if (std::string(ext) == ".bmp")
       write_bmp(paths[f], img);
@@ -306,7 +305,7 @@ TEST_F(TextureGLTest, CubemapFacesReadBackInGlOrder) {
     EXPECT_EQ(aniso, 1.0f);
   }
   for (int f = 0; f < 6; ++f)
-    EXPECT_EQ(read_rgba8(cube, f), pattern_image(16, 16, false, unsigned(f) + 1).rgba8) << gl::kCubeFaceAxes[size_t(f)];
+    EXPECT_EQ(read_rgba8(cube, f), pattern_image(16, 16, false, unsigned(f) + 1).rgba8) << kCubeFaceAxes[size_t(f)];
 }
 
 TEST_F(TextureGLTest, BadCubeFaceNotSquare) {
@@ -368,7 +367,7 @@ TEST_F(TextureGLTest, FallbackCubemapIsGreyMagenta) {
 TEST_F(TextureGLTest, EnvironmentFolderWithMixedExtensions) {
   const char* exts[6] = {".png", ".bmp", ".tga", ".PNG", ".jpg", ".png"};
   for (size_t f = 0; f < 6; ++f) {
-    const auto p = test_dir_ / (std::string(gl::kCubeFaceNames[f]) + exts[f]);
+    const auto p = test_dir_ / (std::string(kCubeFaceNames[f]) + exts[f]);
     const Image img = smooth_image(16, 16);
     if (f == 1)
       write_bmp(p, img);
@@ -435,7 +434,7 @@ TEST_F(TextureGLTest, EquirectNotTwoToOneWarnsAndConverts) {
 
 // Samples `cube` at each direction with textureLod(samplerCube, d, 0) in a
 // compute shader; returns the RGBA results.
-std::vector<float> sample_on_gpu(const Texture& cube, const std::vector<gl::Direction>& dirs) {
+std::vector<float> sample_on_gpu(const Texture& cube, const std::vector<Direction>& dirs) {
   static const char* kSource = R"(#version 450
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Dirs { vec4 dirs[]; };
@@ -498,23 +497,23 @@ TEST_F(TextureGLTest, GpuLookupOfSixFacesMatchesTable819) {
         float* p = &faces[size_t(f)].rgba32f[(size_t(j) * n + size_t(i)) * 4];
         p[0] = (i + 0.5f) / n, p[1] = (j + 0.5f) / n, p[2] = float(f) / 8;
       }
-    names[size_t(f)] = gl::kCubeFaceNames[size_t(f)];
+    names[size_t(f)] = kCubeFaceNames[size_t(f)];
   }
   Texture cube = Texture::cubemap_from_images(faces, names, logger(), {.mipmaps = false, .hdr_float32 = true});
   ASSERT_FALSE(cube.fallback()) << captured.dump();
-  std::vector<gl::Direction> dirs;
+  std::vector<Direction> dirs;
   std::vector<std::array<double, 3>> expect;
   for (int f = 0; f < 6; ++f)
     for (double s : {0.2, 0.5, 0.8})
       for (double t : {0.1, 0.5, 0.75}) {
-        dirs.push_back(gl::cube_face_direction(f, s, t));
+        dirs.push_back(cube_face_direction(f, s, t));
         expect.push_back({s, t, f / 8.0});
       }
   const auto got = sample_on_gpu(cube, dirs);
   for (size_t k = 0; k < dirs.size(); ++k)
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(got[k * 4 + size_t(c)], expect[k][size_t(c)], 1e-3)
-          << "face " << gl::kCubeFaceAxes[size_t(k / 9)] << " sample " << k << " channel " << c;
+          << "face " << kCubeFaceAxes[size_t(k / 9)] << " sample " << k << " channel " << c;
 }
 
 TEST_F(TextureGLTest, GpuLookupOfConvertedPanoramaReturnsThePanoramaColour) {
@@ -526,7 +525,7 @@ TEST_F(TextureGLTest, GpuLookupOfConvertedPanoramaReturnsThePanoramaColour) {
   EXPECT_EQ(level_param(cube, 0, GL_TEXTURE_INTERNAL_FORMAT), GL_RGBA16F);
   std::mt19937 rng(42);
   std::normal_distribution<double> g;
-  std::vector<gl::Direction> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<Direction> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   while (dirs.size() < 300) {
     const double x = g(rng), y = g(rng), z = g(rng), r = std::sqrt(x * x + y * y + z * z);
     dirs.push_back({x / r, y / r, z / r});

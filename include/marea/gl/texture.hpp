@@ -34,78 +34,30 @@
 //   if (sky.fallback()) { /* use the procedural sky; sky.error()->message says why */ }
 //   glBindTextureUnit(0, rock.id());
 //
+// Decoding is marea::sim's (marea/image.hpp: load_image, decode_image, the
+// probes and size limits) and so is the panorama resampling
+// (marea/equirect.hpp: equirect_to_cube_faces, the cube-face conventions);
+// this header uploads what they produce. Both are included here, so
+// Texture's users see marea::Image, marea::kCubeFaceNames, ... as before,
+// now in namespace marea.
+//
 // Thread safety: the Texture functions need the GL thread (a current
-// context). load_image(), detect_image_format() and the equirect functions
-// are GL-free and may run on any thread.
+// context). The marea/image.hpp and marea/equirect.hpp functions are GL-free
+// and may run on any thread.
 #pragma once
 
 #include <array>
-#include <cstddef>
-#include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
-#include <vector>
 
+#include "marea/equirect.hpp"
 #include "marea/gl/gl_object.hpp"
+#include "marea/image.hpp"
 #include "marea/log.hpp"
 #include "marea/result.hpp"
 
 namespace marea::gl {
-
-// Image formats marea decodes (by content signature).
-enum class ImageFormat { unknown, bmp, png, jpeg, tga, hdr };
-const char* to_string(ImageFormat format);  // "BMP", "PNG", "JPEG", "TGA", "HDR", "unknown"
-
-// The format a file's bytes announce (signature, or a strictly checked TGA
-// header); unknown when none matches. GL-free.
-ImageFormat detect_image_format(std::span<const unsigned char> bytes);
-// The format a file name suggests (.bmp .png .jpg/.jpeg .tga .hdr, any case).
-ImageFormat format_from_extension(const std::filesystem::path& path);
-
-// Largest width or height accepted, in texels (also bounded by the driver's
-// GL_MAX_TEXTURE_SIZE when uploading).
-inline constexpr int kMaxImageSize = 16384;
-
-// load_image() reads this many bytes first and probes them (format, size
-// limit, claimed extent) before it reads the rest of a file.
-inline constexpr std::size_t kImageProbeBytes = 64 * 1024;
-// The largest file load_image() accepts in `format`, in bytes: what a
-// kMaxImageSize x kMaxImageSize image can need in that format, plus room for
-// headers and metadata (docs/textures.md, "Size limits"). About 1 GiB for
-// BMP, TGA, HDR and JPEG, 2 GiB - 1 for PNG; 0 for unknown. GL-free.
-std::uint64_t max_image_file_bytes(ImageFormat format);
-
-// A decoded image in memory, GL-free. Float RGBA for HDR sources, else
-// 8-bit RGBA; rows top to bottom.
-struct Image {
-  int width = 0, height = 0;
-  bool is_float = false;
-  std::vector<unsigned char> rgba8;           // width*height*4 when !is_float
-  std::vector<float> rgba32f;                 // width*height*4 when is_float (linear radiance)
-  ImageFormat format = ImageFormat::unknown;  // what the file contained
-};
-// Decodes an image file. Reads the first kImageProbeBytes and probes them
-// before reading the rest: unknown content, a file over its format's
-// max_image_file_bytes() and a header claiming a 0 or too large extent are
-// turned away without reading the file whole. Errors (Error::id):
-//   "texture.file_missing"       no such path
-//   "texture.not_a_file"         a directory (or device, socket...) was given
-//   "texture.read_failed"        exists but cannot be read
-//   "texture.zero_size"          empty file, or a header claiming 0 width/height
-//   "texture.too_large"          a side > kMaxImageSize, or a file over max_image_file_bytes()
-//   "texture.unsupported_format" text, GIF, TIFF, ... or unknown bytes with no image extension
-//   "texture.truncated"          the file ends before the data its header promises
-//   "texture.corrupt"            a known format that does not decode, or
-//                                unknown bytes under an image extension
-// Each message names the file and the reason. Never logs (no Logger).
-// Thread safety: any thread.
-Result<Image> load_image(const std::filesystem::path& path);
-// Decodes an image held in memory (an embedded asset, a download). `name`
-// words the messages and is the extension hint; the checks and error ids
-// are load_image()'s from "texture.zero_size" on. Thread safety: any thread.
-Result<Image> decode_image(std::span<const unsigned char> bytes, const std::filesystem::path& name);
 
 struct TextureOptions {
   bool mipmaps = true;       // full chain, trilinear filtering
@@ -114,36 +66,6 @@ struct TextureOptions {
   bool flip_y = true;        // 2D only: first uploaded row = image's bottom row
   float max_anisotropy = 8;  // 2D only; clamped to what the driver offers; 1 = off
 };
-
-// Cube faces in GL order: +X, -X, +Y, -Y, +Z, -Z (file names px nx py ny pz nz).
-inline constexpr std::array<const char*, 6> kCubeFaceNames = {"px", "nx", "py", "ny", "pz", "nz"};
-// Human names for messages: "+X", "-X", ...
-inline constexpr std::array<const char*, 6> kCubeFaceAxes = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-
-// --- Panorama to cube faces, on the CPU (GL-free, deterministic) ---------
-
-struct Direction {
-  double x = 0, y = 0, z = 0;
-};
-// Unit direction through face coordinates (s, t) in [0,1]^2 of cube face
-// `face` (0..5, kCubeFaceNames order), t = 0 at the face image's first
-// (top) row, per the GL cube map convention (GL 4.5 spec, table 8.19).
-Direction cube_face_direction(int face, double s, double t);
-// The inverse: which face a direction selects (largest |component|, ties
-// resolved in +X.. order) and its (s, t). `d` need not be normalised, must be nonzero.
-struct CubeFaceCoord {
-  int face = 0;
-  double s = 0, t = 0;
-};
-CubeFaceCoord cube_face_coord(const Direction& d);
-// Equirectangular coordinates (u right, v down, both in [0,1]) of a direction
-// and back: u = 0.5 looks along -Z, u = 0.75 along +X, v = 0 is +Y.
-void direction_to_equirect(const Direction& d, double& u, double& v);
-Direction equirect_to_direction(double u, double v);
-// Resamples a panorama (any size; 2:1 expected) into six face_size^2 faces,
-// kCubeFaceNames order, bilinear with horizontal wrap. Keeps is_float.
-// Precondition (asserted): panorama non-empty, 1 <= face_size <= kMaxImageSize.
-std::array<Image, 6> equirect_to_cube_faces(const Image& panorama, int face_size);
 
 class Texture {
  public:

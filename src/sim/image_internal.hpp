@@ -1,6 +1,7 @@
 // Internals of image decoding shared by image.cpp (decode_image, the header
-// probes) and image_file.cpp (load_image: size limits and the early header
-// look before a file is read whole). Not installed.
+// probes), image_file.cpp (load_image: size limits and the early header
+// look before a file is read whole) and image_stb.cpp (the decoder). Not
+// installed.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +10,9 @@
 #include <span>
 #include <string>
 
-#include "marea/gl/texture.hpp"
+#include "marea/image.hpp"
 
-namespace marea::gl::detail {
+namespace marea::detail {
 
 // Width and height in texels, as a header claims them.
 struct ImageExtent {
@@ -30,4 +31,16 @@ std::optional<ImageExtent> claimed_extent(std::span<const unsigned char> prefix,
 // nullopt when the extent is acceptable.
 std::optional<Error> check_extent(ImageExtent extent, ImageFormat format, const std::filesystem::path& path);
 
-}  // namespace marea::gl::detail
+// stb_image's stbi_info_from_memory, stbi_load_from_memory,
+// stbi_loadf_from_memory, stbi_image_free and stbi_failure_reason, compiled
+// into marea::sim with internal linkage (image_stb.cpp); same arguments and
+// results.
+int stb_info_from_memory(const unsigned char* bytes, int length, int* w, int* h, int* channels);
+unsigned char* stb_load_from_memory(const unsigned char* bytes, int length, int* w, int* h, int* channels,
+                                    int wanted_channels);
+float* stb_loadf_from_memory(const unsigned char* bytes, int length, int* w, int* h, int* channels,
+                             int wanted_channels);
+void stb_image_free(void* pixels);
+const char* stb_failure_reason();
+
+}  // namespace marea::detail

@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "marea/gl/texture.hpp"
+#include "marea/equirect.hpp"
+#include "marea/image.hpp"
 
 namespace marea::test {
 
@@ -33,8 +34,8 @@ inline fs::path test_dir() {
 
 // A deterministic RGBA8 pattern: every texel differs from its neighbours in
 // every channel, so a flip, shift or swizzle shows. alpha: vary it or 255.
-inline gl::Image pattern_image(int w, int h, bool vary_alpha = true, unsigned salt = 0) {
-  gl::Image img;
+inline Image pattern_image(int w, int h, bool vary_alpha = true, unsigned salt = 0) {
+  Image img;
   img.width = w;
   img.height = h;
   img.rgba8.resize(size_t(w) * size_t(h) * 4);
@@ -50,8 +51,8 @@ inline gl::Image pattern_image(int w, int h, bool vary_alpha = true, unsigned sa
 }
 
 // A smooth RGBA8 image (for lossy JPEG): horizontal and vertical ramps.
-inline gl::Image smooth_image(int w, int h) {
-  gl::Image img = pattern_image(w, h, false);
+inline Image smooth_image(int w, int h) {
+  Image img = pattern_image(w, h, false);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       unsigned char* p = &img.rgba8[(size_t(y) * size_t(w) + size_t(x)) * 4];
@@ -63,7 +64,7 @@ inline gl::Image smooth_image(int w, int h) {
 }
 
 // RGB copy (for BMP and JPEG, which stb writes without alpha).
-inline std::vector<unsigned char> rgb_of(const gl::Image& img) {
+inline std::vector<unsigned char> rgb_of(const Image& img) {
   std::vector<unsigned char> rgb;
   rgb.reserve(size_t(img.width) * size_t(img.height) * 3);
   for (size_t i = 0; i < img.rgba8.size(); i += 4)
@@ -71,29 +72,29 @@ inline std::vector<unsigned char> rgb_of(const gl::Image& img) {
   return rgb;
 }
 
-inline fs::path write_png(const fs::path& path, const gl::Image& img) {
-  EXPECT_TRUE(stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba8.data(), img.width * 4)) << path;
+inline fs::path write_png(const fs::path& path, const Image& img) {
+  EXPECT_TRUE(stbi_write_png(path.string().c_str(), img.width, img.height, 4, img.rgba8.data(), img.width * 4)) << path;
   return path;
 }
-inline fs::path write_bmp(const fs::path& path, const gl::Image& img) {
+inline fs::path write_bmp(const fs::path& path, const Image& img) {
   const auto rgb = rgb_of(img);
-  EXPECT_TRUE(stbi_write_bmp(path.c_str(), img.width, img.height, 3, rgb.data())) << path;
+  EXPECT_TRUE(stbi_write_bmp(path.string().c_str(), img.width, img.height, 3, rgb.data())) << path;
   return path;
 }
-inline fs::path write_tga(const fs::path& path, const gl::Image& img, bool rle = true) {
+inline fs::path write_tga(const fs::path& path, const Image& img, bool rle = true) {
   stbi_write_tga_with_rle = rle ? 1 : 0;
-  EXPECT_TRUE(stbi_write_tga(path.c_str(), img.width, img.height, 4, img.rgba8.data())) << path;
+  EXPECT_TRUE(stbi_write_tga(path.string().c_str(), img.width, img.height, 4, img.rgba8.data())) << path;
   stbi_write_tga_with_rle = 1;
   return path;
 }
-inline fs::path write_jpg(const fs::path& path, const gl::Image& img, int quality = 95) {
+inline fs::path write_jpg(const fs::path& path, const Image& img, int quality = 95) {
   const auto rgb = rgb_of(img);
-  EXPECT_TRUE(stbi_write_jpg(path.c_str(), img.width, img.height, 3, rgb.data(), quality)) << path;
+  EXPECT_TRUE(stbi_write_jpg(path.string().c_str(), img.width, img.height, 3, rgb.data(), quality)) << path;
   return path;
 }
-inline fs::path write_hdr(const fs::path& path, const gl::Image& img) {
+inline fs::path write_hdr(const fs::path& path, const Image& img) {
   EXPECT_TRUE(img.is_float);
-  EXPECT_TRUE(stbi_write_hdr(path.c_str(), img.width, img.height, 4, img.rgba32f.data())) << path;
+  EXPECT_TRUE(stbi_write_hdr(path.string().c_str(), img.width, img.height, 4, img.rgba32f.data())) << path;
   return path;
 }
 
@@ -106,8 +107,10 @@ inline fs::path write_bytes(const fs::path& path, const std::vector<unsigned cha
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   return path;
 }
+// The bytes of `text` as they are (binary: no CRLF on Windows, where the
+// tests also write image headers through here).
 inline fs::path write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
+  std::ofstream(path, std::ios::binary) << text;
   return path;
 }
 inline std::vector<unsigned char> random_bytes(size_t n, unsigned seed) {
@@ -119,15 +122,15 @@ inline std::vector<unsigned char> random_bytes(size_t n, unsigned seed) {
 
 // A float panorama whose colour at each texel is (d + 1)/2 for the texel
 // centre's direction d (rgb), alpha 1: a lookup's colour says where it looked.
-inline gl::Image direction_panorama(int w, int h) {
-  gl::Image img;
+inline Image direction_panorama(int w, int h) {
+  Image img;
   img.width = w;
   img.height = h;
   img.is_float = true;
   img.rgba32f.resize(size_t(w) * size_t(h) * 4);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const gl::Direction d = gl::equirect_to_direction((x + 0.5) / w, (y + 0.5) / h);
+      const Direction d = equirect_to_direction((x + 0.5) / w, (y + 0.5) / h);
       float* p = &img.rgba32f[(size_t(y) * size_t(w) + size_t(x)) * 4];
       p[0] = static_cast<float>((d.x + 1) / 2);
       p[1] = static_cast<float>((d.y + 1) / 2);
@@ -138,8 +141,8 @@ inline gl::Image direction_panorama(int w, int h) {
 }
 
 // A float image of one colour.
-inline gl::Image solid_float(int w, int h, float r, float g, float b) {
-  gl::Image img;
+inline Image solid_float(int w, int h, float r, float g, float b) {
+  Image img;
   img.width = w;
   img.height = h;
   img.is_float = true;

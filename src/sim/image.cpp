@@ -6,8 +6,6 @@
 // buffer, so a truncated JPEG or RLE TGA "decodes" into a half-black image,
 // and its error strings do not say which file or what is wrong. The probe
 // also lets the extension be a hint only: the content decides the format.
-#include <stb/stb_image.h>
-
 #include <algorithm>
 #include <cctype>
 #include <climits>
@@ -18,9 +16,9 @@
 #include <string>
 
 #include "image_internal.hpp"
-#include "marea/gl/texture.hpp"
+#include "marea/image.hpp"
 
-namespace marea::gl {
+namespace marea {
 namespace {
 
 using Bytes = std::span<const unsigned char>;
@@ -632,8 +630,8 @@ Result<Image> decode_image(std::span<const unsigned char> bytes, const std::file
   // for) a size nothing has checked.
   {
     int info_w = 0, info_h = 0, info_channels = 0;
-    if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &info_w, &info_h, &info_channels))
-      return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    if (!detail::stb_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &info_w, &info_h, &info_channels))
+      return make_error("texture.corrupt", path, kind + " does not decode: " + detail::stb_failure_reason());
     if (uint64_t(info_w) != probe->width || uint64_t(info_h) != probe->height)
       return make_error("texture.corrupt", path,
                         kind + " header reads as " + dims(probe->width, probe->height) + " to marea's probe but " +
@@ -646,16 +644,16 @@ Result<Image> decode_image(std::span<const unsigned char> bytes, const std::file
   int w = 0, h = 0, channels = 0;
   const int length = static_cast<int>(bytes.size());
   if (format == ImageFormat::hdr) {
-    float* pixels = stbi_loadf_from_memory(bytes.data(), length, &w, &h, &channels, 4);
-    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    float* pixels = detail::stb_loadf_from_memory(bytes.data(), length, &w, &h, &channels, 4);
+    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + detail::stb_failure_reason());
     image.is_float = true;
     image.rgba32f.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-    stbi_image_free(pixels);
+    detail::stb_image_free(pixels);
   } else {
-    unsigned char* pixels = stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 4);
-    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + stbi_failure_reason());
+    unsigned char* pixels = detail::stb_load_from_memory(bytes.data(), length, &w, &h, &channels, 4);
+    if (!pixels) return make_error("texture.corrupt", path, kind + " does not decode: " + detail::stb_failure_reason());
     image.rgba8.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-    stbi_image_free(pixels);
+    detail::stb_image_free(pixels);
   }
   if (uint64_t(w) != probe->width || uint64_t(h) != probe->height)
     return make_error("texture.corrupt", path,
@@ -665,4 +663,4 @@ Result<Image> decode_image(std::span<const unsigned char> bytes, const std::file
   return image;
 }
 
-}  // namespace marea::gl
+}  // namespace marea

@@ -1,6 +1,6 @@
-// Image decoding and panorama conversion: the GL-free half of textures
-// (load_image, detect_image_format, equirect_to_cube_faces). Plain TESTs:
-// no context is needed, they live here because the code is in marea::gl.
+// Image decoding and panorama conversion, the GL-free half of textures
+// (marea/image.hpp, marea/equirect.hpp: load_image, detect_image_format,
+// equirect_to_cube_faces). No context is needed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,15 +8,12 @@
 #include <cstdio>
 #include <random>
 
-#include "gl/texture_test_images.hpp"
-#include "marea/gl/texture.hpp"
+#include "marea/equirect.hpp"
+#include "marea/image.hpp"
+#include "support/test_images.hpp"
 
 namespace marea::test {
 namespace {
-
-using gl::Image;
-using gl::ImageFormat;
-using gl::load_image;
 
 // Max |a - b| over all channels of two RGBA8 images of one size.
 int max_delta(const Image& a, const Image& b) {
@@ -109,9 +106,9 @@ TEST(ImageTest, ContentDecidesTheFormatNotTheExtension) {
   EXPECT_EQ(max_delta(*png, src), 0);
   auto none = load_image(write_png(dir / "no_extension", src));
   ASSERT_TRUE(none) << none.error().message;
-  EXPECT_EQ(gl::format_from_extension(dir / "x.JPEG"), ImageFormat::jpeg);
-  EXPECT_EQ(gl::format_from_extension(dir / "x.Hdr"), ImageFormat::hdr);
-  EXPECT_EQ(gl::format_from_extension(dir / "x.gif"), ImageFormat::unknown);
+  EXPECT_EQ(format_from_extension(dir / "x.JPEG"), ImageFormat::jpeg);
+  EXPECT_EQ(format_from_extension(dir / "x.Hdr"), ImageFormat::hdr);
+  EXPECT_EQ(format_from_extension(dir / "x.gif"), ImageFormat::unknown);
 }
 
 // --- bad images: the error id, and a message naming the file and reason --
@@ -217,7 +214,7 @@ TEST(ImageTest, UnsupportedFormats) {
 }
 
 TEST(ImageTest, SignatureDetection) {
-  auto det = [](std::vector<unsigned char> b) { return gl::detect_image_format(b); };
+  auto det = [](std::vector<unsigned char> b) { return detect_image_format(b); };
   EXPECT_EQ(det({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}), ImageFormat::png);
   EXPECT_EQ(det({0xFF, 0xD8, 0xFF, 0xE0}), ImageFormat::jpeg);
   EXPECT_EQ(det({'#', '?', 'R', 'A', 'D', 'I', 'A', 'N', 'C', 'E'}), ImageFormat::hdr);
@@ -227,26 +224,26 @@ TEST(ImageTest, SignatureDetection) {
 
 // --- panorama -> cube faces -----------------------------------------------
 
-gl::Direction normalized(double x, double y, double z) {
+Direction normalized(double x, double y, double z) {
   const double n = std::sqrt(x * x + y * y + z * z);
   return {x / n, y / n, z / n};
 }
-double dist(const gl::Direction& a, const gl::Direction& b) {
+double dist(const Direction& a, const Direction& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
 }
 
 TEST(EquirectTest, PanoramaConvention) {
   // u = 0.5 looks along -Z, u = 0.75 along +X, u = 0.25 along -X, u = 0 along +Z; v = 0 is up.
-  EXPECT_LT(dist(gl::equirect_to_direction(0.5, 0.5), {0, 0, -1}), 1e-12);
-  EXPECT_LT(dist(gl::equirect_to_direction(0.75, 0.5), {1, 0, 0}), 1e-12);
-  EXPECT_LT(dist(gl::equirect_to_direction(0.25, 0.5), {-1, 0, 0}), 1e-12);
-  EXPECT_LT(dist(gl::equirect_to_direction(0.0, 0.5), {0, 0, 1}), 1e-12);
-  EXPECT_LT(dist(gl::equirect_to_direction(0.3, 0.0), {0, 1, 0}), 1e-12);
-  EXPECT_LT(dist(gl::equirect_to_direction(0.3, 1.0), {0, -1, 0}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.5, 0.5), {0, 0, -1}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.75, 0.5), {1, 0, 0}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.25, 0.5), {-1, 0, 0}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.0, 0.5), {0, 0, 1}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.3, 0.0), {0, 1, 0}), 1e-12);
+  EXPECT_LT(dist(equirect_to_direction(0.3, 1.0), {0, -1, 0}), 1e-12);
   for (double u = 0.05; u < 1; u += 0.1)
     for (double v = 0.05; v < 1; v += 0.1) {
       double u2, v2;
-      gl::direction_to_equirect(gl::equirect_to_direction(u, v), u2, v2);
+      direction_to_equirect(equirect_to_direction(u, v), u2, v2);
       EXPECT_NEAR(u2, u, 1e-12);
       EXPECT_NEAR(v2, v, 1e-12);
     }
@@ -256,7 +253,7 @@ TEST(EquirectTest, FaceDirectionsFollowGlTable819) {
   // Written out from the GL 4.5 spec, table 8.19, independently of the code:
   // face centre, the middle of its left edge (s = 0) and of its top edge (t = 0).
   struct Expect {
-    gl::Direction centre, left, top;
+    Direction centre, left, top;
   };
   const Expect e[6] = {
       {{1, 0, 0}, normalized(1, 0, 1), normalized(1, 1, 0)},      // +X: sc = -rz, tc = -ry
@@ -267,13 +264,13 @@ TEST(EquirectTest, FaceDirectionsFollowGlTable819) {
       {{0, 0, -1}, normalized(1, 0, -1), normalized(0, 1, -1)},   // -Z: sc = -rx, tc = -ry
   };
   for (int f = 0; f < 6; ++f) {
-    EXPECT_LT(dist(gl::cube_face_direction(f, 0.5, 0.5), e[f].centre), 1e-12) << gl::kCubeFaceAxes[size_t(f)];
-    EXPECT_LT(dist(gl::cube_face_direction(f, 0.0, 0.5), e[f].left), 1e-12) << gl::kCubeFaceAxes[size_t(f)];
-    EXPECT_LT(dist(gl::cube_face_direction(f, 0.5, 0.0), e[f].top), 1e-12) << gl::kCubeFaceAxes[size_t(f)];
+    EXPECT_LT(dist(cube_face_direction(f, 0.5, 0.5), e[f].centre), 1e-12) << kCubeFaceAxes[size_t(f)];
+    EXPECT_LT(dist(cube_face_direction(f, 0.0, 0.5), e[f].left), 1e-12) << kCubeFaceAxes[size_t(f)];
+    EXPECT_LT(dist(cube_face_direction(f, 0.5, 0.0), e[f].top), 1e-12) << kCubeFaceAxes[size_t(f)];
     // And back: the direction selects this face at these coordinates.
     for (double s : {0.1, 0.5, 0.9})
       for (double t : {0.2, 0.7}) {
-        const auto c = gl::cube_face_coord(gl::cube_face_direction(f, s, t));
+        const auto c = cube_face_coord(cube_face_direction(f, s, t));
         EXPECT_EQ(c.face, f);
         EXPECT_NEAR(c.s, s, 1e-12);
         EXPECT_NEAR(c.t, t, 1e-12);
@@ -282,9 +279,9 @@ TEST(EquirectTest, FaceDirectionsFollowGlTable819) {
 }
 
 // Colour of a direction in direction_panorama(): (d + 1)/2.
-std::array<double, 3> colour_of(const gl::Direction& d) { return {(d.x + 1) / 2, (d.y + 1) / 2, (d.z + 1) / 2}; }
+std::array<double, 3> colour_of(const Direction& d) { return {(d.x + 1) / 2, (d.y + 1) / 2, (d.z + 1) / 2}; }
 
-double texel_error(const Image& face, int i, int j, const gl::Direction& d) {
+double texel_error(const Image& face, int i, int j, const Direction& d) {
   const float* p = &face.rgba32f[(size_t(j) * size_t(face.width) + size_t(i)) * 4];
   const auto c = colour_of(d);
   return std::max({std::fabs(double(p[0]) - c[0]), std::fabs(double(p[1]) - c[1]), std::fabs(double(p[2]) - c[2])});
@@ -293,23 +290,22 @@ double texel_error(const Image& face, int i, int j, const gl::Direction& d) {
 TEST(EquirectTest, FacesLookWhereTheGlConventionSays) {
   constexpr int kFace = 32;
   const Image pano = direction_panorama(256, 128);
-  const auto faces = gl::equirect_to_cube_faces(pano, kFace);
-  const gl::Direction axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const auto faces = equirect_to_cube_faces(pano, kFace);
+  const Direction axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int f = 0; f < 6; ++f) {
     const Image& face = faces[size_t(f)];
     ASSERT_EQ(face.width, kFace);
     ASSERT_EQ(face.height, kFace);
     ASSERT_TRUE(face.is_float);
     // The four centre texels straddle the axis by half a texel (~1.8 deg).
-    EXPECT_LT(texel_error(face, kFace / 2, kFace / 2, axes[f]), 0.02) << gl::kCubeFaceAxes[size_t(f)];
+    EXPECT_LT(texel_error(face, kFace / 2, kFace / 2, axes[f]), 0.02) << kCubeFaceAxes[size_t(f)];
     // Every texel has the colour of the direction table 8.19 gives it.
     double worst = 0;
     for (int j = 0; j < kFace; ++j)
       for (int i = 0; i < kFace; ++i)
-        worst =
-            std::max(worst, texel_error(face, i, j, gl::cube_face_direction(f, (i + 0.5) / kFace, (j + 0.5) / kFace)));
+        worst = std::max(worst, texel_error(face, i, j, cube_face_direction(f, (i + 0.5) / kFace, (j + 0.5) / kFace)));
     // Bilinear on a 256x128 panorama: about half a panorama texel (0.7 deg) of error.
-    EXPECT_LT(worst, 0.01) << gl::kCubeFaceAxes[size_t(f)];
+    EXPECT_LT(worst, 0.01) << kCubeFaceAxes[size_t(f)];
   }
 }
 
@@ -319,7 +315,7 @@ TEST(EquirectTest, FaceEdgesAreContinuous) {
   // than the biggest jump between neighbours inside a face. A flipped or
   // rotated face would jump by O(1).
   constexpr int n = 32;
-  const auto faces = gl::equirect_to_cube_faces(direction_panorama(256, 128), n);
+  const auto faces = equirect_to_cube_faces(direction_panorama(256, 128), n);
   auto texel = [&](int f, int i, int j) { return &faces[size_t(f)].rgba32f[(size_t(j) * n + size_t(i)) * 4]; };
   auto diff = [](const float* a, const float* b) {
     return std::max({std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2])});
@@ -341,7 +337,7 @@ TEST(EquirectTest, FaceEdgesAreContinuous) {
         const double s = (border[e][0] + 0.5 + step[e][0]) / n, t = (border[e][1] + 0.5 + step[e][1]) / n;
         // (s, t) just outside [0,1]^2 of face f: the unnormalised face
         // direction continues across the edge onto the neighbour.
-        const auto c = gl::cube_face_coord(gl::cube_face_direction(f, s, t));
+        const auto c = cube_face_coord(cube_face_direction(f, s, t));
         ASSERT_NE(c.face, f);
         const int i = std::clamp(int(c.s * n), 0, n - 1), j = std::clamp(int(c.t * n), 0, n - 1);
         seam = std::max(seam, double(diff(texel(f, border[e][0], border[e][1]), texel(c.face, i, j))));
@@ -356,8 +352,8 @@ TEST(EquirectTest, FaceEdgesAreContinuous) {
 
 TEST(EquirectTest, EightBitIsDeterministicAndKeepsKind) {
   Image pano = pattern_image(64, 32, false);
-  const auto a = gl::equirect_to_cube_faces(pano, 16);
-  const auto b = gl::equirect_to_cube_faces(pano, 16);
+  const auto a = equirect_to_cube_faces(pano, 16);
+  const auto b = equirect_to_cube_faces(pano, 16);
   for (size_t f = 0; f < 6; ++f) {
     EXPECT_FALSE(a[f].is_float);
     EXPECT_EQ(a[f].rgba8.size(), 16u * 16u * 4u);
@@ -365,7 +361,7 @@ TEST(EquirectTest, EightBitIsDeterministicAndKeepsKind) {
   }
   // A constant panorama gives constant faces, exactly.
   for (size_t i = 0; i < pano.rgba8.size(); ++i) pano.rgba8[i] = static_cast<unsigned char>(i % 4 == 3 ? 255 : 77);
-  for (const auto& face : gl::equirect_to_cube_faces(pano, 8))
+  for (const auto& face : equirect_to_cube_faces(pano, 8))
     for (size_t i = 0; i < face.rgba8.size(); ++i) EXPECT_EQ(face.rgba8[i], i % 4 == 3 ? 255 : 77);
 }
 
@@ -392,7 +388,7 @@ TEST(ImageRobustnessTest, EveryPrefixOfAGoodFileIsAnError) {
     ASSERT_TRUE(load_image(good)) << good;
     int wrong = 0;
     for (size_t n = 0; n < bytes.size(); ++n) {
-      auto img = gl::decode_image(std::span(bytes.data(), n), "cut" + good.extension().string());
+      auto img = decode_image(std::span(bytes.data(), n), "cut" + good.extension().string());
       const char* expected = n == 0 ? "texture.zero_size" : "texture.truncated";
       if (img || img.error().id != expected) {
         if (++wrong <= 3)
@@ -422,7 +418,7 @@ TEST(ImageRobustnessTest, ByteFlipsNeverCrash) {
       auto b = bytes;
       const int flips = 1 + int(rng() % 4);
       for (int k = 0; k < flips; ++k) b[rng() % b.size()] = static_cast<unsigned char>(rng());
-      auto img = gl::decode_image(b, "flip" + good.extension().string());
+      auto img = decode_image(b, "flip" + good.extension().string());
       if (img) {
         ++loaded;
         EXPECT_GT(img->width, 0);

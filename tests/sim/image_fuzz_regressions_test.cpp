@@ -1,15 +1,14 @@
 // Inputs found by fuzz/fuzz_image (docs/fuzzing.md), each kept as a test:
 // the fuzzer's own file where it is small, and the defect rebuilt from a good
-// image where that says more. Plain TESTs: GL-free, here because the code is
-// in marea::gl.
+// image where that says more. GL-free (marea/image.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
-#include "gl/texture_test_images.hpp"
-#include "marea/gl/texture.hpp"
+#include "marea/image.hpp"
+#include "support/test_images.hpp"
 
 namespace marea::test {
 namespace {
@@ -24,7 +23,7 @@ const fs::path kFuzzData = fs::path(MAREA_TEST_DATA_DIR) / "fuzz";
 TEST(ImageFuzzRegression, HuffmanTableAfterTheFirstScanIsCheckedToo) {
   const fs::path dir = test_dir();
   std::vector<unsigned char> jpg = read_bytes(write_jpg(dir / "good.jpg", smooth_image(16, 16)));
-  ASSERT_TRUE(gl::decode_image(jpg, "good.jpg")) << "the good file must load";
+  ASSERT_TRUE(decode_image(jpg, "good.jpg")) << "the good file must load";
   // DHT: class 0 id 0, code counts summing to 300 (> 256), then the 300 values.
   std::vector<unsigned char> dht = {0xFF, 0xC4, 0x01, 0x3F, 0x00};  // length 2 + 17 + 300 = 319
   for (int i = 0; i < 16; ++i) dht.push_back(i < 15 ? 20 : 0);
@@ -34,7 +33,7 @@ TEST(ImageFuzzRegression, HuffmanTableAfterTheFirstScanIsCheckedToo) {
   ASSERT_EQ(jpg[jpg.size() - 2], 0xFF);
   ASSERT_EQ(jpg[jpg.size() - 1], 0xD9);
   jpg.insert(jpg.end() - 2, dht.begin(), dht.end());
-  auto img = gl::decode_image(jpg, "late_dht.jpg");
+  auto img = decode_image(jpg, "late_dht.jpg");
   ASSERT_FALSE(img);
   EXPECT_EQ(img.error().id, "texture.corrupt");
   EXPECT_NE(img.error().message.find("late_dht.jpg': JPEG Huffman table is malformed"), std::string::npos)
@@ -44,7 +43,7 @@ TEST(ImageFuzzRegression, HuffmanTableAfterTheFirstScanIsCheckedToo) {
 TEST(ImageFuzzRegression, TheFuzzersJpegWithACutTableAfterItsScanIsTruncated) {
   // The fuzzer's input (721 bytes): its late DHT claims 418 bytes, 95 remain.
   const fs::path path = kFuzzData / "jpeg_dht_after_scan.jpg";
-  auto img = gl::load_image(path);
+  auto img = load_image(path);
   ASSERT_FALSE(img);
   EXPECT_EQ(img.error().id, "texture.truncated");
   EXPECT_NE(img.error().message.find("JPEG segment at byte 624 needs 418 bytes"), std::string::npos)
@@ -56,7 +55,7 @@ TEST(ImageFuzzRegression, TheFuzzersJpegWithACutTableAfterItsScanIsTruncated) {
 // 147 MB of pixels (10 s under ASan). Each 8x8 block needs at least one bit.
 TEST(ImageFuzzRegression, JpegWithTooLittleImageDataForItsSizeIsTruncated) {
   const fs::path path = kFuzzData / "jpeg_tiny_claims_8968x4100.jpg";
-  auto img = gl::load_image(path);
+  auto img = load_image(path);
   ASSERT_FALSE(img);
   EXPECT_EQ(img.error().id, "texture.truncated");
   EXPECT_NE(img.error().message.find("JPEG of 8968x4100 holds 6 bytes of image data, under the 107929 its 863427 "
@@ -65,9 +64,9 @@ TEST(ImageFuzzRegression, JpegWithTooLittleImageDataForItsSizeIsTruncated) {
       << img.error().message;
   // A real flat image at low quality, the cheapest to code, still loads.
   const fs::path dir = test_dir();
-  gl::Image flat = smooth_image(64, 64);
+  Image flat = smooth_image(64, 64);
   std::fill(flat.rgba8.begin(), flat.rgba8.end(), 128);
-  auto good = gl::load_image(write_jpg(dir / "flat.jpg", flat, 10));
+  auto good = load_image(write_jpg(dir / "flat.jpg", flat, 10));
   EXPECT_TRUE(good) << good.error().message;
 }
 
@@ -77,7 +76,7 @@ TEST(ImageFuzzRegression, JpegWithTooLittleImageDataForItsSizeIsTruncated) {
 // to another and checked 1x3. stb_image then decoded 900000 x 5.
 TEST(ImageFuzzRegression, RadianceHeaderLinesEndAtANulAsTheDecoderReadsThem) {
   const fs::path path = kFuzzData / "hdr_nul_in_header_line.hdr";
-  auto img = gl::load_image(path);
+  auto img = load_image(path);
   ASSERT_FALSE(img);
   EXPECT_EQ(img.error().id, "texture.too_large");
   EXPECT_NE(img.error().message.find("HDR header claims 900000x5, over the limit of 16384 per side"), std::string::npos)
@@ -85,7 +84,7 @@ TEST(ImageFuzzRegression, RadianceHeaderLinesEndAtANulAsTheDecoderReadsThem) {
   // The probe now reads a NUL line as the blank line, as the decoder does: such a header at a size that fits loads.
   const std::string ok = std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\0 after a NUL: ignored\n-Y 1 +X 2\n", 67) +
                          std::string("\x80\x80\x80\x81\x40\x40\x40\x81", 8);
-  auto small = gl::decode_image(std::span(reinterpret_cast<const unsigned char*>(ok.data()), ok.size()), "ok.hdr");
+  auto small = decode_image(std::span(reinterpret_cast<const unsigned char*>(ok.data()), ok.size()), "ok.hdr");
   ASSERT_TRUE(small) << small.error().message;
   EXPECT_EQ(small->width, 2);
   EXPECT_EQ(small->height, 1);
@@ -95,16 +94,16 @@ TEST(ImageFuzzRegression, TablesAndRestartMarkersBetweenScansStillDecode) {
   // The later segments are now walked: a good JPEG with a comment (COM) and
   // a valid, repeated DHT between its scan and EOI still loads, unchanged.
   const fs::path dir = test_dir();
-  const gl::Image src = smooth_image(16, 16);
+  const Image src = smooth_image(16, 16);
   std::vector<unsigned char> jpg = read_bytes(write_jpg(dir / "good.jpg", src));
-  auto good = gl::decode_image(jpg, "good.jpg");
+  auto good = decode_image(jpg, "good.jpg");
   ASSERT_TRUE(good);
   std::vector<unsigned char> extra = {0xFF, 0xFE, 0x00, 0x05, 'h', 'i', '!'};  // COM "hi!"
   // DHT: class 1 id 1, one code of length 1, value 0 (a well-formed table no scan uses).
   const unsigned char dht[] = {0xFF, 0xC4, 0x00, 0x14, 0x11, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x00};
   extra.insert(extra.end(), std::begin(dht), std::end(dht));
   jpg.insert(jpg.end() - 2, extra.begin(), extra.end());
-  auto img = gl::decode_image(jpg, "late_segments.jpg");
+  auto img = decode_image(jpg, "late_segments.jpg");
   ASSERT_TRUE(img) << img.error().message;
   EXPECT_EQ(img->rgba8, good->rgba8);
 }

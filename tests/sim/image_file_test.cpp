@@ -2,21 +2,20 @@
 // (std::filesystem::resize_file, no disk used) whose first bytes are an
 // image header, or zeros. Each is turned away from its first bytes, naming
 // the file and the reason, with under 1 MiB read and the peak RSS grown by
-// under 64 MiB. Plain TESTs: GL-free, here because the code is in marea::gl.
+// under 64 MiB. GL-free (marea/image.hpp). On Windows the bytes read are not
+// measured (tests/support/read_accounting.hpp), the rest is.
 #include <gtest/gtest.h>
 
 #include <climits>
 #include <cstdint>
 #include <string>
 
-#include "gl/read_accounting.hpp"
-#include "gl/texture_test_images.hpp"
-#include "marea/gl/texture.hpp"
+#include "marea/image.hpp"
+#include "support/read_accounting.hpp"
+#include "support/test_images.hpp"
 
 namespace marea::test {
 namespace {
-
-using gl::ImageFormat;
 
 constexpr uint64_t kGiB = uint64_t{1} << 30;
 constexpr uint64_t kReadBudget = uint64_t{1} << 20;  // kImageProbeBytes (64 KiB) and stream buffers fit
@@ -32,8 +31,8 @@ fs::path sparse_file(const fs::path& path, const std::string& header, uint64_t s
 
 // load_image(path) fails with `id`, naming the file and `reason`, cheaply.
 void expect_cheap_rejection(const fs::path& path, const std::string& id, const std::string& reason) {
-  Result<gl::Image> img = Error{"", ""};
-  const ReadCost cost = measure_reads([&] { img = gl::load_image(path); });
+  Result<Image> img = Error{"", ""};
+  const ReadCost cost = measure_reads([&] { img = load_image(path); });
   ASSERT_FALSE(img) << path << " loaded";
   EXPECT_EQ(img.error().id, id) << img.error().message;
   EXPECT_NE(img.error().message.find(path.string()), std::string::npos) << img.error().message;
@@ -48,9 +47,9 @@ void expect_cheap_rejection(const fs::path& path, const std::string& id, const s
 const std::string kHdrHeader = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\n";
 
 TEST(ImageFileTest, MultiGiBHdrIsOverItsFormatsLimitAndIsNotRead) {
-  expect_cheap_rejection(sparse_file(test_dir() / "huge.hdr", kHdrHeader, 3 * kGiB), "texture.too_large",
-                         "HDR file of 3221225472 bytes is over the limit of " +
-                             std::to_string(gl::max_image_file_bytes(ImageFormat::hdr)));
+  expect_cheap_rejection(
+      sparse_file(test_dir() / "huge.hdr", kHdrHeader, 3 * kGiB), "texture.too_large",
+      "HDR file of 3221225472 bytes is over the limit of " + std::to_string(max_image_file_bytes(ImageFormat::hdr)));
 }
 
 TEST(ImageFileTest, GiBOfZerosNamedHdrIsToldFromItsFirstBytes) {
@@ -77,24 +76,24 @@ TEST(ImageFileTest, HeaderClaimingTooLargeAnExtentIsRejectedBeforeTheRestIsRead)
 TEST(ImageFileTest, FormatLimitsHoldTheLargestImageEachFormatCanStore) {
   // Independent sizes of a kMaxImageSize^2 image at the deepest pixel each
   // format stores, by the formats' layouts (not by the limit's formula).
-  const uint64_t side = gl::kMaxImageSize, texels = side * side;
+  const uint64_t side = kMaxImageSize, texels = side * side;
   const uint64_t bmp32 = 14 + 124 + texels * 4;                                // BITMAPV5HEADER, 32 bpp
   const uint64_t tga32_rle = 18 + 255 + texels * 4 + (texels + 127) / 128;     // raw packets of 128
   const uint64_t hdr_rle = 64 + side * (4 + 4 * (side + (side + 127) / 128));  // dumps of 128 per channel
-  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::bmp), bmp32);
-  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::tga), tga32_rle);
-  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::hdr), hdr_rle);
-  EXPECT_GE(gl::max_image_file_bytes(ImageFormat::jpeg), texels * 3);        // 4:4:4 at quality 100 stays under this
-  EXPECT_EQ(gl::max_image_file_bytes(ImageFormat::png), uint64_t{INT_MAX});  // stb_image's int length
-  EXPECT_EQ(gl::max_image_file_bytes(ImageFormat::unknown), 0u);
+  EXPECT_GE(max_image_file_bytes(ImageFormat::bmp), bmp32);
+  EXPECT_GE(max_image_file_bytes(ImageFormat::tga), tga32_rle);
+  EXPECT_GE(max_image_file_bytes(ImageFormat::hdr), hdr_rle);
+  EXPECT_GE(max_image_file_bytes(ImageFormat::jpeg), texels * 3);        // 4:4:4 at quality 100 stays under this
+  EXPECT_EQ(max_image_file_bytes(ImageFormat::png), uint64_t{INT_MAX});  // stb_image's int length
+  EXPECT_EQ(max_image_file_bytes(ImageFormat::unknown), 0u);
   // And none is near unbounded: each under 2 GiB.
   for (auto f : {ImageFormat::bmp, ImageFormat::tga, ImageFormat::hdr, ImageFormat::jpeg, ImageFormat::png})
-    EXPECT_LT(gl::max_image_file_bytes(f), 2 * kGiB) << gl::to_string(f);
+    EXPECT_LT(max_image_file_bytes(f), 2 * kGiB) << to_string(f);
 }
 
 TEST(ImageFileTest, OneByteOverItsFormatsLimitIsRejected) {
   // The limit is exact: one byte over it is refused.
-  const uint64_t limit = gl::max_image_file_bytes(ImageFormat::hdr);
+  const uint64_t limit = max_image_file_bytes(ImageFormat::hdr);
   expect_cheap_rejection(sparse_file(test_dir() / "over.hdr", kHdrHeader, limit + 1), "texture.too_large",
                          "over the limit of " + std::to_string(limit) + " bytes for HDR files");
 }

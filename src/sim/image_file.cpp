@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "image_internal.hpp"
-#include "marea/gl/texture.hpp"
+#include "marea/image.hpp"
 
-namespace marea::gl {
+namespace marea {
 namespace {
 
 // The most texels an accepted image holds: kMaxImageSize squared.
@@ -96,4 +96,4 @@ Result<Image> load_image(const std::filesystem::path& path) {
   return decode_image(data, path);
 }
 
-}  // namespace marea::gl
+}  // namespace marea

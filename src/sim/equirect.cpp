@@ -10,7 +10,7 @@
 //   -Y   +rx  -rz   ry
 //   +Z   +rx  -ry   rz
 //   -Z   -rx  -ry   rz
-// The panorama convention (ours, documented in texture.hpp): longitude
+// The panorama convention (ours, documented in marea/equirect.hpp): longitude
 // phi = 2*pi*(u - 0.5) with phi = 0 along -Z and phi = +pi/2 along +X;
 // latitude theta = pi*(0.5 - v), +Y up.
 #include <algorithm>
@@ -18,9 +18,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "marea/gl/texture.hpp"
+#include "marea/equirect.hpp"
 
-namespace marea::gl {
+namespace marea {
 
 namespace {
 
@@ -147,4 +147,4 @@ std::array<Image, 6> equirect_to_cube_faces(const Image& panorama, int face_size
   return faces;
 }
 
-}  // namespace marea::gl
+}  // namespace marea

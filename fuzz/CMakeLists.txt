@@ -25,4 +25,4 @@ marea_fuzz_target(fuzz_image fuzz_image.cpp ${PROJECT_SOURCE_DIR}/src/sim/image.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sim/image_stb.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # GLSL preprocessor: #include/#version/#define assembly and log mapping.
-marea_fuzz_target(fuzz_glsl_preprocess fuzz_glsl_preprocess.cpp ${PROJECT_SOURCE_DIR}/src/gl/glsl_preprocess.cpp)
+marea_fuzz_target(fuzz_glsl_preprocess fuzz_glsl_preprocess.cpp ${PROJECT_SOURCE_DIR}/src/sim/glsl_preprocess.cpp)

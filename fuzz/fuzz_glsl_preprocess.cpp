@@ -1,4 +1,4 @@
-// libFuzzer target: the GLSL preprocessor (marea::gl::detail::assemble_glsl)
+// libFuzzer target: the GLSL preprocessor (marea::detail::assemble_glsl)
 // and the info-log mapper over arbitrary shader trees.
 //
 // Input: up to six files separated by NUL bytes, named in order
@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "gl/glsl_preprocess.hpp"
+#include "sim/glsl_preprocess.hpp"
 
-using marea::gl::detail::AssembledSource;
+using marea::detail::AssembledSource;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const char* const kNames[] = {"main.frag", "a.glsl", "lib/b.glsl", "lib/c.glsl", "../up.glsl", "d/e.glsl"};
@@ -33,16 +33,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (size_t i = 0; i < chunks.size(); ++i) files[kNames[i]] = chunks[i];
 
-  marea::gl::detail::SourceReader reader{.exists = [&](const std::string& p) { return files.count(p) != 0; },
-                                         .read = [&](const std::string& p) -> marea::Result<std::string> {
-                                           const auto it = files.find(p);
-                                           if (it == files.end()) return marea::Error{"shader.file_missing", p};
-                                           if (auto ok = marea::gl::detail::validate_shader_text(it->second, p); !ok)
-                                             return ok.error();
-                                           return it->second;
-                                         }};
+  marea::detail::SourceReader reader{.exists = [&](const std::string& p) { return files.count(p) != 0; },
+                                     .read = [&](const std::string& p) -> marea::Result<std::string> {
+                                       const auto it = files.find(p);
+                                       if (it == files.end()) return marea::Error{"shader.file_missing", p};
+                                       if (auto ok = marea::detail::validate_shader_text(it->second, p); !ok)
+                                         return ok.error();
+                                       return it->second;
+                                     }};
   std::vector<std::string> touched;
-  auto source = marea::gl::detail::assemble_glsl("main.frag", {"FUZZ", "FUZZ_VALUE 2"}, reader, &touched);
+  auto source = marea::detail::assemble_glsl("main.frag", {"FUZZ", "FUZZ_VALUE 2"}, reader, &touched);
   AssembledSource empty;
   if (source) {
     // The line map covers every assembled line and points into files[].
@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } else if (source.error().id.empty()) {
     std::abort();
   }
-  (void)marea::gl::detail::map_info_log(chunks.back(), source ? *source : empty);
-  for (const std::string& c : chunks) (void)marea::gl::detail::normalize_shader_path(c.substr(0, c.find('\n')));
+  (void)marea::detail::map_info_log(chunks.back(), source ? *source : empty);
+  for (const std::string& c : chunks) (void)marea::detail::normalize_shader_path(c.substr(0, c.find('\n')));
   return 0;
 }

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <map>
 
-#include "glsl_preprocess.hpp"
 #include "marea/gl/program.hpp"
 #include "program_impl.hpp"
+#include "sim/glsl_preprocess.hpp"
 
 namespace marea::gl {
 namespace {
@@ -173,14 +173,14 @@ Result<Built> try_build(const ProgramDesc& desc, const std::vector<std::string>&
   auto stages = check_stages(desc, modules);
   if (!stages) return stages.error();
 
-  detail::SourceReader reader{.exists = [&](const std::string& p) { return library.exists(p); },
-                              .read = [&](const std::string& p) -> Result<std::string> {
-                                read_mtimes[p] = library.mtime(p);  // before the read (see read_shader_file)
-                                auto file = detail::read_shader_file(library, p);
-                                if (!file) return file.error();
-                                read_mtimes[p] = file->mtime;
-                                return std::move(file->text);
-                              }};
+  marea::detail::SourceReader reader{.exists = [&](const std::string& p) { return library.exists(p); },
+                                     .read = [&](const std::string& p) -> Result<std::string> {
+                                       read_mtimes[p] = library.mtime(p);  // before the read (see read_shader_file)
+                                       auto file = detail::read_shader_file(library, p);
+                                       if (!file) return file.error();
+                                       read_mtimes[p] = file->mtime;
+                                       return std::move(file->text);
+                                     }};
 
   // Assemble and compile every stage, so that one build reports all of them:
   // a stage file that cannot be read or assembled does not hide a compile
@@ -189,7 +189,7 @@ Result<Built> try_build(const ProgramDesc& desc, const std::vector<std::string>&
   std::vector<GlObject> shaders;
   std::vector<Error> failures;  // one per failing stage, in stage order
   for (size_t i = 0; i < files.size(); ++i) {
-    auto source = detail::assemble_glsl(files[i], desc.defines, reader, &touched);
+    auto source = marea::detail::assemble_glsl(files[i], desc.defines, reader, &touched);
     if (!source) {
       failures.push_back(source.error());
       continue;
@@ -201,7 +201,7 @@ Result<Built> try_build(const ProgramDesc& desc, const std::vector<std::string>&
     glCompileShader(shader.id());
     GLint status = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &status);
-    const std::string mapped = detail::map_info_log(shader_info_log(shader.id()), *source);
+    const std::string mapped = marea::detail::map_info_log(shader_info_log(shader.id()), *source);
     if (status != GL_TRUE) {
       failures.push_back(Error{"shader.compile_failed", "'" + source->files[0] + "' does not compile:\n" +
                                                             (mapped.empty() ? "(no log)" : mapped)});

@@ -5,9 +5,9 @@
 #include <system_error>
 
 #include "embedded_shaders.hpp"
-#include "glsl_preprocess.hpp"
 #include "marea/gl/program.hpp"
 #include "program_impl.hpp"
+#include "sim/glsl_preprocess.hpp"
 
 namespace marea::gl {
 namespace {
@@ -82,7 +82,7 @@ const std::optional<std::filesystem::path>& ShaderLibrary::override_dir() const 
 const Logger& ShaderLibrary::logger() const { return log_; }
 
 bool ShaderLibrary::exists(std::string_view path) const {
-  auto normalized = detail::normalize_shader_path(path);
+  auto normalized = marea::detail::normalize_shader_path(path);
   if (!normalized) return false;
   if (auto file = override_file(*this, *normalized)) {
     std::error_code ec;
@@ -92,7 +92,7 @@ bool ShaderLibrary::exists(std::string_view path) const {
 }
 
 std::optional<std::filesystem::file_time_type> ShaderLibrary::mtime(std::string_view path) const {
-  auto normalized = detail::normalize_shader_path(path);
+  auto normalized = marea::detail::normalize_shader_path(path);
   if (!normalized) return std::nullopt;
   auto file = override_file(*this, *normalized);
   if (!file) return std::nullopt;
@@ -111,7 +111,7 @@ Result<ShaderLibrary::File> ShaderLibrary::read(std::string_view path) const {
 namespace detail {
 
 Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::string_view path) {
-  auto normalized = normalize_shader_path(path);
+  auto normalized = marea::detail::normalize_shader_path(path);
   if (!normalized) return normalized.error();
   const std::string& rel = *normalized;
 
@@ -142,7 +142,7 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
       if (got == head && head < text.size()) {
         const size_t lines = std::string_view(text.data(), got).rfind('\n');
         if (lines != std::string_view::npos)
-          if (auto valid = validate_shader_text(std::string_view(text.data(), lines + 1), rel);
+          if (auto valid = marea::detail::validate_shader_text(std::string_view(text.data(), lines + 1), rel);
               !valid && valid.error().id == "shader.file_not_text") {
             Error e = valid.error();
             e.message += " (" + disk->string() + ", found in its first " + std::to_string(got) + " bytes)";
@@ -158,7 +158,7 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
         text.append(chunk, static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
       }
       if (in.bad()) return Error{"shader.file_unreadable", "shader file " + where + ": read error"};
-      if (auto valid = validate_shader_text(text, rel); !valid) {
+      if (auto valid = marea::detail::validate_shader_text(text, rel); !valid) {
         Error e = valid.error();
         e.message += " (" + disk->string() + ")";
         return e;
@@ -169,7 +169,7 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
   }
 
   if (const EmbeddedShader* e = find_embedded(rel)) {
-    if (auto valid = validate_shader_text(e->text, rel); !valid) {
+    if (auto valid = marea::detail::validate_shader_text(e->text, rel); !valid) {
       Error err = valid.error();
       err.message += " (embedded)";
       return err;

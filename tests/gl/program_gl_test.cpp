@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "gl/embedded_shaders.hpp"
-#include "gl/glsl_preprocess.hpp"
 #include "gl/program_impl.hpp"
 #include "gl/program_test_support.hpp"
 #include "marea/gl/program.hpp"
+#include "sim/glsl_preprocess.hpp"
 
 namespace marea::test {
 namespace {
@@ -603,18 +603,18 @@ TEST_F(ProgramGLTest, EveryEmbeddedStageAssemblesAndTheFallbackCompiles) {
   // need the defines their owner's ProgramDesc passes (e.g. the ocean's
   // MAX_CASCADES), so their owners' tests build them as whole programs.
   ShaderLibrary embedded;
-  gl::detail::SourceReader reader{.exists = [&](const std::string& p) { return embedded.exists(p); },
-                                  .read = [&](const std::string& p) -> Result<std::string> {
-                                    auto f = gl::detail::read_shader_file(embedded, p);
-                                    if (!f) return f.error();
-                                    return f->text;
-                                  }};
+  marea::detail::SourceReader reader{.exists = [&](const std::string& p) { return embedded.exists(p); },
+                                     .read = [&](const std::string& p) -> Result<std::string> {
+                                       auto f = gl::detail::read_shader_file(embedded, p);
+                                       if (!f) return f.error();
+                                       return f->text;
+                                     }};
   int assembled = 0, compiled = 0;
   for (const auto& e : gl::detail::embedded_shaders()) {
     const auto stage = gl::stage_from_path(e.path);
     if (!stage) continue;
     SCOPED_TRACE(std::string(e.path));
-    auto source = gl::detail::assemble_glsl(std::string(e.path), {}, reader);
+    auto source = marea::detail::assemble_glsl(std::string(e.path), {}, reader);
     ASSERT_TRUE(source.ok()) << source.error().message;
     ++assembled;
     if (!e.path.starts_with("fallback/")) continue;
@@ -630,7 +630,7 @@ TEST_F(ProgramGLTest, EveryEmbeddedStageAssemblesAndTheFallbackCompiles) {
     glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
     glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
-    EXPECT_EQ(ok, GL_TRUE) << gl::detail::map_info_log(log.c_str(), *source);
+    EXPECT_EQ(ok, GL_TRUE) << marea::detail::map_info_log(log.c_str(), *source);
     ++compiled;
   }
   EXPECT_EQ(compiled, 3);  // fallback.vert, .frag, .comp

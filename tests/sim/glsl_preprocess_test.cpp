@@ -1,15 +1,14 @@
-// The GL-free half of shader management (src/gl/glsl_preprocess.*): include
+// The GL-free half of shader management (src/sim/glsl_preprocess.*): include
 // expansion and its line map, the #version and #define rules, driver log
-// rewriting, path rules and the text checks. No context is needed; the file
-// sits with the GL tests because the code it tests lives in marea::gl.
+// rewriting, path rules and the text checks. No context is needed.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
 
-#include "gl/glsl_preprocess.hpp"
+#include "sim/glsl_preprocess.hpp"
 
-namespace marea::gl::detail {
+namespace marea::detail {
 namespace {
 
 // An in-memory shader tree.
@@ -348,4 +347,4 @@ TEST(ShaderText, AcceptsUtf8CommentsAndRejectsEverythingElse) {
 }
 
 }  // namespace
-}  // namespace marea::gl::detail
+}  // namespace marea::detail

@@ -7,7 +7,7 @@
 #include <optional>
 #include <set>
 
-namespace marea::gl::detail {
+namespace marea::detail {
 namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || c == '\n'; }
@@ -427,4 +427,4 @@ Result<void> validate_shader_text(std::string_view bytes, std::string_view name)
   return {};
 }
 
-}  // namespace marea::gl::detail
+}  // namespace marea::detail

@@ -1,8 +1,10 @@
-// GLSL source assembly for marea::gl::Program, kept free of GL so it is unit
-// tested without a context: #include expansion (nested, once per file, with
-// cycle detection), the #version line and #defines prepended, and a line map
-// from the assembled source back to each original file:line, used to rewrite
-// driver compile logs ("0:12(3): error: ..." -> "lake/lake.frag:12: error: ...").
+// GLSL source assembly for marea::gl::Program. It needs no GL, so it lives in
+// marea::sim (internal: not installed) and is unit tested
+// (tests/sim/glsl_preprocess_test.cpp) and fuzzed without a context:
+// #include expansion (nested, once per file, with cycle detection), the
+// #version line and #defines prepended, and a line map from the assembled
+// source back to each original file:line, used to rewrite driver compile
+// logs ("0:12(3): error: ..." -> "lake/lake.frag:12: error: ...").
 //
 // What it does NOT do: no macro expansion and no #if evaluation (the GLSL
 // compiler does that); an #include under `#if 0` is still expanded, so the
@@ -28,7 +30,7 @@
 
 #include "marea/result.hpp"
 
-namespace marea::gl::detail {
+namespace marea::detail {
 
 // Where the preprocessor gets files from (the ShaderLibrary in practice).
 struct SourceReader {
@@ -83,4 +85,4 @@ std::string describe_line(const AssembledSource& source, int line);
 // "shader.file_not_text". A UTF-8 byte order mark is accepted.
 Result<void> validate_shader_text(std::string_view bytes, std::string_view name);
 
-}  // namespace marea::gl::detail
+}  // namespace marea::detail

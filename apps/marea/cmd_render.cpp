@@ -131,7 +131,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     std::fprintf(stderr, "marea render: --time must be a finite number of seconds\n");
     return 2;
   }
-  gl::Camera camera;
+  Camera camera;
   if (!a.camera.empty()) {
     const auto p = parse_vec3(a.camera);
     if (!p) {
@@ -147,7 +147,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
                    a.look_at.c_str());
       return 2;
     }
-    camera = gl::Camera::look_at(camera.position, *p, a.fov_deg);
+    camera = Camera::look_at(camera.position, *p, a.fov_deg);
   }
   camera.fov_y_deg = a.fov_deg;
 

@@ -143,7 +143,7 @@ int run_view(const ViewOptions& options, const CLI::App& cmd) {
   ImGui_ImplGlfw_InitForOpenGL(handle, true);
   ImGui_ImplOpenGL3_Init("#version 450 core");
 
-  gl::Camera camera = scene->initial_camera();
+  Camera camera = scene->initial_camera();
   FlyController fly;
   FrameTimes times;
   const auto* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -8,7 +8,7 @@
 namespace marea::app {
 
 void FlyController::update(GLFWwindow* window, double dt_s, bool ui_wants_keyboard, bool ui_wants_mouse,
-                           gl::Camera& camera) {
+                           Camera& camera) {
   // Mouse look while the right button is held (yaw 0 looks toward -Z and
   // grows to the left, so dragging right decreases it).
   double x = 0, y = 0;

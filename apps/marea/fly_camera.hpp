@@ -1,9 +1,9 @@
-// Free-flight controls for the viewer, driving a marea::gl::Camera:
+// Free-flight controls for the viewer, driving a marea::Camera:
 // WASD move, Q/E down/up, Shift x5, right mouse button drag to look, scroll
 // wheel to change speed. App-side only: the library never reads input.
 #pragma once
 
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 
 struct GLFWwindow;
 
@@ -15,8 +15,7 @@ class FlyController {
 
   // Reads the window's keyboard/mouse state and moves `camera` over dt.
   // Input ImGui wants (its window has focus/hover) is left alone.
-  void update(GLFWwindow* window, double dt_s, bool ui_wants_keyboard, bool ui_wants_mouse,
-              gl::Camera& camera);
+  void update(GLFWwindow* window, double dt_s, bool ui_wants_keyboard, bool ui_wants_mouse, Camera& camera);
   void on_scroll(double dy);
 
  private:

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "marea/gl/camera.hpp"
+#include "headless_session.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/ocean_presets.hpp"
-#include "headless_session.hpp"
 
 namespace marea::app {
 namespace {
@@ -59,14 +59,14 @@ int render_ocean(const OceanRenderArgs& a) {
   s.wireframe = a.wireframe;
 
   // Camera: 10 m up, looking 30 degrees to the right of the sun, slightly down.
-  gl::Camera camera;
+  Camera camera;
   camera.position = a.camera.value_or(glm::vec3(0.0f, 10.0f, 0.0f));
   camera.yaw_deg = a.yaw_deg.value_or(-(s.sun_azimuth_deg + 30.0f));
   camera.pitch_deg = a.pitch_deg.value_or(-8.0f);
   camera.fov_y_deg = a.fov_deg;
   if (a.look_at) {
     if (*a.look_at == camera.position) return bad("--look-at must differ from --camera");
-    camera = gl::Camera::look_at(camera.position, *a.look_at, a.fov_deg);
+    camera = Camera::look_at(camera.position, *a.look_at, a.fov_deg);
   }
 
   auto session = HeadlessSession::open({.width = a.width, .height = a.height, .shader_dir = a.shaders,

@@ -17,9 +17,9 @@ class LakeView final : public ViewScene {
       log.warning("view.env_fallback", "environment '" + env_ + "' not usable; using the procedural sky");
   }
 
-  gl::Camera initial_camera() const override { return gl::Camera::look_at({0.0f, 3.0f, 76.0f}, {0.0f, 1.0f, 0.0f}); }
+  Camera initial_camera() const override { return Camera::look_at({0.0f, 3.0f, 76.0f}, {0.0f, 1.0f, 0.0f}); }
 
-  void render(const gl::Camera& camera, double time_s, int width, int height) override {
+  void render(const Camera& camera, double time_s, int width, int height) override {
     stats_ = lake_.render(camera, settings_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
   }
 

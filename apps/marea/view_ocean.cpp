@@ -29,15 +29,15 @@ class OceanView final : public ViewScene {
     rebuild();
   }
 
-  gl::Camera initial_camera() const override {
-    gl::Camera c;
+  Camera initial_camera() const override {
+    Camera c;
     c.position = {0.0f, 10.0f, 0.0f};
     c.yaw_deg = -(settings_.sun_azimuth_deg + 30.0f);
     c.pitch_deg = -8.0f;
     return c;
   }
 
-  void render(const gl::Camera& camera, double time_s, int width, int height) override {
+  void render(const Camera& camera, double time_s, int width, int height) override {
     if (dirty_) rebuild();
     sim_.update(time_s);
     stats_ = renderer_.render(camera, settings_, sim_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/log.hpp"
 
@@ -16,9 +16,9 @@ class ViewScene {
  public:
   virtual ~ViewScene() = default;
   // Where the camera starts.
-  virtual gl::Camera initial_camera() const = 0;
+  virtual Camera initial_camera() const = 0;
   // Draws one frame at simulation time t into the bound framebuffer.
-  virtual void render(const gl::Camera& camera, double time_s, int width, int height) = 0;
+  virtual void render(const Camera& camera, double time_s, int width, int height) = 0;
   // ImGui widgets for the scene's parameters and its frame-time breakdown
   // (called inside the viewer's panel window).
   virtual void panel() = 0;

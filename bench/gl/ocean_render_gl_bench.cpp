@@ -50,7 +50,7 @@ void BM_OceanRender(benchmark::State& state) {
     return;
   }
   target->bind();
-  marea::gl::Camera cam;
+  marea::Camera cam;
   cam.position = {0.0f, altitude, 0.0f};
   cam.pitch_deg = -10.0f;
   marea::gl::OceanRenderSettings s;

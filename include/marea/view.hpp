@@ -9,7 +9,7 @@
 // depth convention as they are -- jittered (TAA), off-axis (VR), oblique,
 // rolled, infinite -- and test against the depth the engine already drew.
 //
-// What it does NOT do: no camera control (marea/gl/camera.hpp is the
+// What it does NOT do: no camera control (marea/camera.hpp is the
 // yaw/pitch convenience), no orthographic helper, no GL calls: setting
 // glClipControl is the renderers' business (and they restore it).
 //

@@ -10,7 +10,7 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
-#include <marea/gl/camera.hpp>
+#include <marea/camera.hpp>
 #include <marea/gl/frame.hpp>
 #include <marea/gl/ocean_renderer.hpp>
 #include <marea/gl/ocean_simulation.hpp>
@@ -106,7 +106,7 @@ void check_gl(const marea::Logger& log) {
     if (!target.ok()) return;
     sim.update(10.0);
     target->bind();
-    const auto camera = marea::gl::Camera::look_at({0.0f, 6.0f, 0.0f}, {60.0f, 0.0f, -40.0f});
+    const auto camera = marea::Camera::look_at({0.0f, 6.0f, 0.0f}, {60.0f, 0.0f, -40.0f});
     // A frame of its own: the whole target, colour and depth cleared.
     renderer.render(camera, {}, sim, 10.0, {.viewport = {0, 0, kW, kH}, .clear = marea::gl::ClearMode::all});
     const std::vector<uint8_t> px = target->read_rgba8();

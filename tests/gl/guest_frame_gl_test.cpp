@@ -78,13 +78,13 @@ using Draw = std::function<void(const FrameView&, const gl::FrameTarget&, float 
 
 struct Guest {
   const char* name;
-  gl::Camera camera;
+  Camera camera;
   Draw draw;
 };
 
 std::vector<Guest> guests(gl::LakeRenderer& lake, gl::OceanRenderer& ocean, const gl::OceanSimulation& sim) {
-  gl::Camera lake_cam;  // the default: above the south shallows, looking north over the lake
-  gl::Camera ocean_cam;
+  Camera lake_cam;  // the default: above the south shallows, looking north over the lake
+  Camera ocean_cam;
   ocean_cam.position = {0.0f, 6.0f, 0.0f};
   ocean_cam.pitch_deg = -6.0f;
   ocean_cam.yaw_deg = 0.0f;
@@ -110,7 +110,7 @@ struct ScenePassRequestLog {
   glm::vec3 eye;
 };
 
-FrameView view_for(const gl::Camera& cam, float aspect, const DepthConvention& dc) {
+FrameView view_for(const Camera& cam, float aspect, const DepthConvention& dc) {
   FrameView v;
   v.view = cam.view();
   v.projection = perspective(glm::radians(cam.fov_y_deg), aspect, 0.1f, kInfiniteFar, dc);
@@ -309,7 +309,7 @@ TEST_F(GuestFrameGLTest, ReversedZeroToOneDepthIsSharedWithTheEnginesOpaquePass)
 
 TEST_F(GuestFrameGLTest, LinearHdrOutputScalesWithExposureAndTonemapsToTheSrgbOutput) {
   for (const Guest& g : guests(lake(), ocean(), sea())) {
-    gl::Camera cam = g.camera;
+    Camera cam = g.camera;
     const FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
     auto hdr = [&](float exposure) {
       EngineTarget t(kW, kH, GL_RGBA16F);
@@ -359,7 +359,7 @@ TEST_F(GuestFrameGLTest, LinearHdrOutputScalesWithExposureAndTonemapsToTheSrgbOu
 TEST_F(GuestFrameGLTest, ARolledViewTiltsTheHorizonByTheRoll) {
   // The Camera helper has no roll; a caller's view matrix may: the edge of
   // the sea (where the water's depth starts) runs at the roll angle.
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0.0f, 6.0f, 0.0f};
   cam.pitch_deg = 0.0f;
   cam.yaw_deg = 30.0f;
@@ -395,7 +395,7 @@ TEST_F(GuestFrameGLTest, ARolledViewTiltsTheHorizonByTheRoll) {
 TEST_F(GuestFrameGLTest, ClearDepthKeepsTheCallersColourAndLetsTheWaterThrough) {
   EngineQuads engine;
   ASSERT_TRUE(engine.ok());
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0.0f, 6.0f, 0.0f};
   cam.pitch_deg = -10.0f;
   const FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
@@ -433,7 +433,7 @@ TEST_F(GuestFrameGLTest, ClearDepthKeepsTheCallersColourAndLetsTheWaterThrough) 
 TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionAndThroughItsWaterViaTheHook) {
   EngineQuads engine;
   ASSERT_TRUE(engine.ok());
-  const gl::Camera cam;  // (0, 3, 76) looking north over the lake
+  const Camera cam;  // (0, 3, 76) looking north over the lake
   const FrameView v = gl::LakeRenderer::frame_view(cam, static_cast<float>(kW) / kH);
   const glm::mat4 vp_m = v.projection * v.view;
   // A red panel standing on the water 36 m ahead, from 0.5 to 5 m up.
@@ -512,7 +512,7 @@ TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheLakesReflectionAndThroughIts
 TEST_F(GuestFrameGLTest, TheEnginesSceneAppearsInTheOceansReflectionViaTheHook) {
   EngineQuads engine;
   ASSERT_TRUE(engine.ok());
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0.0f, 3.0f, 0.0f};
   cam.pitch_deg = -4.0f;
   const FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});

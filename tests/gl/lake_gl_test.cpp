@@ -45,7 +45,7 @@ class LakeGLTest : public GLTest {
     static gl::LakeRenderer r(shaders, sink_logger(), small_lake_scene());
     return r;
   }
-  Rgba8Image render(const gl::Camera& cam, const gl::LakeSettings& s, double t, int w = 160, int h = 90,
+  Rgba8Image render(const Camera& cam, const gl::LakeSettings& s, double t, int w = 160, int h = 90,
                     gl::FrameStats* stats = nullptr) {
     auto rt = gl::RenderTarget::create(w, h, logger());
     EXPECT_TRUE(rt.ok());
@@ -72,7 +72,7 @@ int count_red(const Rgba8Image& img, int y0, int y1) {
 }
 
 TEST_F(LakeGLTest, RendersAFrameWithoutGLErrorsAndWithRealShaders) {
-  const Rgba8Image img = render(gl::Camera{}, gl::LakeSettings{}, 1.0, 320, 180);
+  const Rgba8Image img = render(Camera{}, gl::LakeSettings{}, 1.0, 320, 180);
   MAREA_VERIFY_NO_GL_ERROR();
   save("lake_default", img);
   EXPECT_TRUE(renderer().shaders_ok()) << captured.dump();
@@ -88,8 +88,8 @@ TEST_F(LakeGLTest, RendersAFrameWithoutGLErrorsAndWithRealShaders) {
 
 TEST_F(LakeGLTest, RenderIsDeterministic) {
   gl::LakeSettings s;
-  const Rgba8Image a = render(gl::Camera{}, s, 2.5);
-  const Rgba8Image b = render(gl::Camera{}, s, 2.5);
+  const Rgba8Image a = render(Camera{}, s, 2.5);
+  const Rgba8Image b = render(Camera{}, s, 2.5);
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   EXPECT_TRUE(a.pixels == b.pixels) << "two renders of the same frame differ";
   MAREA_VERIFY_NO_GL_ERROR();
@@ -97,21 +97,21 @@ TEST_F(LakeGLTest, RenderIsDeterministic) {
 
 TEST_F(LakeGLTest, RipplesMoveWithTimeAndVanishAtZeroStrength) {
   gl::LakeSettings s;
-  const Rgba8Image t0 = render(gl::Camera{}, s, 0.0), t1 = render(gl::Camera{}, s, 0.7);
+  const Rgba8Image t0 = render(Camera{}, s, 0.0), t1 = render(Camera{}, s, 0.7);
   // Only the water changes: measure the lower half (all water from the default camera).
   double diff = 0;
   for (size_t i = t0.pixels.size() / 2; i < t0.pixels.size(); ++i) diff += std::abs(t0.pixels[i] - t1.pixels[i]);
   diff /= static_cast<double>(t0.pixels.size() / 2);
   EXPECT_GT(diff, 1.0) << "the surface does not move";
   s.ripple_strength = 0;
-  const Rgba8Image m0 = render(gl::Camera{}, s, 0.0), m1 = render(gl::Camera{}, s, 0.7);
+  const Rgba8Image m0 = render(Camera{}, s, 0.0), m1 = render(Camera{}, s, 0.7);
   EXPECT_TRUE(m0.pixels == m1.pixels) << "a mirror lake must not change with time";
 }
 
 TEST_F(LakeGLTest, ReflectionIsBrighterTowardGrazingAngles) {
   // Above the middle of the lake, looking down so that water fills the frame
   // from ~3 degrees below the horizon (top rows) to ~58 degrees (bottom rows).
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0.0f, 2.0f, 0.0f};
   cam.pitch_deg = -30.0f;
   cam.yaw_deg = 0.0f;  // north, away from the sun (azimuth 200): no glint in the measure
@@ -134,7 +134,7 @@ TEST_F(LakeGLTest, ReflectionIsBrighterTowardGrazingAngles) {
 TEST_F(LakeGLTest, DynamicReflectionShowsTheSceneInTheWater) {
   // Looking at the red buoy across calm water: its mirror image lies below
   // the waterline only when the scene is rendered into the reflection map.
-  const gl::Camera cam = gl::Camera::look_at({4.0f, 1.2f, 52.0f}, {4.0f, 0.0f, 42.0f}, 40.0f);
+  const Camera cam = Camera::look_at({4.0f, 1.2f, 52.0f}, {4.0f, 0.0f, 42.0f}, 40.0f);
   gl::LakeSettings s;
   s.ripple_strength = 0.0f;
   s.reflection = gl::ReflectionMode::dynamic_cubemap;
@@ -163,13 +163,13 @@ TEST_F(LakeGLTest, DynamicReflectionUpdatesEveryNFrames) {
   renderer().invalidate_reflection();
   for (int i = 0; i < 7; ++i) {
     gl::FrameStats st;
-    render(gl::Camera{}, s, 0.1 * i, 32, 18, &st);
+    render(Camera{}, s, 0.1 * i, 32, 18, &st);
     updated.push_back(st.reflection_updated);
   }
   EXPECT_EQ(updated, (std::vector<bool>{true, false, false, true, false, false, true}));
   s.reflection = gl::ReflectionMode::static_environment;
   gl::FrameStats st;
-  render(gl::Camera{}, s, 0.0, 32, 18, &st);
+  render(Camera{}, s, 0.0, 32, 18, &st);
   EXPECT_FALSE(st.reflection_updated);
 }
 
@@ -191,12 +191,12 @@ TEST_F(LakeGLTest, UserEnvironmentReplacesTheSkyAndABadOneIsRejected) {
   EXPECT_TRUE(captured.has("lake.env_rejected")) << captured.dump();
   EXPECT_FALSE(renderer().has_user_environment());
   ASSERT_TRUE(renderer().set_environment(gl::Texture::load_environment(path, logger(), 64))) << captured.dump();
-  const Rgba8Image img = render(gl::Camera{}, gl::LakeSettings{}, 0.0);
+  const Rgba8Image img = render(Camera{}, gl::LakeSettings{}, 0.0);
   renderer().clear_environment();
   save("lake_user_env", img);
   const uint8_t* top = &img.pixels[(2 * 160 + 80) * 4];
   EXPECT_GT(top[0], top[2] + 60) << "sky should be orange: " << int(top[0]) << "," << int(top[1]) << "," << int(top[2]);
-  const Rgba8Image back = render(gl::Camera{}, gl::LakeSettings{}, 0.0);
+  const Rgba8Image back = render(Camera{}, gl::LakeSettings{}, 0.0);
   const uint8_t* top2 = &back.pixels[(2 * 160 + 80) * 4];
   EXPECT_GT(top2[2], top2[0]) << "procedural sky is back";
   MAREA_VERIFY_NO_GL_ERROR();
@@ -206,7 +206,7 @@ TEST_F(LakeGLTest, BadSettingsAreClampedAndLogged) {
   gl::LakeSettings s;
   s.ior = std::nanf("");
   s.ripple_strength = -3;
-  const Rgba8Image img = render(gl::Camera{}, s, 0.0, 32, 18);
+  const Rgba8Image img = render(Camera{}, s, 0.0, 32, 18);
   EXPECT_TRUE(captured.has("lake.setting_clamped", "ior")) << captured.dump();
   EXPECT_TRUE(captured.has("lake.setting_clamped", "ripple_strength")) << captured.dump();
   EXPECT_GT(mean_luma(img, [](int, int) { return true; }), 10.0);
@@ -216,8 +216,8 @@ TEST_F(LakeGLTest, BadSettingsAreClampedAndLogged) {
   for (float* f : {&nan.sun_elevation_deg, &nan.sun_azimuth_deg, &nan.turbidity, &nan.exposure, &nan.ior,
                    &nan.ripple_strength, &nan.water_clarity_m})
     *f = std::nanf("");
-  const Rgba8Image with_nan = render(gl::Camera{}, nan, 0.5, 48, 27);
-  const Rgba8Image with_defaults = render(gl::Camera{}, gl::LakeSettings{}, 0.5, 48, 27);
+  const Rgba8Image with_nan = render(Camera{}, nan, 0.5, 48, 27);
+  const Rgba8Image with_defaults = render(Camera{}, gl::LakeSettings{}, 0.5, 48, 27);
   EXPECT_TRUE(with_nan.pixels == with_defaults.pixels) << "NaN settings must fall back to the defaults";
   MAREA_VERIFY_NO_GL_ERROR();
 }
@@ -226,7 +226,7 @@ TEST_F(LakeGLTest, MatchesTheGoldenImage) {
   gl::LakeSettings s;
   s.sun_elevation_deg = 10.0f;
   s.sun_azimuth_deg = 20.0f;  // low sun ahead: glitter path, reflections, Fresnel
-  const Rgba8Image img = render(gl::Camera{}, s, 1.5, 160, 90);
+  const Rgba8Image img = render(Camera{}, s, 1.5, 160, 90);
   const ImageDiff d = compare_to_golden(img, "lake_160x90", 64.0, 2.0);
   std::printf("[ measure  ] golden lake_160x90: max delta %.0f, mean delta %.3f\n", d.max_delta, d.mean_delta);
   EXPECT_TRUE(d.ok) << d.message;

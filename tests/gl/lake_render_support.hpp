@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "gl/image_compare.hpp"
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/renderer.hpp"
 
 namespace marea::test {

@@ -21,8 +21,8 @@ namespace {
 
 constexpr int kW = 160, kH = 90;
 
-gl::Camera camera(float height_m, float pitch_deg, float yaw_deg = 0.0f) {
-  gl::Camera c;
+Camera camera(float height_m, float pitch_deg, float yaw_deg = 0.0f) {
+  Camera c;
   c.position = {0.0f, height_m, 0.0f};
   c.pitch_deg = pitch_deg;
   c.yaw_deg = yaw_deg;
@@ -181,8 +181,8 @@ TEST_F(OceanRenderGLTest, NoCracksOnScreen) {
   s.aerial_perspective = false;
   int holes = 0, checked = 0;
   for (int k = 0; k < 6; ++k) {
-    gl::Camera c = camera(3.0f + 9.0f * static_cast<float>(k), -12.0f - 5.0f * static_cast<float>(k),
-                          37.0f * static_cast<float>(k));
+    Camera c = camera(3.0f + 9.0f * static_cast<float>(k), -12.0f - 5.0f * static_cast<float>(k),
+                      37.0f * static_cast<float>(k));
     c.position.x = 13.37f * static_cast<float>(k) - 20.0f;
     c.position.z = -7.9f * static_cast<float>(k) + 3.1f;
     const Rgba8Image img = render_ocean_image(r, c, s, sim, 20.0, kW, kH, logger());

@@ -50,7 +50,7 @@ inline gl::OceanRenderSettings settings_for(const TimeOfDayPreset& tod) {
   return s;
 }
 
-inline Rgba8Image render_ocean_image(gl::OceanRenderer& r, const gl::Camera& cam, const gl::OceanRenderSettings& s,
+inline Rgba8Image render_ocean_image(gl::OceanRenderer& r, const Camera& cam, const gl::OceanRenderSettings& s,
                                      const gl::OceanSimulation& sim, double t, int w, int h, const Logger& log,
                                      gl::OceanFrameStats* stats = nullptr) {
   auto rt = gl::RenderTarget::create(w, h, log);

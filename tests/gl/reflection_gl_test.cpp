@@ -195,7 +195,7 @@ TEST_F(ReflectionGLTest, AnInjectedTechniqueDecidesWhatTheLakeReflects) {
   gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
   gl::LakeSettings s;
   s.ripple_strength = 0;
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0, 6, 20};
   cam.pitch_deg = -35;
   const int w = 96, h = 64;
@@ -239,7 +239,7 @@ TEST_F(ReflectionGLTest, AnInjectedTechniqueDecidesWhatTheOceanReflects) {
   gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::calm), shaders, logger());
   gl::OceanRenderSettings s;
   s.foam = false;
-  gl::Camera cam;
+  Camera cam;
   cam.position = {0, 8, 0};
   cam.pitch_deg = -20;
   const int w = 96, h = 64;
@@ -268,7 +268,7 @@ TEST_F(ReflectionGLTest, AModuleThatLacksTheLookupsFallsBackVisiblyAndSaysWhy) {
   auto rt = gl::RenderTarget::create(32, 32, logger());
   ASSERT_TRUE(rt);
   rt->bind();
-  lake.render(gl::Camera{}, gl::LakeSettings{}, 0.0, {.viewport = {0, 0, 32, 32}, .clear = gl::ClearMode::all});
+  lake.render(Camera{}, gl::LakeSettings{}, 0.0, {.viewport = {0, 0, 32, 32}, .clear = gl::ClearMode::all});
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   MAREA_VERIFY_NO_GL_ERROR();
 }

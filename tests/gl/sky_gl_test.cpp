@@ -12,7 +12,7 @@
 
 #include "gl/gl_test_support.hpp"
 #include "gl/image_compare.hpp"
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/render_target.hpp"
 #include "marea/gl/sky.hpp"
@@ -80,7 +80,7 @@ TEST_F(SkyGLTest, SkyboxShowsABlueZenithAHazyHorizonAndTheSunDisc) {
   ASSERT_TRUE(rt.ok());
   rt->bind();
   auto shoot = [&](const glm::vec3& dir, float exposure = 0.06f) {
-    const gl::Camera cam = gl::Camera::look_at({0, 0, 0}, dir, 20.0f);
+    const Camera cam = Camera::look_at({0, 0, 0}, dir, 20.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the sky fills what is at the far plane
     sky.draw(cam.view(), cam.projection(1.0f), {.exposure = exposure});
     return read_render_target(*rt);

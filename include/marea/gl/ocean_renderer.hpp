@@ -66,7 +66,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/frame.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"

@@ -40,7 +40,7 @@
 #include <string>
 #include <vector>
 
-#include "marea/gl/camera.hpp"
+#include "marea/camera.hpp"
 #include "marea/gl/frame.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"

@@ -1,5 +1,5 @@
-// Camera math: yaw/pitch to a view matrix, and the GL projection.
-#include "marea/gl/camera.hpp"
+// Camera maths (marea/camera.hpp): yaw/pitch to a view matrix, and the GL projection.
+#include "marea/camera.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -7,7 +7,7 @@
 #include <cassert>
 #include <cmath>
 
-namespace marea::gl {
+namespace marea {
 
 glm::vec3 Camera::forward() const {
   const float pitch = glm::radians(std::clamp(pitch_deg, -89.0f, 89.0f));
@@ -36,4 +36,4 @@ Camera Camera::look_at(const glm::vec3& eye, const glm::vec3& target, float fov_
   return c;
 }
 
-}  // namespace marea::gl
+}  // namespace marea

@@ -1,21 +1,30 @@
-// marea/gl/camera.hpp -- a perspective camera in world units (metres), +Y up.
+// marea/camera.hpp -- a perspective camera in world units (metres), +Y up:
+// yaw/pitch to a view matrix, and a GL (-1..1) projection. GL-free maths
+// (glm), so an application and the tests use it without a context.
 //
-// What it is for: the renderer's view of the scene. The viewer drives it
-// (position, yaw, pitch, field of view); render and tests set it directly or
-// with look_at().
+// What it is for: the renderers' convenience view of the scene
+// (LakeRenderer::render(Camera), OceanRenderer::render(Camera), which turn
+// it into a marea::FrameView). The viewer drives it (position, yaw, pitch,
+// field of view); render and tests set it directly or with look_at().
+// An engine with its own camera passes its matrices as a FrameView instead
+// (marea/view.hpp).
 //
-// What it does NOT do: no input handling, no animation, no orthographic mode.
+// What it does NOT do: no input handling, no animation, no roll, no
+// orthographic mode, no other depth conventions (marea/view.hpp's
+// perspective() and convert_projection() have them).
 //
 // Usage:
-//   marea::gl::Camera cam = marea::gl::Camera::look_at({0, 3, 90}, {0, 0, 0});
+//   marea::Camera cam = marea::Camera::look_at({0, 3, 90}, {0, 0, 0});
 //   glm::mat4 vp = cam.projection(16.f / 9.f) * cam.view();
 //
+// Errors: programmer errors (aspect <= 0, near <= 0, far <= near in
+// projection()) assert.
 // Thread safety: a plain value type.
 #pragma once
 
 #include <glm/glm.hpp>
 
-namespace marea::gl {
+namespace marea {
 
 struct Camera {
   glm::vec3 position{0.0f, 3.0f, 76.0f};  // eye, m: above the south shallows, 3 m up
@@ -36,4 +45,4 @@ struct Camera {
   static Camera look_at(const glm::vec3& eye, const glm::vec3& target, float fov_y_deg = 55.0f);
 };
 
-}  // namespace marea::gl
+}  // namespace marea

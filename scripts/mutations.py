@@ -17,6 +17,7 @@ DISPERSION = [("dispersion_test", "*")] + SPECTRUM
 FFT = [("fft_test", "*"), ("ocean_api_test", "*")]
 OCEAN = [("query_test", "*"), ("ocean_api_test", "*"), ("ocean_validation_test", "*"), ("query_inverse_test", "*")]
 FOAM = [("ocean_simulation_gl_test", "*Foam*:*Jacobian*:*GpuFieldsMatch*:*GpuAndCpu*")]
+FOAM_CPU = [("foam_test", "*")] + FOAM  # the sim test first: no context, and it runs on Windows too
 
 
 def m(id_, file, what, find, replace, tests):
@@ -150,11 +151,11 @@ MUTATIONS = [
       "ddx = (d * rx - b * rz) / det;", "ddx = (a * rx - b * rz) / det;", OCEAN),
     m("query.newton_no_det", "src/sim/query.cpp", "Newton step: forgets to divide by det",
       "ddz = (a * rz - b * rx) / det;", "ddz = (a * rz - b * rx);", OCEAN),
-    # --- Foam (GL: src/gl/ocean_simulation.cpp, the GLSL passes) ---
-    m("foam.decay_times", "src/gl/ocean_simulation.cpp", "foam decay exp(-dt/tau) -> exp(-dt tau)",
-      "std::exp(-dt_s / foam.decay_s)", "std::exp(-dt_s * foam.decay_s)", FOAM),
-    m("foam.gain_no_dt", "src/gl/ocean_simulation.cpp", "foam gain rate dt -> rate",
-      "static_cast<float>(foam.rate_per_s * dt_s)", "static_cast<float>(foam.rate_per_s)", FOAM),
+    # --- Foam (src/sim/foam.cpp, and the GLSL passes) ---
+    m("foam.decay_times", "src/sim/foam.cpp", "foam decay exp(-dt/tau) -> exp(-dt tau)",
+      "std::exp(-dt_s / foam.decay_s)", "std::exp(-dt_s * foam.decay_s)", FOAM_CPU),
+    m("foam.gain_no_dt", "src/sim/foam.cpp", "foam gain rate dt -> rate",
+      "static_cast<float>(foam.rate_per_s * dt_s)", "static_cast<float>(foam.rate_per_s)", FOAM_CPU),
     m("glsl.jacobian_sign", "shaders/ocean_sim/common.glsl", "GLSL Jacobian - Dxz^2 -> + Dxz^2",
       "(1.0 + z34.z) - z34.w * z34.w;", "(1.0 + z34.z) + z34.w * z34.w;", FOAM),
 ]

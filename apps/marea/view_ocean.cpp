@@ -169,7 +169,7 @@ class OceanView final : public ViewScene {
   }
 
   void foam_controls() {
-    gl::FoamDesc foam = sim_.foam();
+    FoamDesc foam = sim_.foam();
     float decay = static_cast<float>(foam.decay_s), thr = static_cast<float>(foam.jacobian_threshold);
     float rate = static_cast<float>(foam.rate_per_s);
     bool changed = ImGui::SliderFloat("decay time (s)", &decay, 0.1f, 20.0f, "%.1f", ImGuiSliderFlags_Logarithmic);

@@ -47,7 +47,7 @@ struct SeaPreset {
   double fetch_km = 0;            // JONSWAP fetch
   double choppiness = 1;          // lambda of x + lambda D
   SwellDesc swell{};              // a distant swell (the calm sea is not a mirror)
-  // Foam of the GPU simulation (marea/gl/ocean_simulation.hpp FoamDesc).
+  // Foam of the GPU simulation (marea/foam.hpp FoamDesc).
   double foam_jacobian_threshold = 0.5;  // J below which crests make foam
   double foam_decay_s = 2.5;             // e-folding time of foam left alone, s
 

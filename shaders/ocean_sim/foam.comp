@@ -12,7 +12,7 @@
 //   foam <- min(1, foam * exp(-dt / tau) + rate * c * dt)
 // (an explicit step of dfoam/dt = -foam / tau + rate c; the CPU computes
 // u_decay = exp(-dt / tau) and u_gain = rate * dt in double). The CPU path
-// (src/gl/ocean_simulation_cpu.cpp, summed_jacobian) does the same sums.
+// (src/sim/foam.cpp, summed_jacobian) does the same sums.
 // Dispatch: (n/8, n/8, cascades).
 #include "common.glsl"
 

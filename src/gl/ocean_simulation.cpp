@@ -47,38 +47,11 @@ void fill_flat(OceanSimulation::Impl& s) {
   }
 }
 
-FoamStep foam_step(const FoamDesc& foam, double dt_s) {
-  // Explicit step of dfoam/dt = -foam / tau + rate c over dt.
-  return {static_cast<float>(std::exp(-dt_s / foam.decay_s)), static_cast<float>(foam.rate_per_s * dt_s)};
-}
-
 }  // namespace detail
 
 namespace {
 
 bool is_pow2(int v) { return v > 0 && (v & (v - 1)) == 0; }
-
-// Validated foam parameters: each bad field is logged and replaced by its default.
-FoamDesc checked_foam(const FoamDesc& in, const Logger& log) {
-  FoamDesc out = in;
-  const FoamDesc def;
-  auto check = [&](double& v, double d, bool ok, const char* name, const char* range) {
-    if (ok) return;
-    log.error("ocean.bad_foam", std::string("FoamDesc: ") + name + " = " + std::to_string(v) + " must be " + range +
-                                    "; using the default " + std::to_string(d));
-    v = d;
-  };
-  check(out.decay_s, def.decay_s, std::isfinite(in.decay_s) && in.decay_s > 0, "decay_s", "finite and > 0 s");
-  check(out.jacobian_threshold, def.jacobian_threshold,
-        std::isfinite(in.jacobian_threshold) && std::abs(in.jacobian_threshold) <= 10, "jacobian_threshold",
-        "finite, in [-10, 10]");
-  check(out.softness, def.softness, std::isfinite(in.softness) && in.softness > 0, "softness", "finite and > 0");
-  check(out.rate_per_s, def.rate_per_s, std::isfinite(in.rate_per_s) && in.rate_per_s >= 0, "rate_per_s",
-        "finite and >= 0 per s");
-  check(out.max_step_s, def.max_step_s, std::isfinite(in.max_step_s) && in.max_step_s > 0, "max_step_s",
-        "finite and > 0 s");
-  return out;
-}
 
 std::string gl_error_text(GLenum e) {
   char buf[16];
@@ -98,7 +71,7 @@ OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLi
   auto s = std::make_unique<Impl>();
   s->log = log;
   s->desc = desc;
-  s->desc.foam = checked_foam(desc.foam, log);
+  s->desc.foam = validated_foam(desc.foam, log);
 
   // 1. The CPU core: the source of the spectrum, and the cpu_upload path.
   std::string ocean_error;
@@ -243,7 +216,7 @@ double OceanSimulation::height_variance_m2(int cascade) const {
 const GlObject& OceanSimulation::displacement() const { return impl_->displacement; }
 const GlObject& OceanSimulation::slope_foam() const { return impl_->slope_foam; }
 const OceanSimTimings& OceanSimulation::timings() const { return impl_->timings; }
-void OceanSimulation::set_foam(const FoamDesc& foam) { impl_->desc.foam = checked_foam(foam, impl_->log); }
+void OceanSimulation::set_foam(const FoamDesc& foam) { impl_->desc.foam = validated_foam(foam, impl_->log); }
 const FoamDesc& OceanSimulation::foam() const { return impl_->desc.foam; }
 void OceanSimulation::reset_foam() {
   if (impl_->path == OceanSimPath::gpu_compute) detail::gpu_reset_foam(*impl_);

@@ -109,11 +109,6 @@ void fill_flat(OceanSimulation::Impl& s);
 GlObject make_texture_array(GLenum format, int n, int layers, int levels);
 // True when glTextureStorage* succeeded for `tex`.
 bool has_storage(const GlObject& tex);
-// The foam step factors for dt: exp(-dt / tau) and rate * dt.
-struct FoamStep {
-  float decay = 1, gain = 0;
-};
-FoamStep foam_step(const FoamDesc& foam, double dt_s);
 }  // namespace detail
 
 }  // namespace marea::gl

@@ -419,7 +419,7 @@ std::vector<double> summed_jacobian_ref(const marea::Ocean& ocean, int c) {
 
 // One explicit foam step of every texel of `foam` (n*n*C) from the driving
 // Jacobians `J` (per cascade, n*n), foam <- min(1, foam e^(-dt/tau) + rate c dt).
-void foam_step_ref(std::vector<float>& foam, const std::vector<std::vector<double>>& J, const marea::gl::FoamDesc& fd,
+void foam_step_ref(std::vector<float>& foam, const std::vector<std::vector<double>>& J, const marea::FoamDesc& fd,
                    double dt) {
   const size_t nn = J[0].size();
   const double decay = std::exp(-dt / fd.decay_s), gain = fd.rate_per_s * dt;
@@ -437,7 +437,7 @@ void foam_step_ref(std::vector<float>& foam, const std::vector<std::vector<doubl
 // RMS(J - 1), amplified by 1 / softness in the coverage ramp; measured
 // 1.4e-5 gpu_compute, 1.7e-6 cpu_upload), so the two paths agree within 2e-3.
 void check_foam(OceanSimulation& sim, const char* what) {
-  const marea::gl::FoamDesc fd = sim.foam();
+  const marea::FoamDesc fd = sim.foam();
   const size_t nn = static_cast<size_t>(kN) * kN;
   std::vector<float> ref(nn * kCascades, 0.0f);
   double t = 10.0;
@@ -475,7 +475,7 @@ void check_foam(OceanSimulation& sim, const char* what) {
   // Stop making foam: it decays by exp(-T / tau).
   std::vector<float> before(ref.size());
   for (size_t i = 0; i < ref.size(); ++i) before[i] = tex[i * 4 + 3];
-  marea::gl::FoamDesc stop = fd;
+  marea::FoamDesc stop = fd;
   stop.rate_per_s = 0;
   sim.set_foam(stop);
   for (int k = 0; k < 10; ++k) {
@@ -534,7 +534,7 @@ TEST_F(OceanSimulationGLTest, SummedJacobianMakesMoreFoamThanPerCascadeOnABeaufo
   desc.foam.decay_s = sea.foam_decay_s;
   OceanSimulation sim = make(desc);
   ASSERT_EQ(sim.path(), OceanSimPath::gpu_compute);
-  const marea::gl::FoamDesc fd = sim.foam();
+  const marea::FoamDesc fd = sim.foam();
   const int cascades = sim.ocean()->desc().cascade_count;
   const size_t nn = static_cast<size_t>(kN) * kN;
   std::vector<float> per_cascade(nn * static_cast<size_t>(cascades), 0.0f);
@@ -575,7 +575,7 @@ TEST_F(OceanSimulationGLTest, BadFoamParametersAreReportedAndReplaced) {
   OceanSimulation sim = make(desc);
   EXPECT_TRUE(captured.has("ocean.bad_foam", "decay_s")) << captured.dump();
   EXPECT_TRUE(captured.has("ocean.bad_foam", "softness")) << captured.dump();
-  EXPECT_EQ(sim.foam().decay_s, marea::gl::FoamDesc{}.decay_s);
+  EXPECT_EQ(sim.foam().decay_s, marea::FoamDesc{}.decay_s);
   EXPECT_EQ(sim.path(), OceanSimPath::cpu_upload);
 }
 

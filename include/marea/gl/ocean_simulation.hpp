@@ -39,19 +39,13 @@
 //   world rest position (x, z) samples at uv = (x, z) / L_c + 0.5 / n.
 //   Layers beyond what a renderer uses may simply be ignored.
 //
-// Foam (per texel, in rest coordinates; FoamDesc): driven by the Jacobian
-// of the SUMMED displacement of all cascades, to first order
-//   J_sum(x) = 1 + sum_c (J_c(x) - 1),
-// each J_c sampled (bilinear, periodic) at the texel's world rest position
-// x, i.e. at texel coordinates (i, j) L_c' / L_c for texel (i, j) of
-// cascade c' -- crests fold where the sum does, which a single cascade's
-// J_c rarely shows. Every layer's foam is thus the foam of the same sea at
-// that layer's texel positions (b keeps the cascade's own J_c).
-//   coverage c = saturate((J_threshold - J_sum) / softness)
-//   foam(t) = min(1, foam(t - dt) * exp(-dt / tau) + rate * c * dt),
-//   dt = clamp(t - t_prev, 0, max_step_s): an explicit step of
-//   dfoam/dt = -foam / tau + rate c, so it persists on breaking crests,
-//   decays where they stop, and does not depend on the frame rate.
+// Foam (per texel, in rest coordinates): marea/foam.hpp has the model, its
+// parameters (marea::FoamDesc) and the CPU integration the cpu_upload path
+// runs; shaders/ocean_sim/foam.comp is its GPU twin. Driven by the Jacobian
+// of the SUMMED displacement of all cascades, J_sum = 1 + sum_c (J_c - 1),
+// every layer's foam is the foam of the same sea at that layer's texel
+// positions (b keeps the cascade's own J_c); it persists on breaking
+// crests, decays where they stop, and does not depend on the frame rate.
 //
 // Time: update() takes seconds in double. On the GPU path each bin's phase
 // is 2 pi fract(phi_ref + f (t - t_ref)), with phi_ref = fract(f t_ref)
@@ -77,6 +71,7 @@
 #include <memory>
 #include <string>
 
+#include "marea/foam.hpp"
 #include "marea/gl/gl_object.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/surface_inputs.hpp"
@@ -88,14 +83,6 @@ namespace marea::gl {
 enum class OceanSimPath { automatic, gpu_compute, cpu_upload, flat };
 // "automatic", "gpu_compute", "cpu_upload", "flat".
 const char* to_string(OceanSimPath path);
-
-struct FoamDesc {
-  double decay_s = 2.5;             // tau, e-folding time of foam left alone (s), > 0
-  double jacobian_threshold = 0.5;  // J_sum below which crests make foam
-  double softness = 0.3;            // coverage ramps 0 -> 1 as J falls this far below the threshold, > 0
-  double rate_per_s = 4.0;          // foam added per second at full coverage (1/s), >= 0
-  double max_step_s = 0.25;         // longer gaps between update()s count as this (s), > 0
-};
 
 struct OceanSimDesc {
   OceanDesc ocean = {};                         // the sea; velocity is not needed here

@@ -1,0 +1,76 @@
+// marea/foam.hpp -- whitecap foam from the Jacobian of the displacement:
+// its parameters (FoamDesc), their validation, and the integration on the
+// CPU. GL-free. marea::gl::OceanSimulation runs the same rule on either path:
+// these functions on its cpu_upload path, shaders/ocean_sim/foam.comp (with
+// the step factors from foam_step()) on the GPU.
+//
+// The model (per texel, in rest coordinates): driven by the Jacobian of the
+// SUMMED displacement of all cascades, to first order
+//   J_sum(x) = 1 + sum_c (J_c(x) - 1),
+// each J_c sampled (bilinear, periodic) at the texel's world rest position
+// x, i.e. at texel coordinates (i, j) L_c' / L_c for texel (i, j) of
+// cascade c' -- crests fold where the sum does, which a single cascade's
+// J_c rarely shows.
+//   coverage c = saturate((J_threshold - J_sum) / softness)
+//   foam(t) = min(1, foam(t - dt) * exp(-dt / tau) + rate * c * dt),
+//   dt = clamp(t - t_prev, 0, max_step_s): an explicit step of
+//   dfoam/dt = -foam / tau + rate c, so it persists on breaking crests,
+//   decays where they stop, and does not depend on the frame rate.
+//
+// What it does NOT do: no advection of foam with the surface, no spray, no
+// textures (a renderer modulates the foam amount with its own pattern).
+//
+// Usage:
+//   marea::FoamDesc fd = marea::validated_foam({.decay_s = 3.0}, log);
+//   std::vector<float> foam(n * n, 0.0f), j_sum;
+//   each frame, per cascade c:
+//     marea::summed_jacobian(ocean, c, j_sum);
+//     marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
+//
+// Thread safety: pure functions; summed_jacobian() reads the Ocean's fields,
+// so not while another thread updates that Ocean.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "marea/log.hpp"
+#include "marea/ocean.hpp"
+
+namespace marea {
+
+struct FoamDesc {
+  double decay_s = 2.5;             // tau, e-folding time of foam left alone (s), > 0
+  double jacobian_threshold = 0.5;  // J_sum below which crests make foam
+  double softness = 0.3;            // coverage ramps 0 -> 1 as J falls this far below the threshold, > 0
+  double rate_per_s = 4.0;          // foam added per second at full coverage (1/s), >= 0
+  double max_step_s = 0.25;         // longer gaps between updates count as this (s), > 0
+};
+
+// `in` with each field out of range replaced by its default, each one
+// logged as the error "ocean.bad_foam" naming the field, its value and the
+// valid range: decay_s, softness, max_step_s finite and > 0; rate_per_s
+// finite and >= 0; jacobian_threshold finite, in [-10, 10].
+FoamDesc validated_foam(const FoamDesc& in, const Logger& log);
+
+// The factors of one explicit step over dt_s (>= 0) seconds:
+// decay = exp(-dt / tau), gain = rate * dt.
+struct FoamStep {
+  float decay = 1, gain = 0;
+};
+FoamStep foam_step(const FoamDesc& foam, double dt_s);
+
+// J_sum over cascade `cascade`'s n x n texels (row-major; texel (i, j) at
+// world rest position (i, j) L_c / n): 1 + sum_c' (J_c'(x) - 1), each J_c'
+// of ocean.fields(c') bilinear and periodic at texel coordinates
+// (i, j) L_c / L_c' -- the arithmetic of shaders/ocean_sim/foam.comp, in
+// float. `out` is resized to n*n.
+void summed_jacobian(const Ocean& ocean, int cascade, std::vector<float>& out);
+
+// One step for every texel: foam[i] = min(1, foam[i] * step.decay +
+// step.gain * coverage(jacobian_sum[i])), coverage as above from `foam_desc`
+// (already validated). Precondition (asserted): equal sizes.
+void integrate_foam(std::span<float> foam, std::span<const float> jacobian_sum, const FoamDesc& foam_desc,
+                    const FoamStep& step);
+
+}  // namespace marea

@@ -4,9 +4,18 @@
 // header's comment.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <string>
+#include <glm/glm.hpp>
 
+#include <array>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "marea/camera.hpp"
+#include "marea/equirect.hpp"
+#include "marea/foam.hpp"
+#include "marea/image.hpp"
 #include "marea/log.hpp"
 #include "marea/ocean.hpp"
 #include "marea/result.hpp"
@@ -38,6 +47,40 @@ TEST(HeaderExamples, LogResultAndTerrainUsageCompileAndRun) {
   float h = hf.height_at(10.0f, -5.0f);  // m, < 0 under water
   EXPECT_LT(h, 0.0f) << "10 m from the centre of the basin is under water";
   EXPECT_GT(lines, 0) << "the Logger saw the library's messages";
+}
+
+TEST(HeaderExamples, ImageEquirectCameraAndFoamUsageCompileAndRun) {
+  // marea/image.hpp (no such file here: the error branch)
+  marea::Result<marea::Image> img = marea::load_image("rock.png");
+  ASSERT_FALSE(img);
+  EXPECT_EQ(img.error().id, "texture.file_missing");
+  // marea/equirect.hpp, from a small grey panorama in memory
+  marea::Image pano;
+  pano.width = 8;
+  pano.height = 4;
+  pano.rgba8.assign(8 * 4 * 4, 128);
+  std::array<marea::Image, 6> faces = marea::equirect_to_cube_faces(pano, 4);
+  EXPECT_EQ(faces[0].width, 4);
+  EXPECT_EQ(faces[5].rgba8[0], 128);
+  // marea/camera.hpp
+  marea::Camera cam = marea::Camera::look_at({0, 3, 90}, {0, 0, 0});
+  glm::mat4 vp = cam.projection(16.f / 9.f) * cam.view();
+  const glm::vec4 centre = vp * glm::vec4(0, 0, 0, 1);
+  EXPECT_NEAR(centre.x / centre.w, 0.0f, 1e-5f) << "the target is in the middle of the view";
+  // marea/foam.hpp
+  marea::Logger log;
+  auto ocean = marea::Ocean::create({.resolution = 16, .cascade_count = 2}, log);
+  ASSERT_TRUE(ocean.ok());
+  ocean->update(1.0);
+  const size_t n = 16;
+  const double dt_s = 1.0 / 60;
+  marea::FoamDesc fd = marea::validated_foam({.decay_s = 3.0}, log);
+  std::vector<float> foam(n * n, 0.0f), j_sum;
+  for (int c = 0; c < ocean->cascade_count(); ++c) {
+    marea::summed_jacobian(*ocean, c, j_sum);
+    marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
+  }
+  EXPECT_EQ(fd.decay_s, 3.0);
 }
 
 }  // namespace

@@ -9,14 +9,14 @@ namespace marea::app {
 
 void FlyController::update(GLFWwindow* window, double dt_s, bool ui_wants_keyboard, bool ui_wants_mouse,
                            Camera& camera) {
-  // Mouse look while the right button is held (yaw 0 looks toward -Z and
-  // grows to the left, so dragging right decreases it).
+  // Mouse look while the right button is held (yaw is a compass heading:
+  // it grows clockwise seen from above, so dragging right increases it).
   double x = 0, y = 0;
   glfwGetCursorPos(window, &x, &y);
   const bool held = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !ui_wants_mouse;
   if (held && dragging_) {
     constexpr double kDegPerPixel = 0.18;
-    camera.yaw_deg -= static_cast<float>((x - last_x_) * kDegPerPixel);
+    camera.yaw_deg += static_cast<float>((x - last_x_) * kDegPerPixel);
     camera.pitch_deg = std::clamp(camera.pitch_deg - static_cast<float>((y - last_y_) * kDegPerPixel), -89.0f, 89.0f);
   }
   dragging_ = held;

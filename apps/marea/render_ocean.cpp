@@ -61,7 +61,7 @@ int render_ocean(const OceanRenderArgs& a) {
   // Camera: 10 m up, looking 30 degrees to the right of the sun, slightly down.
   Camera camera;
   camera.position = a.camera.value_or(glm::vec3(0.0f, 10.0f, 0.0f));
-  camera.yaw_deg = a.yaw_deg.value_or(-(s.sun_azimuth_deg + 30.0f));
+  camera.yaw_deg = a.yaw_deg.value_or(s.sun_azimuth_deg + 30.0f);
   camera.pitch_deg = a.pitch_deg.value_or(-8.0f);
   camera.fov_y_deg = a.fov_deg;
   if (a.look_at) {

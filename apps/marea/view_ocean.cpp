@@ -32,7 +32,7 @@ class OceanView final : public ViewScene {
   Camera initial_camera() const override {
     Camera c;
     c.position = {0.0f, 10.0f, 0.0f};
-    c.yaw_deg = -(settings_.sun_azimuth_deg + 30.0f);
+    c.yaw_deg = settings_.sun_azimuth_deg + 30.0f;
     c.pitch_deg = -8.0f;
     return c;
   }

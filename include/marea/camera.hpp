@@ -28,7 +28,7 @@ namespace marea {
 
 struct Camera {
   glm::vec3 position{0.0f, 3.0f, 76.0f};  // eye, m: above the south shallows, 3 m up
-  float yaw_deg = 0.0f;                   // heading about +Y; 0 looks toward -Z, 90 toward -X
+  float yaw_deg = 0.0f;                   // compass heading (marea/azimuth.hpp): 0 looks toward -Z, 90 toward +X
   float pitch_deg = -6.0f;                // up positive, clamped to (-89, 89) by view()
   float fov_y_deg = 55.0f;                // vertical field of view
   float near_m = 0.1f;

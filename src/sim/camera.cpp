@@ -12,9 +12,10 @@ namespace marea {
 glm::vec3 Camera::forward() const {
   const float pitch = glm::radians(std::clamp(pitch_deg, -89.0f, 89.0f));
   const float yaw = glm::radians(yaw_deg);
-  // yaw 0 looks down -Z; positive yaw turns left (toward -X), like a compass
+  // yaw is a compass heading (marea/azimuth.hpp): 0 looks down -Z (north),
+  // 90 toward +X (east)
   // turned counter-clockwise seen from above.
-  return {-std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
+  return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
 }
 
 glm::vec3 Camera::right() const { return glm::normalize(glm::cross(forward(), glm::vec3(0, 1, 0))); }
@@ -32,7 +33,7 @@ Camera Camera::look_at(const glm::vec3& eye, const glm::vec3& target, float fov_
   c.fov_y_deg = fov_y_deg;
   const glm::vec3 d = glm::normalize(target - eye);
   c.pitch_deg = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
-  c.yaw_deg = glm::degrees(std::atan2(-d.x, -d.z));
+  c.yaw_deg = glm::degrees(std::atan2(d.x, -d.z));
   return c;
 }
 

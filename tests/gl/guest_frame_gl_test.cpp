@@ -362,7 +362,7 @@ TEST_F(GuestFrameGLTest, ARolledViewTiltsTheHorizonByTheRoll) {
   Camera cam;
   cam.position = {0.0f, 6.0f, 0.0f};
   cam.pitch_deg = 0.0f;
-  cam.yaw_deg = 30.0f;
+  cam.yaw_deg = -30.0f;  // 30 degrees west of north
   for (float roll_deg : {0.0f, 20.0f, -35.0f}) {
     FrameView v = view_for(cam, static_cast<float>(kW) / kH, {});
     v.view = glm::rotate(glm::mat4(1.0f), glm::radians(roll_deg), glm::vec3(0, 0, -1)) * v.view;

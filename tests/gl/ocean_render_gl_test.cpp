@@ -29,9 +29,9 @@ Camera camera(float height_m, float pitch_deg, float yaw_deg = 0.0f) {
   return c;
 }
 
-// Heading (yaw) that looks toward azimuth `az` (clockwise from north = -Z;
-// yaw 0 looks to -Z, 90 to -X): yaw = -az.
-float yaw_toward(double az_deg) { return static_cast<float>(-az_deg); }
+// Heading (yaw) that looks toward azimuth `az`: the same compass bearing
+// (marea/azimuth.hpp).
+float yaw_toward(double az_deg) { return static_cast<float>(az_deg); }
 
 void save(const Rgba8Image& img, const std::string& name) {
   write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/" + name + ".png", img);

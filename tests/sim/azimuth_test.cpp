@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "marea/camera.hpp"
 #include "marea/sky_model.hpp"
 #include "marea/spectrum.hpp"
 
@@ -54,6 +55,21 @@ TEST(Azimuth, TheSunUsesTheSameBearings) {
     const glm::dvec2 d = azimuth_direction(a);
     EXPECT_NEAR(s.x, d.x, 1e-12);
     EXPECT_NEAR(s.z, d.y, 1e-12);
+  }
+}
+
+TEST(Azimuth, TheCameraLooksAlongItsYawBearing) {
+  for (double a : {0.0, 45.0, 90.0, 200.0, 300.0}) {
+    Camera c;
+    c.yaw_deg = static_cast<float>(a);
+    c.pitch_deg = 0.0f;
+    const glm::vec3 f = c.forward();
+    const glm::dvec2 d = azimuth_direction(a);
+    EXPECT_NEAR(f.x, d.x, 1e-6) << a;
+    EXPECT_NEAR(f.z, d.y, 1e-6) << a;
+    // look_at() gives the bearing back.
+    const Camera back = Camera::look_at(glm::vec3(0.0f), glm::vec3(f.x, 0.0f, f.z));
+    EXPECT_NEAR(std::remainder(static_cast<double>(back.yaw_deg) - a, 360.0), 0.0, 1e-3) << a;
   }
 }
 

@@ -24,8 +24,8 @@ TEST(Camera, YawZeroLooksDownMinusZAndNinetyTowardMinusX) {
   c.pitch_deg = 0;
   expect_near(c.forward(), {0, 0, -1}, 1e-6f, "yaw 0");
   expect_near(c.right(), {1, 0, 0}, 1e-6f, "right at yaw 0");
-  c.yaw_deg = 90;
-  expect_near(c.forward(), {-1, 0, 0}, 1e-6f, "yaw 90");
+  c.yaw_deg = 90;  // compass: east
+  expect_near(c.forward(), {1, 0, 0}, 1e-6f, "yaw 90");
   c.yaw_deg = 0;
   c.pitch_deg = 30;
   expect_near(c.forward(), {0, std::sin(glm::radians(30.0f)), -std::cos(glm::radians(30.0f))}, 1e-6f, "pitch 30");

@@ -2,6 +2,7 @@
 #   tests/sim/<concept>_test.cpp      GL-free, link marea::sim only (and stb to write test images)
 #   tests/support/                    helpers shared by both kinds
 #   tests/gl/<concept>_gl_test.cpp    need a GL context (headless EGL)
+#   tests/gl/<concept>_test.cpp       GL-free functions of marea::gl (no context)
 #   tests/app/*.cmake                 smoke runs of the marea executable
 if(NOT (CMAKE_CROSSCOMPILING AND WIN32))  # there: googletest built from source (MareaWindowsDependencies)
   find_package(GTest REQUIRED)
@@ -47,6 +48,17 @@ if(MAREA_BUILD_GL)
     marea_test_defaults(${name})
     target_link_libraries(${name} PRIVATE marea_gl_test_support)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+  endforeach()
+  # marea::gl's GL-free parts (settings, per-frame constants, block layouts):
+  # linked against marea_gl, never given a context.
+  file(GLOB MAREA_GL_FREE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
+  list(FILTER MAREA_GL_FREE_TESTS EXCLUDE REGEX "_gl_test\\.cpp$")
+  foreach(src IN LISTS MAREA_GL_FREE_TESTS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    marea_test_defaults(${name})
+    target_link_libraries(${name} PRIVATE marea_gl GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
   endforeach()
 endif()
 

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 
 #include "gl_state.hpp"
@@ -24,6 +23,7 @@
 #include "marea/spectrum.hpp"
 #include "ocean_renderer_sky.hpp"
 #include "scene_refraction.hpp"
+#include "settings_clamp.hpp"
 #include "surface_layers.hpp"
 
 namespace marea::gl {
@@ -46,7 +46,7 @@ struct OceanRenderer::Impl {
   // One program per reflection module linked in (marea/gl/reflection.hpp).
   std::map<std::string, Program> programs;
   uint64_t frame = 0;
-  std::set<std::string> clamp_logged;
+  detail::ClampLogged clamp_logged;
   SceneHook hook;
   bool layers_logged = false;          // "surface.bad_layer" said once
   std::set<std::string> scene_logged;  // scene-texture problems said once
@@ -83,20 +83,6 @@ struct OceanRenderer::Impl {
     }
     d.sky_face_size = std::clamp(d.sky_face_size, 16, 1024);
     return d;
-  }
-
-  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
-  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
-    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
-    if (c != v && clamp_logged.insert(field).second)
-      log.warning("ocean.setting_clamped", std::string("OceanRenderSettings::") + field + " = " + std::to_string(v) +
-                                               " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                               "; using " + std::to_string(c));
-    return c;
-  }
-  glm::vec3 clamp_setting(const char* field, glm::vec3 v, float lo, float hi, glm::vec3 def) {
-    for (int i = 0; i < 3; ++i) v[i] = clamp_setting(field, v[i], lo, hi, def[i]);
-    return v;
   }
 };
 
@@ -181,26 +167,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   }
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
-  const OceanRenderSettings def;
-  OceanRenderSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
-  st.overcast = s.clamp_setting("overcast", in.overcast, 0, 1, def.overcast);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
-  // visibility 0 means "from turbidity"; a NaN falls back to that default.
-  if (in.visibility_m != 0.0f)
-    st.visibility_m = s.clamp_setting("visibility_m", in.visibility_m, 100, 1e6f, def.visibility_m);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
-  st.body_reflectance_per_sr =
-      s.clamp_setting("body_reflectance_per_sr", in.body_reflectance_per_sr, 0, 0.1f, def.body_reflectance_per_sr);
-  st.absorption_per_m = s.clamp_setting("absorption_per_m", in.absorption_per_m, 0, 10, def.absorption_per_m);
-  st.subsurface = s.clamp_setting("subsurface", in.subsurface, 0, 4, def.subsurface);
-  st.foam_intensity = s.clamp_setting("foam_intensity", in.foam_intensity, 0, 4, def.foam_intensity);
-  st.foam_albedo = s.clamp_setting("foam_albedo", in.foam_albedo, 0, 1, def.foam_albedo);
-  st.foam_jacobian_threshold =
-      s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, def.foam_jacobian_threshold);
-  st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, def.foam_softness);
+  const OceanRenderSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
   if (!std::isfinite(time_s)) time_s = 0;
   const glm::vec3 eye = view.eye;
 

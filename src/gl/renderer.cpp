@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <set>
 #include <string>
 
 #include "gl_state.hpp"
@@ -19,6 +18,7 @@
 #include "marea/gl/scene.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
+#include "settings_clamp.hpp"
 
 namespace marea::gl {
 
@@ -49,7 +49,7 @@ struct LakeRenderer::Impl {
   bool layers_logged = false;
   std::optional<Texture> user_env;
   uint64_t frame = 0;
-  std::set<std::string> clamp_logged;
+  detail::ClampLogged clamp_logged;
   SceneHook user_hook;
 
   Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
@@ -69,16 +69,6 @@ struct LakeRenderer::Impl {
                              .grid = 96,
                              .reflection_module = DynamicCubemap::module_path()}),
         dynamic(d.reflection_face_size, 1) {}
-
-  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
-  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
-    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
-    if (c != v && clamp_logged.insert(field).second)
-      log.warning("lake.setting_clamped", std::string("LakeSettings::") + field + " = " + std::to_string(v) +
-                                              " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                              "; using " + std::to_string(c));
-    return c;
-  }
 };
 
 LakeRenderer::LakeRenderer(const ShaderLibrary& shaders, const Logger& log, const LakeSceneDesc& desc)
@@ -185,18 +175,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   }
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
-  const LakeSettings def;
-  LakeSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
-  st.ripple_strength = s.clamp_setting("ripple_strength", in.ripple_strength, 0, 4, def.ripple_strength);
-  st.water_clarity_m = s.clamp_setting("water_clarity_m", in.water_clarity_m, 0.1f, 100, def.water_clarity_m);
-  st.reflection_update_every = static_cast<int>(s.clamp_setting("reflection_update_every",
-                                                                static_cast<float>(in.reflection_update_every), 1,
-                                                                1000, static_cast<float>(def.reflection_update_every)));
+  const LakeSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
   if (!std::isfinite(time_s)) time_s = 0;
 
   // Everything changed below is restored as found (marea/gl/frame.hpp).

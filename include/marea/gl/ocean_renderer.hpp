@@ -85,7 +85,7 @@ namespace marea::gl {
 struct OceanRenderSettings {
   // Sun and sky (Preetham et al. 1999; CIE overcast sky, Moon & Spencer 1942).
   float sun_elevation_deg = 62.0f;  // -10..90, above the horizon
-  float sun_azimuth_deg = 180.0f;   // clockwise from north (-Z) seen from above; 90 = east (+X)
+  float sun_azimuth_deg = 180.0f;   // -720..720 (a turn repeats), clockwise from north (-Z) seen from above; 90 = east (+X)
   float turbidity = 2.5f;           // 1.7..10
   float overcast = 0.0f;            // 0..1: 0 clear, 1 closed cloud deck (sun hidden, grey diffuse sky)
   float exposure = 1.0f;            // 0.01..100, multiplier of the base exposure (0.08 per kcd/m^2)

@@ -65,7 +65,7 @@ const char* to_string(ReflectionMode m);
 struct LakeSettings {
   // Sun and sky (Preetham et al. 1999).
   float sun_elevation_deg = 18.0f;  // -10..90, above the horizon
-  float sun_azimuth_deg = 200.0f;   // 0..360, clockwise from north (-Z) seen from above: 90 = east (+X)
+  float sun_azimuth_deg = 200.0f;   // -720..720 (a turn repeats), clockwise from north (-Z) seen from above: 90 = east (+X)
   float turbidity = 2.5f;           // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
   float exposure = 1.0f;            // 0.01..100, linear multiplier before tone mapping
   // Water optics.

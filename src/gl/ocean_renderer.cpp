@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/ocean_mesh.hpp"
@@ -141,11 +142,8 @@ FrameView OceanRenderer::frame_view(const Camera& camera_in, float aspect, const
 
 OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSettings& settings,
                                       const SurfaceInputs& sim, double time_s, const FrameTarget& target) {
-  FrameTarget t = target;
-  t.viewport = detail::resolve_viewport(target.viewport);
-  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
-                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
-                           : 1.0f;
+  float aspect = 1.0f;
+  const FrameTarget t = detail::resolve_target(target, aspect);
   return render(frame_view(camera, aspect), settings, sim, time_s, t);
 }
 
@@ -155,16 +153,9 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   Impl& s = *impl_;
   OceanFrameStats stats;
   stats.frame = ++s.frame;
-  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
-  if (vp.z < 1 || vp.w < 1) {
-    s.log.error("ocean.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
-                                          " is empty; nothing drawn");
-    return stats;
-  }
-  if (std::string why; !detail::valid_view(view, why)) {
-    s.log.error("ocean.bad_view", "render(): " + why + "; nothing drawn");
-    return stats;
-  }
+  const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("ocean", view, target, s.log);
+  if (!frame_vp) return stats;
+  const glm::ivec4 vp = *frame_vp;
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
   const OceanRenderSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
@@ -241,11 +232,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass (the sky captures above restored the binding); clear only if asked.
-  glViewport(vp.x, vp.y, vp.z, vp.w);
-  keep.begin_main_pass(view.depth);
-  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
+  detail::begin_main_pass(keep, vp, target, view);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
-  glDepthMask(GL_TRUE);
   const glm::mat4& proj = view.projection;
   if (st.draw_sky)
     s.sky.draw(view.view, proj,

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "surface_layers.hpp"
@@ -149,11 +150,8 @@ FrameView LakeRenderer::frame_view(const Camera& camera, float aspect, const Dep
 
 FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settings, double time_s,
                                 const FrameTarget& target) {
-  FrameTarget t = target;
-  t.viewport = detail::resolve_viewport(target.viewport);
-  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
-                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
-                           : 1.0f;
+  float aspect = 1.0f;
+  const FrameTarget t = detail::resolve_target(target, aspect);
   return render(frame_view(camera, aspect), settings, time_s, t);
 }
 
@@ -163,16 +161,9 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   Impl& s = *impl_;
   FrameStats stats;
   stats.frame = ++s.frame;
-  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
-  if (vp.z < 1 || vp.w < 1) {
-    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
-                                         " is empty; nothing drawn");
-    return stats;
-  }
-  if (std::string why; !detail::valid_view(view, why)) {
-    s.log.error("lake.bad_view", "render(): " + why + "; nothing drawn");
-    return stats;
-  }
+  const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("lake", view, target, s.log);
+  if (!frame_vp) return stats;
+  const glm::ivec4 vp = *frame_vp;
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
   const LakeSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
@@ -269,10 +260,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass: the captures above restored the binding; clear only if asked.
-  glViewport(vp.x, vp.y, vp.z, vp.w);
-  keep.begin_main_pass(view.depth);
-  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
-  glDepthMask(GL_TRUE);
+  detail::begin_main_pass(keep, vp, target, view);
   ScenePass main = lighting;
   main.view_proj = view.projection * view.view;
   main.eye = view.eye;

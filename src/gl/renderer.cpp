@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "frame_constants.hpp"
 #include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
@@ -27,9 +28,6 @@ const char* to_string(FresnelModel m) { return m == FresnelModel::exact ? "exact
 const char* to_string(ReflectionMode m) { return m == ReflectionMode::static_environment ? "static" : "dynamic"; }
 
 namespace {
-// Display value per kcd/m^2 at exposure 1: a clear sky's ~5-10 kcd/m^2 lands
-// in the middle of the tone curve.
-constexpr float kBaseExposure = 0.06f;
 // A user environment's values (sRGB-decoded LDR 0..1, or HDR relative
 // radiance) mapped to kcd/m^2 so that 1.0 displays like a bright sky.
 constexpr float kUserEnvScale = 10.0f;
@@ -186,14 +184,15 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   const unsigned env = s.user_env ? s.user_env->id() : s.sky.cubemap();
   const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
 
+  // Per-frame constants (frame_constants.hpp).
+  const detail::LakeRadiometry light = detail::lake_radiometry(st, model, s.sky.mip_levels());
   ScenePass lighting;
-  lighting.exposure = st.exposure * kBaseExposure;
-  lighting.sun_dir = glm::vec3(model.sun_direction());
-  lighting.sun_irradiance = glm::vec3(model.sun_irradiance());
+  lighting.exposure = light.exposure;
+  lighting.sun_dir = light.sun_dir;
+  lighting.sun_irradiance = light.sun_irradiance;
   lighting.sky_cubemap = s.sky.cubemap();
-  lighting.sky_ambient_lod = static_cast<float>(std::max(0, s.sky.mip_levels() - 2));
-  // Koschmieder visibility from turbidity: ~25 km at T = 3 (clear), ~8 km at T = 10.
-  lighting.visibility_m = 75000.0f / st.turbidity;
+  lighting.sky_ambient_lod = light.sky_ambient_lod;
+  lighting.visibility_m = light.visibility_m;
 
   // The lake's own terrain and objects, drawn through the same hook type a
   // caller's scene uses (marea/gl/scene_hook.hpp).
@@ -289,11 +288,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     own_objects(r);
   }
 
-  // Water. In-scattered radiance of the water body: remote-sensing
-  // reflectance of a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr
-  // (typical inland waters, e.g. Mobley 1994, ch. 1), times the downwelling
-  // irradiance E_d = E_sun cos(z) + E_sky.
-  const glm::dvec3 e_d = model.sun_irradiance() * std::max(model.sun_direction().y, 0.0) + model.sky_irradiance();
+  // Water.
   LakeDrawParams lp;
   lp.view_proj = main.view_proj;
   lp.eye = view.eye;
@@ -309,10 +304,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   stats.surface_layers = static_cast<int>(s.layers.size());
   lp.heightmap = s.scene.heightmap_texture();
   lp.heightmap_rect = s.scene.heightmap_rect();
-  // Extinction: pure water absorption at 680/550/440 nm (Pope & Fry 1997:
-  // 0.45, 0.056, 0.0145 /m) plus particle attenuation 1 / clarity.
-  lp.extinction_per_m = glm::vec3(0.45f, 0.056f, 0.0145f) + glm::vec3(1.0f / st.water_clarity_m);
-  lp.water_radiance = glm::vec3(glm::dvec3(0.0020, 0.0055, 0.0050) * e_d);
+  lp.extinction_per_m = light.extinction_per_m;
+  lp.water_radiance = light.water_radiance;
   lp.sun_dir = lighting.sun_dir;
   lp.sun_irradiance = lighting.sun_irradiance;
   lp.sun_glint = !s.user_env;

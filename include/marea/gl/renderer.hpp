@@ -67,7 +67,7 @@ struct LakeSettings {
   float sun_elevation_deg = 18.0f;  // -10..90, above the horizon
   float sun_azimuth_deg = 200.0f;   // -720..720 (a turn repeats), clockwise from north (-Z) seen from above: 90 = east (+X)
   float turbidity = 2.5f;           // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
-  float exposure = 1.0f;            // 0.01..100, linear multiplier before tone mapping
+  float exposure = 1.0f;            // 0.01..100, multiplier of the lake's base exposure (0.06 per kcd/m^2)
   // Water optics.
   float ior = 1.333f;  // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)
   FresnelModel fresnel = FresnelModel::schlick;

@@ -1,0 +1,132 @@
+// The renderers' per-frame constants (frame_constants.hpp). GL-free.
+#include "frame_constants.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "marea/spectrum.hpp"
+
+namespace marea::gl::detail {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+float visibility_from_turbidity(float turbidity) { return 75000.0f / turbidity; }
+
+LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, int sky_mip_levels) {
+  LakeRadiometry r;
+  r.exposure = st.exposure * kLakeBaseExposure;
+  r.sun_dir = glm::vec3(sky.sun_direction());
+  r.sun_irradiance = glm::vec3(sky.sun_irradiance());
+  r.sky_ambient_lod = static_cast<float>(std::max(0, sky_mip_levels - 2));
+  r.visibility_m = visibility_from_turbidity(st.turbidity);
+  // In-scattered radiance of the water body: remote-sensing reflectance of
+  // a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr (typical inland
+  // waters, e.g. Mobley 1994, ch. 1), times the downwelling irradiance
+  // E_d = E_sun cos(z) + E_sky.
+  const glm::dvec3 e_d = sky.sun_irradiance() * std::max(sky.sun_direction().y, 0.0) + sky.sky_irradiance();
+  r.water_radiance = glm::vec3(glm::dvec3(0.0020, 0.0055, 0.0050) * e_d);
+  // Extinction: pure water absorption at 680/550/440 nm (Pope & Fry 1997:
+  // 0.45, 0.056, 0.0145 /m) plus particle attenuation 1 / clarity.
+  r.extinction_per_m = glm::vec3(0.45f, 0.056f, 0.0145f) + glm::vec3(1.0f / st.water_clarity_m);
+  return r;
+}
+
+OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSky& sky,
+                                 const glm::dvec3& overcast_irradiance) {
+  OceanRadiometry r;
+  r.sun_dir = sky.sun_direction();
+  const double clear = 1.0 - static_cast<double>(st.overcast);
+  // Light reaching the sea: the direct sun is cut by the cloud deck; the
+  // overcast sky's own light is what OceanSky put in the cube map.
+  r.e_sun = sky.sun_irradiance() * clear;
+  r.e_sky = sky.sky_irradiance() * clear + overcast_irradiance * (1.0 - clear);
+  r.e_down = r.e_sun * std::max(r.sun_dir.y, 0.0) + r.e_sky;
+  r.exposure = st.exposure * kOceanBaseExposure;
+  r.sun_disc = st.overcast < 0.5f;
+  return r;
+}
+
+glm::mat4 camera_relative_view_proj(const FrameView& view) {
+  // Positions arrive as P - eye, so the view's own translation cancels
+  // (exactly zero for a view built from `eye`).
+  return view.projection * (view.view * glm::translate(glm::mat4(1.0f), view.eye));
+}
+
+OceanFrameConstants ocean_frame_constants(const OceanRenderSettings& st, const FrameView& view,
+                                          const OceanRadiometry& light, const OceanSimStats& sim,
+                                          const OceanMeshDesc& mesh, const OceanSkyCube& sky, double time_s) {
+  OceanFrameConstants k;
+  OceanFrameBlock& f = k.frame;
+  // Camera and mesh.
+  f.u_view_proj_rel = camera_relative_view_proj(view);
+  f.u_half2 = 2.0f * static_cast<float>(mesh.ring_half_cells);
+  f.u_skirt_scale = static_cast<float>(mesh.skirt_scale);
+
+  // Band constants of each cascade: the texture mapping (uv = x / L_c), the
+  // longest wave (geometry fade), the slope variance and the band's width
+  // in ln k (the roughness its mips average away).
+  const int cascades = std::min(static_cast<int>(sim.cascades.size()), kMaxCascades);
+  const int n = std::max(sim.resolution, 1);
+  f.u_cascades = cascades;
+  f.u_resolution = static_cast<float>(n);
+  f.u_max_lod = static_cast<float>(std::log2(static_cast<double>(n)));
+  double m0 = 0;
+  for (int c = 0; c < cascades; ++c) {
+    const CascadeStats& cs = sim.cascades[static_cast<size_t>(c)];
+    const double patch = cs.patch_m;
+    double k_lo = 2 * kPi / patch, k_hi = kPi * n / patch;
+    if (cs.has_band) {
+      k_lo = std::max(cs.k_min_rad_per_m, 2 * kPi / patch);
+      k_hi = std::max(cs.k_max_rad_per_m, k_lo * 1.0001);
+    }
+    OceanCascadeStd140& b = f.u_cascade[c];
+    b.inv_patch = static_cast<float>(1.0 / patch);
+    b.texel_m = static_cast<float>(patch / n);
+    b.longest_m = static_cast<float>(2 * kPi / k_lo);
+    b.slope_var = static_cast<float>(cs.slope_variance);
+    b.log_band = static_cast<float>(std::log(k_hi / k_lo));
+    k.resolved_mss += cs.slope_variance;
+    m0 += cs.height_variance_m2;
+  }
+  // Cox & Munk's clean-surface mean-square slope is the whole sea's; what
+  // the cascades do not hold is the sub-cascade (capillary) band.
+  k.sub_cascade_mss = std::max(cox_munk_mean_square_slope(sim.wind_speed_mps) - k.resolved_mss, 0.0);
+  f.u_sub_mss = static_cast<float>(k.sub_cascade_mss);
+  f.u_hs = static_cast<float>(4.0 * std::sqrt(m0));  // Hs = 4 sqrt(m0)
+
+  // The sky cube map's mips (rough reflections, ambient light).
+  f.u_sky_face = static_cast<float>(sky.face_size);
+  f.u_sky_lods = static_cast<float>(sky.mip_levels - 1);
+
+  // Light and optics. Water-leaving radiance L_w = Rrs E_d (the definition
+  // of the remote-sensing reflectance).
+  f.u_sky_irradiance = glm::vec3(light.e_sky);
+  f.u_ior = st.ior;
+  f.u_fresnel_exact = st.fresnel == FresnelModel::exact ? 1 : 0;
+  f.u_body_radiance = glm::vec3(glm::dvec3(st.body_reflectance_per_sr) * light.e_down);
+  f.u_absorption = st.absorption_per_m;
+  f.u_subsurface = st.subsurface;
+  f.u_foam_intensity = st.foam_intensity;
+  f.u_foam_albedo = st.foam_albedo;
+  f.u_foam_threshold = st.foam_jacobian_threshold;
+  f.u_foam_softness = st.foam_softness;
+  f.u_time = static_cast<float>(std::fmod(time_s, 3600.0));
+  f.u_flags = (st.sun_specular ? 1 : 0) | (st.sky_reflection ? 2 : 0) | (st.body_colour ? 4 : 0) |
+              (st.subsurface_scattering ? 8 : 0) | (st.foam ? 16 : 0) | (st.aerial_perspective ? 32 : 0) |
+              (st.pixel_normals ? 64 : 0) | (st.unresolved_roughness ? 128 : 0);
+
+  // The pass: eye, sun, ambient and haze (common/lighting.glsl).
+  ScenePassBlock& p = k.pass;
+  p.u_view_proj = view.projection * view.view;
+  p.u_eye = view.eye;
+  p.u_sky_ambient_lod = static_cast<float>(std::max(0, sky.mip_levels - 2));
+  p.u_sun_dir = glm::vec3(light.sun_dir);
+  p.u_visibility_m = st.visibility_m > 0 ? st.visibility_m : visibility_from_turbidity(st.turbidity);
+  p.u_sun_irradiance = glm::vec3(light.e_sun);
+  return k;
+}
+
+}  // namespace marea::gl::detail

@@ -1,0 +1,103 @@
+// Per-frame constants of the renderers, computed by plain functions from
+// the (clamped) settings, the caller's view, the sky model and the
+// simulation's band statistics (internal to marea::gl; GL-free: no GL
+// header, no GL call -- tests/gl/frame_constants_test.cpp runs them
+// without a context). The renderers upload what these return as the
+// std140 blocks of uniform_blocks.hpp.
+//
+// Units: radiance kcd/m^2, irradiance klux (the sky model's,
+// marea/sky_model.hpp); exposure is display value per kcd/m^2.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+#include "marea/gl/frame.hpp"
+#include "marea/gl/ocean_renderer.hpp"
+#include "marea/gl/renderer.hpp"
+#include "marea/ocean_mesh.hpp"
+#include "marea/sky_model.hpp"
+#include "marea/view.hpp"
+#include "uniform_blocks.hpp"
+
+namespace marea::gl::detail {
+
+// Display value per kcd/m^2 at exposure 1, per scene. They differ (0.06
+// and 0.08): each scene's look and goldens were set with its own value;
+// the settings' `exposure` multiplies it.
+inline constexpr float kLakeBaseExposure = 0.06f;
+inline constexpr float kOceanBaseExposure = 0.08f;
+
+// Koschmieder visibility from turbidity, m: ~25 km at T = 3 (clear), ~8 km at T = 10.
+float visibility_from_turbidity(float turbidity);
+
+// ---- The lake ----
+
+struct LakeRadiometry {
+  float exposure = 0;                 // settings.exposure * kLakeBaseExposure
+  glm::vec3 sun_dir{0, 1, 0};         // unit, toward the sun
+  glm::vec3 sun_irradiance{0};        // klux, at normal incidence
+  float visibility_m = 0;             // haze of terrain and objects
+  float sky_ambient_lod = 0;          // the sky cube map's mip for ambient light
+  glm::vec3 water_radiance{0};        // in-scattered radiance of the water body, kcd/m^2
+  glm::vec3 extinction_per_m{0};      // absorption of pure water plus 1 / clarity
+};
+
+// `st` clamped (settings_clamp.hpp); `sky_mip_levels` of the sky cube map.
+LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, int sky_mip_levels);
+
+// ---- The ocean ----
+
+// What the ocean's constants need of one cascade of the simulation.
+struct CascadeStats {
+  double patch_m = 1;             // L_c
+  bool has_band = false;          // the CPU core's band is known (else the patch's own: 2 pi / L .. pi n / L)
+  double k_min_rad_per_m = 0;     // the band, when has_band
+  double k_max_rad_per_m = 0;
+  double slope_variance = 0;      // mean-square slope of the band (both axes)
+  double height_variance_m2 = 0;
+};
+
+struct OceanSimStats {
+  int resolution = 1;                  // n texels per side
+  std::vector<CascadeStats> cascades;  // the layers drawn (empty: a flat sea); at most kMaxCascades used
+  double wind_speed_mps = 0;           // U10 of the spectrum (Cox & Munk's sub-cascade slopes)
+};
+
+struct OceanRadiometry {
+  glm::dvec3 sun_dir{0, 1, 0};   // unit, toward the sun
+  glm::dvec3 e_sun{0};           // direct sun through the cloud deck, at normal incidence
+  glm::dvec3 e_sky{0};           // sky on a horizontal surface (clear and overcast parts)
+  glm::dvec3 e_down{0};          // downwelling on a horizontal surface, E_sun cos(z) + E_sky
+  float exposure = 0;            // settings.exposure * kOceanBaseExposure
+  bool sun_disc = true;          // the disc is drawn (less than half overcast)
+};
+
+// `overcast_irradiance`: the fully overcast sky's horizontal irradiance (OceanSky).
+OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSky& sky,
+                                 const glm::dvec3& overcast_irradiance);
+
+struct OceanFrameConstants {
+  OceanFrameBlock frame;        // binding kOceanFrameBinding
+  ScenePassBlock pass;          // binding kScenePassBinding (view_proj absolute, no clip plane)
+  double resolved_mss = 0;      // sum of the cascades' slope variance
+  double sub_cascade_mss = 0;   // Cox & Munk's mean-square slope not held by the cascades
+};
+
+struct OceanSkyCube {
+  int face_size = 128;
+  int mip_levels = 8;
+};
+
+// Everything the ocean program reads per frame: camera-relative transform,
+// band constants of each cascade, the radiometry and the shading terms.
+OceanFrameConstants ocean_frame_constants(const OceanRenderSettings& st, const FrameView& view,
+                                          const OceanRadiometry& light, const OceanSimStats& sim,
+                                          const OceanMeshDesc& mesh, const OceanSkyCube& sky, double time_s);
+
+// projection * view * translate(eye): the transform of positions given
+// relative to the eye (P - eye), whose translation cancels.
+glm::mat4 camera_relative_view_proj(const FrameView& view);
+
+}  // namespace marea::gl::detail

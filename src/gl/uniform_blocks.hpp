@@ -1,0 +1,119 @@
+// The std140 uniform blocks of the renderers' programs, the C++ twins of
+// their one GLSL declaration each (internal to marea::gl; GL-free: glm
+// only). Every member has the offset std140 gives it (OpenGL 4.5 core
+// spec, 7.6.2.2 "Standard Uniform Block Layout": a scalar aligns to 4, a
+// vec3/vec4 to 16, a mat4 is four vec4 columns, an array element or a
+// struct to 16), asserted below; tests/gl/uniform_blocks_gl_test.cpp
+// checks each offset, array stride, type and size against what the linked
+// programs report, and the binding points.
+//
+//   block        binding  GLSL                             filled by
+//   ScenePass    8        shaders/common/scene.glsl        every pass of terrain, objects, ocean
+//   OceanFrame   9        shaders/ocean/ocean_frame.glsl   OceanRenderer, once a frame
+//
+// A vec3 member is followed by a scalar that fills its fourth slot, as
+// std140 allows; names are the GLSL names, so a member is found by grep in
+// both languages.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace marea::gl::detail {
+
+// Binding points of marea's blocks (GL_UNIFORM_BUFFER indexed bindings).
+// render() saves and restores what the caller had bound there.
+inline constexpr unsigned kScenePassBinding = 8;
+inline constexpr unsigned kOceanFrameBinding = 9;
+inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 9;
+
+// What a member is in GLSL (for the layout test's type check).
+enum class Std140Type { float_, int_, vec3, vec4, mat4 };
+
+struct Std140Member {
+  std::string name;  // as glGetProgramResourceName reports it, e.g. "u_cascade[2].log_band"
+  size_t offset;
+  Std140Type type;
+};
+
+// Per-pass constants of every scene program: the camera (or capture face)
+// transform, the clip plane of reflection/refraction captures, the eye,
+// and the sun and sky light (common/lighting.glsl).
+struct ScenePassBlock {
+  glm::mat4 u_view_proj{1.0f};                      // world -> clip
+  glm::vec4 u_clip_plane{0.0f, 0.0f, 0.0f, 1.0f};   // kept where dot(plane, (p, 1)) >= 0
+  glm::vec3 u_eye{0.0f};                            // camera or capture point, world m
+  float u_sky_ambient_lod = 5.0f;                   // mip of u_sky sampled for ambient light
+  glm::vec3 u_sun_dir{0.0f, 1.0f, 0.0f};            // unit, toward the sun
+  float u_visibility_m = 25000.0f;                  // meteorological visibility (Koschmieder haze)
+  glm::vec3 u_sun_irradiance{0.0f};                 // klux, linear sRGB, at normal incidence
+  float pad0 = 0.0f;
+};
+
+inline constexpr int kMaxCascades = 8;  // MAX_CASCADES in shaders/ocean/ocean_frame.glsl
+
+// One cascade's band constants (a std140 struct: 16-byte aligned, 32 bytes).
+struct alignas(16) OceanCascadeStd140 {
+  float inv_patch = 0.0f;  // 1 / L_c, 1/m
+  float texel_m = 0.0f;    // L_c / n, m
+  float longest_m = 0.0f;  // 2 pi / k_lo, the band's longest wave, m
+  float slope_var = 0.0f;  // mean-square slope of the band (both axes)
+  float log_band = 0.0f;   // ln(k_hi / k_lo)
+};
+
+// The ocean program's per-frame constants (shaders/ocean/*).
+struct OceanFrameBlock {
+  glm::mat4 u_view_proj_rel{1.0f};  // projection * view with the camera at the origin
+  glm::vec3 u_sky_irradiance{0.0f};  // klux, on a horizontal surface
+  float u_sub_mss = 0.0f;            // Cox & Munk slope variance below the finest cascade
+  glm::vec3 u_body_radiance{0.0f};   // water-leaving radiance of the body, Rrs E_d, kcd/m^2
+  float u_hs = 1.0f;                 // significant wave height of the cascades, m
+  glm::vec3 u_absorption{0.0f};      // 1/m
+  float u_ior = 1.333f;
+  float u_half2 = 0.0f;              // 2M: lattice coordinate of a level's centre
+  float u_skirt_scale = 1.0f;        // the skirt's far ring, in lattice half-extents
+  float u_resolution = 256.0f;       // n texels per cascade side
+  float u_max_lod = 8.0f;            // log2(n), the last mip
+  int u_cascades = 0;                // layers in use, 0 = flat sea
+  int u_fresnel_exact = 0;           // 0 Schlick, 1 exact
+  int u_flags = 255;                 // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
+  float u_time = 0.0f;               // s, modulo an hour
+  float u_sky_face = 128.0f;         // texels per face of u_sky's level 0
+  float u_sky_lods = 7.0f;           // its last mip
+  float u_subsurface = 1.0f;         // strength of the light through crests
+  float u_foam_intensity = 1.0f;
+  float u_foam_albedo = 0.75f;
+  float u_foam_threshold = 0.62f;    // summed Jacobian below which crests break
+  float u_foam_softness = 0.25f;
+  float pad0 = 0.0f;
+  OceanCascadeStd140 u_cascade[kMaxCascades];
+};
+
+// The std140 offsets, by hand (the GL test checks them against the driver).
+static_assert(std::is_standard_layout_v<ScenePassBlock> && std::is_standard_layout_v<OceanFrameBlock>);
+static_assert(offsetof(ScenePassBlock, u_clip_plane) == 64 && offsetof(ScenePassBlock, u_eye) == 80 &&
+              offsetof(ScenePassBlock, u_sky_ambient_lod) == 92 && offsetof(ScenePassBlock, u_sun_dir) == 96 &&
+              offsetof(ScenePassBlock, u_visibility_m) == 108 && offsetof(ScenePassBlock, u_sun_irradiance) == 112 &&
+              sizeof(ScenePassBlock) == 128);
+static_assert(sizeof(OceanCascadeStd140) == 32 && offsetof(OceanCascadeStd140, log_band) == 16);
+static_assert(offsetof(OceanFrameBlock, u_sky_irradiance) == 64 && offsetof(OceanFrameBlock, u_sub_mss) == 76 &&
+              offsetof(OceanFrameBlock, u_body_radiance) == 80 && offsetof(OceanFrameBlock, u_hs) == 92 &&
+              offsetof(OceanFrameBlock, u_absorption) == 96 && offsetof(OceanFrameBlock, u_ior) == 108 &&
+              offsetof(OceanFrameBlock, u_half2) == 112 && offsetof(OceanFrameBlock, u_max_lod) == 124 &&
+              offsetof(OceanFrameBlock, u_cascades) == 128 && offsetof(OceanFrameBlock, u_time) == 140 &&
+              offsetof(OceanFrameBlock, u_sky_face) == 144 && offsetof(OceanFrameBlock, u_foam_intensity) == 156 &&
+              offsetof(OceanFrameBlock, u_foam_albedo) == 160 && offsetof(OceanFrameBlock, u_cascade) == 176 &&
+              sizeof(OceanFrameBlock) == 176 + 32 * kMaxCascades);
+
+// Every member of a block with its offset and type, in declaration order
+// (padding left out): what the layout test compares with the driver's view.
+std::vector<Std140Member> std140_members(const ScenePassBlock*);
+std::vector<Std140Member> std140_members(const OceanFrameBlock*);
+
+}  // namespace marea::gl::detail

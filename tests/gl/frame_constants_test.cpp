@@ -1,0 +1,180 @@
+// The renderers' per-frame constants without a GL context (issue 7):
+// radiometry (exposure, sun and sky irradiance through the cloud deck, the
+// water body's radiance), the band constants of the cascades, the
+// camera-relative transform and the shading switches, each against its
+// definition computed here independently.
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+#include "gl/frame_constants.hpp"
+#include "marea/spectrum.hpp"
+
+namespace marea::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+PreethamSky sky(float elevation = 30, float turbidity = 2.5f) {
+  return PreethamSky({.sun_elevation_deg = elevation, .sun_azimuth_deg = 120, .turbidity = turbidity,
+                      .ground_albedo = 0.2});
+}
+
+void expect_near(const glm::vec3& a, const glm::dvec3& b, double rel) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], rel * std::abs(b[i]) + 1e-12) << "component " << i;
+}
+
+TEST(LakeConstants, RadiometryFollowsItsDefinitions) {
+  gl::LakeSettings st;
+  st.exposure = 2.5f;
+  st.turbidity = 5.0f;
+  st.water_clarity_m = 2.0f;
+  const PreethamSky m = sky(25, 5);
+  const gl::detail::LakeRadiometry r = gl::detail::lake_radiometry(st, m, 8);
+  EXPECT_FLOAT_EQ(r.exposure, 2.5f * gl::detail::kLakeBaseExposure);
+  EXPECT_FLOAT_EQ(r.visibility_m, 75000.0f / 5.0f);
+  EXPECT_FLOAT_EQ(r.sky_ambient_lod, 6.0f);
+  EXPECT_FLOAT_EQ(gl::detail::lake_radiometry(st, m, 1).sky_ambient_lod, 0.0f) << "never a negative mip";
+  expect_near(r.sun_dir, m.sun_direction(), 1e-6);
+  expect_near(r.sun_irradiance, m.sun_irradiance(), 1e-6);
+  // L_w = Rrs E_d, E_d = E_sun sin(elevation) + E_sky.
+  const glm::dvec3 e_d = m.sun_irradiance() * std::sin(glm::radians(25.0)) + m.sky_irradiance();
+  expect_near(r.water_radiance, glm::dvec3(0.0020, 0.0055, 0.0050) * e_d, 1e-4);
+  // Pope & Fry absorption plus 1 / clarity.
+  expect_near(r.extinction_per_m, glm::dvec3(0.45 + 0.5, 0.056 + 0.5, 0.0145 + 0.5), 1e-6);
+}
+
+TEST(OceanConstants, CloudDeckMovesTheLightFromTheSunToTheSky) {
+  const PreethamSky m = sky(40);
+  const glm::dvec3 overcast(3.0, 3.1, 3.3);
+  gl::OceanRenderSettings st;
+  st.exposure = 0.5f;
+  st.overcast = 0.0f;
+  const gl::detail::OceanRadiometry clear = gl::detail::ocean_radiometry(st, m, overcast);
+  EXPECT_EQ(clear.e_sun, m.sun_irradiance());
+  EXPECT_EQ(clear.e_sky, m.sky_irradiance());
+  EXPECT_FLOAT_EQ(clear.exposure, 0.5f * gl::detail::kOceanBaseExposure);
+  EXPECT_TRUE(clear.sun_disc);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(clear.e_down[i], m.sun_irradiance()[i] * std::sin(glm::radians(40.0)) + m.sky_irradiance()[i], 1e-9);
+  st.overcast = 1.0f;
+  const gl::detail::OceanRadiometry closed = gl::detail::ocean_radiometry(st, m, overcast);
+  EXPECT_EQ(closed.e_sun, glm::dvec3(0));
+  EXPECT_EQ(closed.e_sky, overcast);
+  EXPECT_EQ(closed.e_down, overcast);
+  EXPECT_FALSE(closed.sun_disc);
+  st.overcast = 0.25f;
+  const gl::detail::OceanRadiometry part = gl::detail::ocean_radiometry(st, m, overcast);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(part.e_sun[i], 0.75 * m.sun_irradiance()[i], 1e-9);
+    EXPECT_NEAR(part.e_sky[i], 0.75 * m.sky_irradiance()[i] + 0.25 * overcast[i], 1e-9);
+  }
+}
+
+gl::detail::OceanFrameConstants constants(const gl::detail::OceanSimStats& sim, const gl::OceanRenderSettings& st = {},
+                                          double time_s = 0) {
+  FrameView v;
+  v.eye = {3, 7, -2};
+  v.view = glm::lookAt(v.eye, v.eye + glm::vec3(0.3f, -0.1f, -1.0f), glm::vec3(0, 1, 0));
+  v.projection = perspective(glm::radians(55.0f), 1.5f, 0.1f, kInfiniteFar, {});
+  const gl::detail::OceanRadiometry light = gl::detail::ocean_radiometry(st, sky(), glm::dvec3(0));
+  return gl::detail::ocean_frame_constants(st, v, light, sim, OceanMeshDesc{}, {.face_size = 128, .mip_levels = 8},
+                                           time_s);
+}
+
+TEST(OceanConstants, BandConstantsOfEachCascade) {
+  gl::detail::OceanSimStats sim;
+  sim.resolution = 256;
+  sim.wind_speed_mps = 10;
+  // A cascade with the CPU core's band, one without (its patch's own band).
+  sim.cascades.push_back({.patch_m = 500, .has_band = true, .k_min_rad_per_m = 0.05, .k_max_rad_per_m = 0.9,
+                          .slope_variance = 0.01, .height_variance_m2 = 0.3});
+  sim.cascades.push_back({.patch_m = 50, .has_band = false, .slope_variance = 0.004, .height_variance_m2 = 0.01});
+  const gl::detail::OceanFrameConstants k = constants(sim);
+  const gl::detail::OceanFrameBlock& f = k.frame;
+  EXPECT_EQ(f.u_cascades, 2);
+  EXPECT_FLOAT_EQ(f.u_resolution, 256.0f);
+  EXPECT_FLOAT_EQ(f.u_max_lod, 8.0f);
+  EXPECT_FLOAT_EQ(f.u_cascade[0].inv_patch, 1.0f / 500);
+  EXPECT_FLOAT_EQ(f.u_cascade[0].texel_m, 500.0f / 256);
+  // k_lo = max(k_min, 2 pi / L): 0.05 > 0.01257.
+  EXPECT_FLOAT_EQ(f.u_cascade[0].longest_m, static_cast<float>(2 * kPi / 0.05));
+  EXPECT_FLOAT_EQ(f.u_cascade[0].log_band, static_cast<float>(std::log(0.9 / 0.05)));
+  EXPECT_FLOAT_EQ(f.u_cascade[0].slope_var, 0.01f);
+  // Without a band: 2 pi / L .. pi n / L, the longest wave is the patch.
+  EXPECT_FLOAT_EQ(f.u_cascade[1].longest_m, 50.0f);
+  EXPECT_FLOAT_EQ(f.u_cascade[1].log_band, static_cast<float>(std::log(256.0 / 2)));
+  // Hs = 4 sqrt(m0); Cox & Munk's slopes the cascades do not hold.
+  EXPECT_FLOAT_EQ(f.u_hs, static_cast<float>(4 * std::sqrt(0.31)));
+  EXPECT_DOUBLE_EQ(k.resolved_mss, 0.014);
+  EXPECT_DOUBLE_EQ(k.sub_cascade_mss, cox_munk_mean_square_slope(10) - 0.014);
+  EXPECT_FLOAT_EQ(f.u_sub_mss, static_cast<float>(k.sub_cascade_mss));
+  EXPECT_EQ(f.u_cascade[2].inv_patch, 0.0f) << "unused cascades stay zero";
+}
+
+TEST(OceanConstants, FlatSeaTooManyCascadesAndTooMuchSlope) {
+  gl::detail::OceanSimStats flat;
+  flat.wind_speed_mps = 5;
+  const gl::detail::OceanFrameConstants k = constants(flat);
+  EXPECT_EQ(k.frame.u_cascades, 0);
+  EXPECT_EQ(k.frame.u_hs, 0.0f);
+  EXPECT_FLOAT_EQ(k.frame.u_resolution, 1.0f) << "resolution at least 1";
+  EXPECT_DOUBLE_EQ(k.sub_cascade_mss, cox_munk_mean_square_slope(5));
+  gl::detail::OceanSimStats many;
+  many.resolution = 64;
+  for (int c = 0; c < 11; ++c) many.cascades.push_back({.patch_m = 100.0 / (c + 1), .slope_variance = 0.05});
+  const gl::detail::OceanFrameConstants m = constants(many);
+  EXPECT_EQ(m.frame.u_cascades, gl::detail::kMaxCascades);
+  EXPECT_DOUBLE_EQ(m.resolved_mss, 0.05 * gl::detail::kMaxCascades);
+  EXPECT_EQ(m.sub_cascade_mss, 0.0) << "never negative when the cascades hold more than Cox & Munk";
+}
+
+TEST(OceanConstants, CameraRelativeTransformEqualsTheAbsoluteOne) {
+  const gl::detail::OceanFrameConstants k = constants({});
+  const glm::vec3 eye(3, 7, -2);
+  EXPECT_EQ(k.pass.u_eye, eye);
+  for (const glm::vec3 p : {glm::vec3(0, 0, -50), glm::vec3(40, -1, -300), glm::vec3(-9, 2, 10)}) {
+    const glm::vec4 rel = k.frame.u_view_proj_rel * glm::vec4(p - eye, 1.0f);
+    const glm::vec4 abs = k.pass.u_view_proj * glm::vec4(p, 1.0f);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(rel[i], abs[i], 1e-3f * (std::abs(abs[i]) + 1.0f)) << i;
+  }
+}
+
+TEST(OceanConstants, SettingsReachTheirMembers) {
+  gl::OceanRenderSettings st;
+  st.ior = 1.5f;
+  st.fresnel = gl::FresnelModel::exact;
+  st.foam_softness = 0.5f;
+  st.visibility_m = 0;
+  st.turbidity = 3;
+  EXPECT_EQ(constants({}, st).frame.u_flags, 255);
+  const gl::detail::OceanFrameConstants k = constants({}, st, 3600.0 + 12.5);
+  EXPECT_EQ(k.frame.u_ior, 1.5f);
+  EXPECT_EQ(k.frame.u_fresnel_exact, 1);
+  EXPECT_EQ(k.frame.u_foam_softness, 0.5f);
+  EXPECT_FLOAT_EQ(k.frame.u_time, 12.5f) << "time wraps at an hour";
+  EXPECT_FLOAT_EQ(k.pass.u_visibility_m, 25000.0f) << "0 = from turbidity";
+  EXPECT_FLOAT_EQ(k.frame.u_sky_face, 128.0f);
+  EXPECT_FLOAT_EQ(k.frame.u_sky_lods, 7.0f);
+  EXPECT_FLOAT_EQ(k.pass.u_sky_ambient_lod, 6.0f);
+  st.visibility_m = 5000;
+  EXPECT_FLOAT_EQ(constants({}, st).pass.u_visibility_m, 5000.0f);
+  // Each toggle is one bit.
+  bool gl::OceanRenderSettings::*toggles[] = {
+      &gl::OceanRenderSettings::sun_specular,       &gl::OceanRenderSettings::sky_reflection,
+      &gl::OceanRenderSettings::body_colour,        &gl::OceanRenderSettings::subsurface_scattering,
+      &gl::OceanRenderSettings::foam,               &gl::OceanRenderSettings::aerial_perspective,
+      &gl::OceanRenderSettings::pixel_normals,      &gl::OceanRenderSettings::unresolved_roughness};
+  for (int bit = 0; bit < 8; ++bit) {
+    gl::OceanRenderSettings off;
+    off.*toggles[bit] = false;
+    EXPECT_EQ(constants({}, off).frame.u_flags, 255 & ~(1 << bit)) << bit;
+  }
+  // Body radiance = Rrs E_down.
+  const gl::detail::OceanRadiometry light = gl::detail::ocean_radiometry(st, sky(), glm::dvec3(0));
+  expect_near(constants({}, st).frame.u_body_radiance, glm::dvec3(st.body_reflectance_per_sr) * light.e_down, 1e-5);
+}
+
+}  // namespace
+}  // namespace marea::test

@@ -1,13 +1,10 @@
 // Sun and sky light shared by terrain and objects: Lambertian sun, sky
 // ambient from a low mip of the sky cube map (its average over a wide cone,
 // a cheap stand-in for the irradiance integral), and aerial perspective
-// (Koschmieder: extinction 3.912 / visibility).
-uniform vec3 u_sun_dir;         // unit, toward the sun
-uniform vec3 u_sun_irradiance;  // klux, linear sRGB, at normal incidence
+// (Koschmieder: extinction 3.912 / visibility). The sun, the eye, the
+// ambient mip and the visibility come from the ScenePass block.
+#include "scene.glsl"
 uniform samplerCube u_sky;      // sky radiance, kcd/m^2, mipmapped
-uniform float u_sky_ambient_lod = 5.0;
-uniform float u_visibility_m = 25000.0;
-uniform vec3 u_eye;             // camera (or capture point), world m
 
 const float PI = 3.14159265358979;
 

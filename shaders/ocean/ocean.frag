@@ -18,20 +18,8 @@ in vec2 v_rest;
 in float v_height;
 in vec2 v_geo_slope;
 
-uniform float u_ior = 1.333;
-uniform int u_fresnel_exact = 0;
-uniform vec3 u_body_radiance;      // water-leaving radiance of the body, Rrs * E_d, kcd/m^2
-uniform vec3 u_absorption;         // 1/m
-uniform float u_subsurface = 1.0;  // strength of the light through crests
-uniform float u_sub_mss = 0.0;     // Cox & Munk slope variance below the finest cascade
-uniform float u_hs = 1.0;          // significant wave height of the cascades, m
-uniform vec3 u_sky_irradiance;     // sky irradiance on a horizontal surface, klux
-uniform float u_foam_intensity = 1.0;
-uniform float u_foam_albedo = 0.75;
-uniform float u_foam_threshold = 0.62;  // summed Jacobian below which crests break
-uniform float u_foam_softness = 0.25;
-uniform float u_time = 0.0;
-uniform int u_flags = 255;         // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
+// The optics, foam and sky constants are the OceanFrame block's
+// (ocean_frame.glsl), the sun and the eye the ScenePass block's.
 uniform int u_wire = 0;            // 1: the wireframe overlay pass
 layout(location = 0) out vec4 o_colour;
 
@@ -63,7 +51,12 @@ void main() {
   float jacobian = 1.0;  // of the summed displacement, to first order 1 + sum (J_c - 1)
   float var_lost = 0.0;
   float mss_resolved = 0.0;
-  for (int c = 0; c < u_cascades; ++c) {
+  // A constant bound, so the loop unrolls and u_cascade[c] is read at
+  // constant offsets: with c < u_cascades the block is indexed per lane, and
+  // llvmpipe (Mesa 22, LLVM 15, AVX2) emits an invalid gather for it here
+  // (SIGILL in guest_frame_gl_test's hook capture).
+  for (int c = 0; c < MAX_CASCADES; ++c) {
+    if (c >= u_cascades) break;
     vec4 sf = texture(u_slope_foam, cascade_uv(v_rest, c));
     slope += sf.xy;
     foam += sf.w;
@@ -71,8 +64,8 @@ void main() {
     // Equal slope variance per octave of k (k^-4 saturation range): a mip
     // level lod has lost the top lod ln 2 of the band's ln(k_hi / k_lo).
     float lod = cascade_lod(c, footprint);
-    var_lost += u_slope_var[c] * clamp(lod * 0.693147 / max(u_log_band[c], 1e-3), 0.0, 1.0);
-    mss_resolved += u_slope_var[c];
+    var_lost += u_cascade[c].slope_var * clamp(lod * 0.693147 / max(u_cascade[c].log_band, 1e-3), 0.0, 1.0);
+    mss_resolved += u_cascade[c].slope_var;
   }
   // Extra layers' slopes (dynamic waves, deformers), filtered by the pixel's footprint.
   vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);

@@ -3,19 +3,18 @@
 // distance from the camera (the CPU twin is marea::morph_vertex, whose tests
 // prove the ring borders meet exactly), then displaced by every cascade
 // whose waves the local cell can carry: P = (x + lambda Dx, h, z + lambda Dz).
+// Per-frame constants (u_view_proj_rel, u_half2, u_skirt_scale, the
+// cascades) come from the OceanFrame block, u_eye from ScenePass.
 #include "surface.glsl"
+#include "../common/scene.glsl"
 #include "../common/surface_layers.glsl"
 layout(location = 0) in vec3 a_lattice;  // i, j (0..4M), far (1 = the skirt's far ring)
 
-uniform mat4 u_view_proj_rel;  // projection * view with the camera at the origin (camera-relative rendering)
-uniform vec3 u_eye;            // camera, world m
 uniform vec2 u_centre;         // the level's snapped centre, world m
 uniform float u_cell;          // the level's cell, m
-uniform float u_half2;         // 2M: lattice coordinate of the centre
 uniform float u_morph_start;   // m, Chebyshev distance where the morph starts
 uniform float u_morph_end;     // m, where the vertex has become the coarser level's
 uniform float u_alt_morph;     // floor on the morph (finest level at altitude), 0..1
-uniform float u_skirt_scale;   // far ring distance, in lattice half-extents
 
 out vec3 v_rel;        // displaced position relative to the eye, m
 out vec2 v_rest;       // rest position (x0, z0), world m: where the fragment stage samples

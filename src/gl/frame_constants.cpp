@@ -97,10 +97,6 @@ OceanFrameConstants ocean_frame_constants(const OceanRenderSettings& st, const F
   f.u_sub_mss = static_cast<float>(k.sub_cascade_mss);
   f.u_hs = static_cast<float>(4.0 * std::sqrt(m0));  // Hs = 4 sqrt(m0)
 
-  // The sky cube map's mips (rough reflections, ambient light).
-  f.u_sky_face = static_cast<float>(sky.face_size);
-  f.u_sky_lods = static_cast<float>(sky.mip_levels - 1);
-
   // Light and optics. Water-leaving radiance L_w = Rrs E_d (the definition
   // of the remote-sensing reflectance).
   f.u_sky_irradiance = glm::vec3(light.e_sky);

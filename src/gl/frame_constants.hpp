@@ -85,8 +85,9 @@ struct OceanFrameConstants {
   double sub_cascade_mss = 0;   // Cox & Munk's mean-square slope not held by the cascades
 };
 
+// The ocean's sky cube map (ambient light reads a low mip of it; the
+// reflection lookups are the reflection technique's, marea/gl/reflection.hpp).
 struct OceanSkyCube {
-  int face_size = 128;
   int mip_levels = 8;
 };
 

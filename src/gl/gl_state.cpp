@@ -32,6 +32,13 @@ GlStateScope::GlStateScope() {
     glGetIntegerv(GL_SAMPLER_BINDING, &samplers_[static_cast<size_t>(u)]);
   }
   glActiveTexture(static_cast<GLenum>(active_texture_));
+  glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &uniform_buffer_);
+  for (unsigned i = 0; i < kBlockBindings; ++i) {
+    const GLuint point = kFirstBlockBinding + i;
+    glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, point, &block_buffers_[i]);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_START, point, &block_starts_[i]);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, point, &block_sizes_[i]);
+  }
   depth_test_ = glIsEnabled(GL_DEPTH_TEST);
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask_);
   glGetIntegerv(GL_DEPTH_FUNC, &depth_func_);
@@ -71,6 +78,17 @@ GlStateScope::~GlStateScope() {
     glBindSampler(static_cast<GLuint>(u), static_cast<GLuint>(samplers_[static_cast<size_t>(u)]));
   }
   glActiveTexture(static_cast<GLenum>(active_texture_));
+  // A range binding again as a range; a whole-buffer (or empty) binding as
+  // one (its size reads 0). Both set the generic binding, restored last.
+  for (unsigned i = 0; i < kBlockBindings; ++i) {
+    const GLuint point = kFirstBlockBinding + i, buffer = static_cast<GLuint>(block_buffers_[i]);
+    if (buffer != 0 && block_sizes_[i] > 0)
+      glBindBufferRange(GL_UNIFORM_BUFFER, point, buffer, static_cast<GLintptr>(block_starts_[i]),
+                        static_cast<GLsizeiptr>(block_sizes_[i]));
+    else
+      glBindBufferBase(GL_UNIFORM_BUFFER, point, buffer);
+  }
+  glBindBuffer(GL_UNIFORM_BUFFER, static_cast<GLuint>(uniform_buffer_));
   set_enabled(GL_DEPTH_TEST, depth_test_);
   glDepthMask(depth_mask_);
   glDepthFunc(static_cast<GLenum>(depth_func_));

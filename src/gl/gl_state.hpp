@@ -13,6 +13,7 @@
 
 #include "marea/gl/frame.hpp"
 #include "marea/view.hpp"
+#include "uniform_blocks.hpp"
 
 namespace marea::gl::detail {
 
@@ -43,6 +44,12 @@ class GlStateScope {
   std::array<GLint, 4> viewport_{}, scissor_box_{};
   std::array<std::array<GLint, 3>, kSavedUnits> textures_{};  // 2D, 2D array, cube map
   std::array<GLint, kSavedUnits> samplers_{};
+  // GL_UNIFORM_BUFFER: the generic binding, and buffer, start and size of
+  // each of marea's binding points (kFirstBlockBinding..kLastBlockBinding).
+  static constexpr unsigned kBlockBindings = kLastBlockBinding - kFirstBlockBinding + 1;
+  GLint uniform_buffer_ = 0;
+  std::array<GLint, kBlockBindings> block_buffers_{};
+  std::array<GLint64, kBlockBindings> block_starts_{}, block_sizes_{};
   GLboolean depth_test_ = 0, depth_mask_ = 0, blend_ = 0, cull_ = 0, stencil_ = 0, scissor_ = 0, srgb_ = 0,
             clip0_ = 0, seamless_ = 0, offset_line_ = 0, offset_fill_ = 0;
   std::array<GLboolean, 4> colour_mask_{};

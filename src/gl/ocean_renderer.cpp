@@ -3,17 +3,15 @@
 #include "marea/gl/ocean_renderer.hpp"
 
 #include <epoxy/gl.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "frame_constants.hpp"
 #include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
@@ -21,19 +19,39 @@
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
-#include "marea/spectrum.hpp"
 #include "ocean_renderer_sky.hpp"
 #include "scene_refraction.hpp"
 #include "settings_clamp.hpp"
 #include "surface_layers.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 namespace {
 
-// Display value per kcd/m^2 at exposure 1 (as the lake scene's).
-constexpr float kBaseExposure = 0.08f;
 constexpr float kMinEyeHeight = 0.5f;  // m above the mean level
-constexpr double kPi = 3.14159265358979323846;
+
+// What the per-frame constants need of the surface's cascades
+// (frame_constants.hpp): those drawn (none without textures: a flat sea)
+// and their bands.
+detail::OceanSimStats simulation_stats(const SurfaceCascades& sim) {
+  detail::OceanSimStats st;
+  st.resolution = sim.resolution;
+  const bool have_textures = sim.displacement && sim.slope_foam;
+  const int cascades = have_textures ? std::min(static_cast<int>(sim.cascades.size()), detail::kMaxCascades) : 0;
+  for (int c = 0; c < cascades; ++c) {
+    const CascadeInfo& info = sim.cascades[static_cast<size_t>(c)];
+    detail::CascadeStats cs;
+    cs.patch_m = info.patch_size_m;
+    cs.has_band = info.k_max_rad_per_m > 0;  // (0, 0): the patch's own band
+    cs.k_min_rad_per_m = info.k_min_rad_per_m;
+    cs.k_max_rad_per_m = info.k_max_rad_per_m;
+    cs.slope_variance = info.slope_variance;
+    cs.height_variance_m2 = info.height_variance_m2;
+    st.cascades.push_back(cs);
+  }
+  st.wind_speed_mps = sim.wind_speed_mps;
+  return st;
+}
 
 }  // namespace
 
@@ -57,6 +75,8 @@ struct OceanRenderer::Impl {
   std::unique_ptr<DynamicCubemap> scene_reflection;
   std::shared_ptr<ReflectionTechnique> injected;
   const ReflectionTechnique* last_technique = nullptr;
+  detail::UniformBuffer<detail::OceanFrameBlock> frame_block{detail::kOceanFrameBinding};
+  detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
 
   Impl(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -171,21 +191,14 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                                               .sun_azimuth_deg = st.sun_azimuth_deg,
                                               .turbidity = st.turbidity,
                                               .ground_albedo = 0.2});
-  const PreethamSky& model = s.sky.model();
   stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, preetham_updated) || preetham_updated;
-  const glm::dvec3 sun_dir = model.sun_direction();
-  const double clear = 1.0 - static_cast<double>(st.overcast);
-  // Light reaching the sea: the direct sun is cut by the cloud deck; the
-  // overcast sky's own light is what OceanSky put in the cube map.
-  const glm::dvec3 e_sun = model.sun_irradiance() * clear;
-  const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
-  const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
+  const detail::OceanRadiometry light =
+      detail::ocean_radiometry(st, s.sky.model(), s.ocean_sky.overcast_irradiance());
 
   // Reflection: the ocean sees only the technique. Built in: the sky as it
   // is, or with a scene hook a mirrored-eye capture of the sky and the
   // caller's scene above the water (exact for a flat sea; its mips blur it
   // as the sky's do), every frame.
-  const float exposure = st.exposure * kBaseExposure;
   ReflectionTechnique* technique = &s.sky_reflection;
   s.sky_reflection.set(s.ocean_sky.cubemap(), 1.0f, s.ocean_sky.face_size(), s.ocean_sky.mip_levels());
   if (s.injected) {
@@ -207,14 +220,14 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     ctx.viewport = vp;
     ctx.water_level_m = 0.0f;
     ctx.frame = s.frame;
-    ctx.exposure = exposure;
+    ctx.exposure = light.exposure;
     ctx.draw_scene = [&](const ScenePassRequest& request) {
       s.sky.draw(request.view, request.projection,
                  {.environment = s.ocean_sky.cubemap(),
                   .environment_scale = 1.0f,
                   .sun_disc = false,
                   .display = false,
-                  .exposure = exposure});
+                  .exposure = light.exposure});
       if (s.hook) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -234,15 +247,14 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // pass (the sky captures above restored the binding); clear only if asked.
   detail::begin_main_pass(keep, vp, target, view);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
-  const glm::mat4& proj = view.projection;
   if (st.draw_sky)
-    s.sky.draw(view.view, proj,
+    s.sky.draw(view.view, view.projection,
                {.environment = s.ocean_sky.cubemap(),
                 .environment_scale = 1.0f,
-                .sun_disc = st.overcast < 0.5f,
+                .sun_disc = light.sun_disc,
                 .display = true,
                 .output = target.output,
-                .exposure = exposure,
+                .exposure = light.exposure,
                 .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
 
@@ -256,52 +268,25 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   stats.finest_cell_m = layout.levels.front().cell_m;
   stats.outer_extent_m = layout.outer_half_extent_m;
 
-  // Per-frame uniforms.
+  // Per-frame constants (frame_constants.hpp) into the OceanFrame and
+  // ScenePass blocks; the samplers, the output mode and the per-level
+  // values stay uniforms.
+  const SurfaceCascades sim = surface.cascades();
+  const detail::OceanFrameConstants k =
+      detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
+                                    {.mip_levels = s.ocean_sky.mip_levels()},
+                                    time_s);
+  stats.resolved_mss = k.resolved_mss;
+  stats.sub_cascade_mss = k.sub_cascade_mss;
+  s.frame_block.upload(k.frame);
+  s.pass_block.upload(k.pass);
   const Program& p = s.program_for(technique->fragment_module());
   p.use();
-  // Camera-relative: positions arrive as P - eye, so the view's own
-  // translation cancels (exactly zero for a view built from `eye`).
-  const glm::mat4 view_rel = view.view * glm::translate(glm::mat4(1.0f), eye);
-  p.set("u_view_proj_rel", proj * view_rel);
-  p.set("u_eye", eye);
-  p.set("u_half2", 2.0f * static_cast<float>(md.ring_half_cells));
-  p.set("u_skirt_scale", static_cast<float>(md.skirt_scale));
-  const SurfaceCascades sim = surface.cascades();
-  const bool have_textures = sim.displacement && sim.slope_foam;
-  const int cascades = have_textures ? std::min(static_cast<int>(sim.cascades.size()), 8) : 0;
-  const int n = std::max(sim.resolution, 1);
-  p.set("u_cascades", cascades);
-  p.set("u_resolution", static_cast<float>(n));
-  p.set("u_max_lod", static_cast<float>(std::log2(static_cast<double>(n))));
-  double m0 = 0;
-  for (int c = 0; c < cascades; ++c) {
-    const CascadeInfo& info = sim.cascades[static_cast<size_t>(c)];
-    const double patch = info.patch_size_m;
-    double k_lo = 2 * kPi / patch, k_hi = kPi * n / patch;
-    if (info.k_max_rad_per_m > 0) {
-      k_lo = std::max(info.k_min_rad_per_m, 2 * kPi / patch);
-      k_hi = std::max(info.k_max_rad_per_m, k_lo * 1.0001);
-    }
-    auto element = [c](const char* array) {
-      char name[48];
-      std::snprintf(name, sizeof name, "%s[%d]", array, c);
-      return std::string(name);
-    };
-    p.set(element("u_inv_patch"), static_cast<float>(1.0 / patch));
-    p.set(element("u_texel_m"), static_cast<float>(patch / n));
-    p.set(element("u_longest_m"), static_cast<float>(2 * kPi / k_lo));
-    p.set(element("u_slope_var"), static_cast<float>(info.slope_variance));
-    p.set(element("u_log_band"), static_cast<float>(std::log(k_hi / k_lo)));
-    stats.resolved_mss += info.slope_variance;
-    m0 += info.height_variance_m2;
-  }
-  // Cox & Munk's clean-surface mean-square slope is the whole sea's; what
-  // the cascades do not hold is the sub-cascade (capillary) band.
-  stats.sub_cascade_mss = std::max(cox_munk_mean_square_slope(sim.wind_speed_mps) - stats.resolved_mss, 0.0);
-  p.set("u_sub_mss", static_cast<float>(stats.sub_cascade_mss));
-  p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement.id);
   p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam.id);
+  // The sky for ambient light and haze (common/lighting.glsl); the extra
+  // surface layers' maps from unit 3, the caller's scene textures, then the
+  // reflection technique's.
   p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
   const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
   detail::bind_surface_layers(p, layers, 3);
@@ -310,28 +295,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
                                 view.depth, kSceneUnit, s.log, s.scene_logged);
   technique->bind(p, kSceneUnit + detail::kSceneRefractionUnits);
-  p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
-  p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
-  p.set("u_sun_dir", glm::vec3(sun_dir));
-  p.set("u_sun_irradiance", glm::vec3(e_sun));
-  p.set("u_sky_irradiance", glm::vec3(e_sky));
-  p.set("u_ior", st.ior);
-  p.set("u_fresnel_exact", st.fresnel == FresnelModel::exact ? 1 : 0);
-  // Water-leaving radiance L_w = Rrs E_d (the definition of the remote-sensing reflectance).
-  p.set("u_body_radiance", glm::vec3(glm::dvec3(st.body_reflectance_per_sr) * e_down));
-  p.set("u_absorption", st.absorption_per_m);
-  p.set("u_subsurface", st.subsurface);
-  p.set("u_foam_intensity", st.foam_intensity);
-  p.set("u_foam_albedo", st.foam_albedo);
-  p.set("u_foam_threshold", st.foam_jacobian_threshold);
-  p.set("u_foam_softness", st.foam_softness);
-  p.set("u_time", static_cast<float>(std::fmod(time_s, 3600.0)));
-  const int flags = (st.sun_specular ? 1 : 0) | (st.sky_reflection ? 2 : 0) | (st.body_colour ? 4 : 0) |
-                    (st.subsurface_scattering ? 8 : 0) | (st.foam ? 16 : 0) | (st.aerial_perspective ? 32 : 0) |
-                    (st.pixel_normals ? 64 : 0) | (st.unresolved_roughness ? 128 : 0);
-  p.set("u_flags", flags);
   p.set("u_display", detail::display_mode(true, target.output));
-  p.set("u_exposure", exposure);
+  p.set("u_exposure", light.exposure);
 
   // Draw every level, finest first (front to back for early depth rejection), then the skirt.
   glEnable(GL_DEPTH_TEST);

@@ -8,6 +8,7 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "scene_meshes.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 
@@ -16,6 +17,7 @@ struct detail::LakeSceneState {
   GlObject terrain_vbo, terrain_ibo, terrain_vao, objects_vbo, objects_ibo, objects_vao, heightmap;
   GLsizei terrain_indices = 0, object_indices = 0;
   Program terrain_program, objects_program;
+  detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
 };
 
 namespace {
@@ -33,17 +35,24 @@ void upload(const detail::MeshData& m, GlObject& vbo, GlObject& ibo, GlObject& v
   detail::vertex_attribute(vao.id(), 2, 3, offsetof(detail::MeshVertex, albedo));
 }
 
+// The pass's constants as the ScenePass block (common/scene.glsl).
+detail::ScenePassBlock pass_block(const ScenePass& pass) {
+  detail::ScenePassBlock b;
+  b.u_view_proj = pass.view_proj;
+  b.u_clip_plane = pass.clip_plane;
+  b.u_eye = pass.eye;
+  b.u_sky_ambient_lod = pass.sky_ambient_lod;
+  b.u_sun_dir = pass.sun_dir;
+  b.u_visibility_m = pass.visibility_m;
+  b.u_sun_irradiance = pass.sun_irradiance;
+  return b;
+}
+
+// What stays a uniform: the output mode, the exposure, the sky sampler.
 void set_pass(const Program& p, const ScenePass& pass) {
   p.use();
-  p.set("u_view_proj", pass.view_proj);
-  p.set("u_clip_plane", pass.clip_plane);
-  p.set("u_eye", pass.eye);
   p.set("u_display", detail::display_mode(pass.display, pass.output));
   p.set("u_exposure", pass.exposure);
-  p.set("u_sun_dir", pass.sun_dir);
-  p.set("u_sun_irradiance", pass.sun_irradiance);
-  p.set("u_sky_ambient_lod", pass.sky_ambient_lod);
-  p.set("u_visibility_m", pass.visibility_m);
   p.set_texture("u_sky", 0, GL_TEXTURE_CUBE_MAP, pass.sky_cubemap);
 }
 
@@ -88,6 +97,7 @@ void LakeScene::draw(const ScenePass& pass) const {
   glDepthFunc(detail::depth_less(pass.depth));
   glDepthMask(GL_TRUE);
   glEnable(GL_CLIP_DISTANCE0);
+  s.pass_block.upload(pass_block(pass));
   set_pass(s.terrain_program, pass);
   glBindVertexArray(s.terrain_vao.id());
   glDrawElements(GL_TRIANGLES, s.terrain_indices, GL_UNSIGNED_INT, nullptr);

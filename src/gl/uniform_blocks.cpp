@@ -23,8 +23,7 @@ std::vector<Std140Member> std140_members(const OceanFrameBlock*) {
       MAREA_STD140(T, u_skirt_scale, float_),  MAREA_STD140(T, u_resolution, float_),
       MAREA_STD140(T, u_max_lod, float_),      MAREA_STD140(T, u_cascades, int_),
       MAREA_STD140(T, u_fresnel_exact, int_),  MAREA_STD140(T, u_flags, int_),
-      MAREA_STD140(T, u_time, float_),         MAREA_STD140(T, u_sky_face, float_),
-      MAREA_STD140(T, u_sky_lods, float_),     MAREA_STD140(T, u_subsurface, float_),
+      MAREA_STD140(T, u_time, float_),         MAREA_STD140(T, u_subsurface, float_),
       MAREA_STD140(T, u_foam_intensity, float_), MAREA_STD140(T, u_foam_albedo, float_),
       MAREA_STD140(T, u_foam_threshold, float_), MAREA_STD140(T, u_foam_softness, float_)};
   using C = OceanCascadeStd140;

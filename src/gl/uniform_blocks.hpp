@@ -84,14 +84,12 @@ struct OceanFrameBlock {
   int u_fresnel_exact = 0;           // 0 Schlick, 1 exact
   int u_flags = 255;                 // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
   float u_time = 0.0f;               // s, modulo an hour
-  float u_sky_face = 128.0f;         // texels per face of u_sky's level 0
-  float u_sky_lods = 7.0f;           // its last mip
   float u_subsurface = 1.0f;         // strength of the light through crests
   float u_foam_intensity = 1.0f;
   float u_foam_albedo = 0.75f;
   float u_foam_threshold = 0.62f;    // summed Jacobian below which crests break
   float u_foam_softness = 0.25f;
-  float pad0 = 0.0f;
+  float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;  // u_cascade starts on a 16-byte boundary
   OceanCascadeStd140 u_cascade[kMaxCascades];
 };
 
@@ -107,8 +105,8 @@ static_assert(offsetof(OceanFrameBlock, u_sky_irradiance) == 64 && offsetof(Ocea
               offsetof(OceanFrameBlock, u_absorption) == 96 && offsetof(OceanFrameBlock, u_ior) == 108 &&
               offsetof(OceanFrameBlock, u_half2) == 112 && offsetof(OceanFrameBlock, u_max_lod) == 124 &&
               offsetof(OceanFrameBlock, u_cascades) == 128 && offsetof(OceanFrameBlock, u_time) == 140 &&
-              offsetof(OceanFrameBlock, u_sky_face) == 144 && offsetof(OceanFrameBlock, u_foam_intensity) == 156 &&
-              offsetof(OceanFrameBlock, u_foam_albedo) == 160 && offsetof(OceanFrameBlock, u_cascade) == 176 &&
+              offsetof(OceanFrameBlock, u_subsurface) == 144 && offsetof(OceanFrameBlock, u_foam_intensity) == 148 &&
+              offsetof(OceanFrameBlock, u_foam_softness) == 160 && offsetof(OceanFrameBlock, u_cascade) == 176 &&
               sizeof(OceanFrameBlock) == 176 + 32 * kMaxCascades);
 
 // Every member of a block with its offset and type, in declaration order

@@ -193,6 +193,16 @@ GlStateSnapshot snapshot_gl_state() {
   enabled("polygon offset line", GL_POLYGON_OFFSET_LINE);
   enabled("depth clamp", GL_DEPTH_CLAMP);
   enabled("multisample", GL_MULTISAMPLE);
+  // Indexed uniform buffer bindings (marea's blocks use 8 and 9): buffer, start, size.
+  for (GLuint b = 0; b < 16; ++b) {
+    GLint buffer = 0;
+    GLint64 start = 0, size = 0;
+    glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, b, &buffer);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_START, b, &start);
+    glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, b, &size);
+    s["uniform buffer " + std::to_string(b)] = {static_cast<double>(buffer), static_cast<double>(start),
+                                                static_cast<double>(size)};
+  }
   GLint active = 0;
   glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
   for (int u = 0; u < 8; ++u) {

@@ -79,7 +79,7 @@ gl::detail::OceanFrameConstants constants(const gl::detail::OceanSimStats& sim, 
   v.view = glm::lookAt(v.eye, v.eye + glm::vec3(0.3f, -0.1f, -1.0f), glm::vec3(0, 1, 0));
   v.projection = perspective(glm::radians(55.0f), 1.5f, 0.1f, kInfiniteFar, {});
   const gl::detail::OceanRadiometry light = gl::detail::ocean_radiometry(st, sky(), glm::dvec3(0));
-  return gl::detail::ocean_frame_constants(st, v, light, sim, OceanMeshDesc{}, {.face_size = 128, .mip_levels = 8},
+  return gl::detail::ocean_frame_constants(st, v, light, sim, OceanMeshDesc{}, {.mip_levels = 8},
                                            time_s);
 }
 
@@ -155,8 +155,6 @@ TEST(OceanConstants, SettingsReachTheirMembers) {
   EXPECT_EQ(k.frame.u_foam_softness, 0.5f);
   EXPECT_FLOAT_EQ(k.frame.u_time, 12.5f) << "time wraps at an hour";
   EXPECT_FLOAT_EQ(k.pass.u_visibility_m, 25000.0f) << "0 = from turbidity";
-  EXPECT_FLOAT_EQ(k.frame.u_sky_face, 128.0f);
-  EXPECT_FLOAT_EQ(k.frame.u_sky_lods, 7.0f);
   EXPECT_FLOAT_EQ(k.pass.u_sky_ambient_lod, 6.0f);
   st.visibility_m = 5000;
   EXPECT_FLOAT_EQ(constants({}, st).pass.u_visibility_m, 5000.0f);

@@ -130,6 +130,11 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
   glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
   glTextureStorage2D(cube, 1, GL_RGBA8, 4, 4);
   glCreateSamplers(1, &sampler);
+  // The engine's own uniform buffers, on marea's binding points (8: a
+  // range, 9: the whole buffer) and on the generic binding.
+  GLuint ubo[3] = {};
+  glCreateBuffers(3, ubo);
+  for (GLuint b : ubo) glNamedBufferStorage(b, 1024, nullptr, GL_DYNAMIC_STORAGE_BIT);
   for (const Guest& g : guests(lake(), ocean(), sea())) {
     for (gl::ClearMode clear : {gl::ClearMode::none, gl::ClearMode::all}) {
       // An engine in the middle of its frame, with unusual state everywhere.
@@ -161,6 +166,12 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
       glBindTextureUnit(2, cube);
       glBindSampler(1, sampler);
       glActiveTexture(GL_TEXTURE3);
+      GLint ubo_align = 256;
+      glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &ubo_align);
+      glBindBufferRange(GL_UNIFORM_BUFFER, 8, ubo[0], ubo_align, 512);
+      glBindBufferBase(GL_UNIFORM_BUFFER, 9, ubo[1]);
+      glBindBufferBase(GL_UNIFORM_BUFFER, 3, ubo[1]);
+      glBindBuffer(GL_UNIFORM_BUFFER, ubo[2]);
       const GlStateSnapshot before = snapshot_gl_state();
       g.draw(view_for(g.camera, 101.0f / 61.0f, {}), {.viewport = {0, 0, 0, 0}, .clear = clear}, 1.0f);
       const GlStateSnapshot after = snapshot_gl_state();
@@ -181,6 +192,8 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
       glDepthMask(GL_TRUE);
       glClearDepth(1.0);
       glBindSampler(1, 0);
+      for (GLuint b : {3u, 8u, 9u}) glBindBufferBase(GL_UNIFORM_BUFFER, b, 0);
+      glBindBuffer(GL_UNIFORM_BUFFER, 0);
       glActiveTexture(GL_TEXTURE0);
       glUseProgram(0);
       glBindVertexArray(0);
@@ -191,6 +204,7 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
   glDeleteTextures(1, &tex2d);
   glDeleteTextures(1, &cube);
   glDeleteSamplers(1, &sampler);
+  glDeleteBuffers(3, ubo);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   EXPECT_EQ(captured.count_level(LogLevel::error), 0u) << captured.dump();
   MAREA_VERIFY_NO_GL_ERROR();

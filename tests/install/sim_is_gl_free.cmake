@@ -1,7 +1,18 @@
-# ctest script: marea::sim is the GL-free core. No source of src/sim/ and no
-# public header outside include/marea/gl/ may include a GL, EGL, GLFW or
-# loader header, and the target's compile line carries no GL include path.
+# ctest script: marea::sim is the GL-free core. No source of src/sim/, no
+# public header outside include/marea/gl/ and none of the GL-free files of
+# src/gl/ listed below may include a GL, EGL, GLFW or loader header, and
+# the target's compile line carries no GL include path.
 file(GLOB_RECURSE files ${SOURCE_DIR}/src/sim/*.cpp ${SOURCE_DIR}/src/sim/*.hpp ${SOURCE_DIR}/include/marea/*.hpp)
+# marea::gl's GL-free parts (tested without a context): settings clamping,
+# per-frame constants, the C++ twins of the std140 blocks.
+foreach(name settings_clamp frame_constants uniform_blocks)
+  foreach(ext hpp cpp)
+    if(NOT EXISTS ${SOURCE_DIR}/src/gl/${name}.${ext})
+      message(FATAL_ERROR "src/gl/${name}.${ext} is listed as GL-free but does not exist")
+    endif()
+    list(APPEND files ${SOURCE_DIR}/src/gl/${name}.${ext})
+  endforeach()
+endforeach()
 set(offenders "")
 foreach(f IN LISTS files)
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](epoxy/|GL/|GLES|EGL/|GLFW/|glad/|KHR/)")

@@ -35,10 +35,14 @@
 //          for the main pass; lower-left, -1..1 for internal captures),
 //          scissor (disabled for internal captures; the viewport rectangle
 //          while clearing), the draw and read framebuffer bindings and the
-//          viewport (internal passes render into the renderer's own FBOs).
+//          viewport (internal passes render into the renderer's own FBOs),
+//          the GL_UNIFORM_BUFFER bindings marea's std140 blocks use --
+//          indexed binding points 8 (ScenePass) and 9 (OceanFrame), buffer,
+//          offset and size as found -- and the generic GL_UNIFORM_BUFFER
+//          binding.
 //   left changed: the caller's colour and depth inside the viewport (what
 //          was drawn; cleared first only as FrameTarget::clear asks);
-//          buffer bindings of GL_ARRAY_BUFFER etc. are never touched (DSA).
+//          other buffer bindings (GL_ARRAY_BUFFER etc.) are never touched (DSA).
 //   not handled: a bound transform-feedback object or active queries of
 //          the caller's; GL_RASTERIZER_DISCARD must be off.
 //   SceneHooks (marea/gl/scene_hook.hpp) run inside render(): what they

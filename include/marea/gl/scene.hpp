@@ -63,8 +63,10 @@ class LakeScene {
 
   // Draws terrain and objects with depth testing (LESS, GREATER reversed)
   // and depth writes into the bound framebuffer. Sets depth test, func and
-  // mask, the programs, texture unit 0 and GL_CLIP_DISTANCE0 (disabled
-  // after) without restoring them; the renderers' render() restores all.
+  // mask, the programs, texture unit 0, GL_CLIP_DISTANCE0 (disabled after)
+  // and uniform buffer binding 8 (the ScenePass block; and the generic
+  // GL_UNIFORM_BUFFER binding) without restoring them; the renderers'
+  // render() restores all.
   void draw(const ScenePass& pass) const;
 
   const Heightfield& heightfield() const;

@@ -1,0 +1,166 @@
+// The std140 uniform blocks agree between C++ and GLSL (issue 7): for every
+// program that uses a block, the driver's offset, type and array/matrix
+// stride of each member, the block's data size and its binding point equal
+// the C++ twin's offsetof, type, sizeof and binding constant
+// (src/gl/uniform_blocks.hpp); each block is declared in exactly one shader
+// file, and that file is embedded.
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gl/embedded_shaders.hpp"
+#include "gl/gl_test_support.hpp"
+#include "gl/uniform_blocks.hpp"
+#include "marea/gl/program.hpp"
+#include "marea/gl/reflection.hpp"
+
+namespace marea::test {
+namespace {
+
+using gl::detail::Std140Member;
+using gl::detail::Std140Type;
+
+GLenum gl_type(Std140Type t) {
+  switch (t) {
+    case Std140Type::float_: return GL_FLOAT;
+    case Std140Type::int_: return GL_INT;
+    case Std140Type::vec3: return GL_FLOAT_VEC3;
+    case Std140Type::vec4: return GL_FLOAT_VEC4;
+    case Std140Type::mat4: return GL_FLOAT_MAT4;
+  }
+  return 0;
+}
+
+struct BlockSpec {
+  const char* name;
+  unsigned binding;
+  size_t size;
+  std::vector<Std140Member> members;
+  const char* file;  // the one shader file that declares it
+};
+
+std::vector<BlockSpec> blocks() {
+  return {{"ScenePass", gl::detail::kScenePassBinding, sizeof(gl::detail::ScenePassBlock),
+           gl::detail::std140_members(static_cast<const gl::detail::ScenePassBlock*>(nullptr)), "common/scene.glsl"},
+          {"OceanFrame", gl::detail::kOceanFrameBinding, sizeof(gl::detail::OceanFrameBlock),
+           gl::detail::std140_members(static_cast<const gl::detail::OceanFrameBlock*>(nullptr)),
+           "ocean/ocean_frame.glsl"}};
+}
+
+struct Active {
+  GLint offset, type, array_stride, matrix_stride, row_major, size;
+};
+
+// The block's members as the linked program reports them, by name.
+std::map<std::string, Active> active_members(GLuint program, GLuint block) {
+  GLint n = 0;
+  glGetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &n);
+  std::vector<GLint> idx(static_cast<size_t>(n));
+  glGetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES, idx.data());
+  std::vector<GLuint> u(idx.begin(), idx.end());
+  auto query = [&](GLenum what) {
+    std::vector<GLint> v(u.size());
+    glGetActiveUniformsiv(program, static_cast<GLsizei>(u.size()), u.data(), what, v.data());
+    return v;
+  };
+  const auto off = query(GL_UNIFORM_OFFSET), type = query(GL_UNIFORM_TYPE), astride = query(GL_UNIFORM_ARRAY_STRIDE),
+             mstride = query(GL_UNIFORM_MATRIX_STRIDE), row = query(GL_UNIFORM_IS_ROW_MAJOR),
+             size = query(GL_UNIFORM_SIZE);
+  std::map<std::string, Active> out;
+  for (size_t i = 0; i < u.size(); ++i) {
+    char name[256] = {};
+    GLsizei len = 0;
+    glGetActiveUniformName(program, u[i], sizeof name, &len, name);
+    out[std::string(name, static_cast<size_t>(len))] = {off[i], type[i], astride[i], mstride[i], row[i], size[i]};
+  }
+  return out;
+}
+
+class UniformBlocksGLTest : public GLTest {};
+
+TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
+  gl::ShaderLibrary shaders(logger());
+  struct Case {
+    const char* program;
+    std::vector<std::string> stages;
+    std::vector<std::string> modules;  // the water's reflection technique, linked beside its fragment stage
+    std::vector<const char*> uses;
+  };
+  const std::vector<Case> cases = {
+      {"ocean", {"ocean/ocean.vert", "ocean/ocean.frag"}, {gl::StaticEnvironment::module_path()},
+       {"ScenePass", "OceanFrame"}},
+      {"ocean", {"ocean/ocean.vert", "ocean/ocean.frag"}, {gl::DynamicCubemap::module_path()},
+       {"ScenePass", "OceanFrame"}},
+      {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass"}},
+      {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass"}},
+  };
+  size_t checked = 0, expected = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.program);
+    const gl::Program p =
+        gl::Program::build({.name = c.program, .stages = c.stages, .defines = {}}, c.modules, shaders, logger());
+    ASSERT_TRUE(p.ok()) << captured.dump();
+    for (const BlockSpec& b : blocks()) {
+      const bool used = std::find(c.uses.begin(), c.uses.end(), std::string(b.name)) != c.uses.end();
+      const GLuint index = glGetUniformBlockIndex(p.id(), b.name);
+      if (!used) {
+        EXPECT_EQ(index, GL_INVALID_INDEX) << b.name;
+        continue;
+      }
+      SCOPED_TRACE(b.name);
+      ASSERT_NE(index, GL_INVALID_INDEX);
+      expected += b.members.size();
+      GLint size = 0, binding = -1;
+      glGetActiveUniformBlockiv(p.id(), index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+      glGetActiveUniformBlockiv(p.id(), index, GL_UNIFORM_BLOCK_BINDING, &binding);
+      EXPECT_EQ(static_cast<size_t>(size), b.size) << "GL_UNIFORM_BLOCK_DATA_SIZE vs sizeof";
+      EXPECT_EQ(binding, static_cast<GLint>(b.binding)) << "layout(binding) vs the C++ constant";
+      std::map<std::string, Active> gl_members = active_members(p.id(), index);
+      for (const Std140Member& m : b.members) {
+        const auto it = gl_members.find(m.name);
+        if (it == gl_members.end()) {
+          ADD_FAILURE() << m.name << " is in the C++ struct but not an active member of the GLSL block";
+          continue;
+        }
+        const Active& a = it->second;
+        EXPECT_EQ(static_cast<size_t>(a.offset), m.offset) << m.name << ": GL_UNIFORM_OFFSET vs offsetof";
+        EXPECT_EQ(static_cast<GLenum>(a.type), gl_type(m.type)) << m.name << ": GL_UNIFORM_TYPE";
+        EXPECT_EQ(a.size, 1) << m.name;
+        EXPECT_EQ(a.row_major, 0) << m.name;
+        if (m.type == Std140Type::mat4) {
+          EXPECT_EQ(a.matrix_stride, 16) << m.name;
+        }
+        EXPECT_EQ(a.array_stride, 0) << m.name;
+        gl_members.erase(it);
+        ++checked;
+      }
+      for (const auto& [name, a] : gl_members) ADD_FAILURE() << name << " is in the GLSL block but not in the C++ twin";
+    }
+  }
+  EXPECT_EQ(checked, expected) << "every C++ member was found in its program";
+  EXPECT_GT(checked, 80u);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+TEST_F(UniformBlocksGLTest, EachBlockIsDeclaredInOneEmbeddedFile) {
+  for (const BlockSpec& b : blocks()) {
+    SCOPED_TRACE(b.name);
+    std::vector<std::string> declaring;
+    const std::string decl = std::string("uniform ") + b.name + " {";
+    for (const auto& e : gl::detail::embedded_shaders())
+      if (e.text.find(decl) != std::string_view::npos) declaring.emplace_back(e.path);
+    ASSERT_EQ(declaring.size(), 1u) << "declared in " << declaring.size() << " files";
+    EXPECT_EQ(declaring[0], b.file);
+    const std::string binding = "layout(std140, binding = " + std::to_string(b.binding) + ") uniform " + b.name;
+    for (const auto& e : gl::detail::embedded_shaders())
+      if (e.path == b.file) {
+        EXPECT_NE(e.text.find(binding), std::string_view::npos) << "expected: " << binding;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace marea::test

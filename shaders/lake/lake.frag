@@ -3,8 +3,12 @@
 // mixed by the Fresnel term, with animated
 // ripple normals, a sun glint, and Beer-Lambert depth darkening of what is
 // seen through the water.
+// The eye and the sun (u_sun_dir, u_sun_irradiance, klux) come from the
+// ScenePass block, the water's constants from LakeWater (lake_water.glsl).
 #include "common/optics.glsl"
+#include "common/scene.glsl"
 #include "common/tonemap.glsl"
+#include "lake_water.glsl"
 #include "reflection/technique.glsl"
 #include "common/surface_layers.glsl"
 #include "common/scene_refraction.glsl"
@@ -17,17 +21,7 @@ in float v_fresnel;
 in vec3 v_reflect;
 in vec3 v_refract;
 
-uniform vec3 u_eye;
-uniform float u_ior = 1.333;
-uniform int u_fresnel_exact = 0;
-uniform float u_water_level = 0.0;
-uniform sampler2D u_heightmap;       // terrain height, m, over the square below
-uniform vec4 u_heightmap_rect;       // x0, z0, 1/size_x, 1/size_z
-uniform vec3 u_extinction;           // 1/m, per channel (absorption + scattering)
-uniform vec3 u_water_radiance;       // in-scattered radiance of deep water, kcd/m^2
-uniform vec3 u_sun_dir;
-uniform vec3 u_sun_irradiance;       // klux
-uniform float u_sun_visible = 1.0;   // 0 with a user environment (no known sun)
+uniform sampler2D u_heightmap;       // terrain height, m, over the square below (u_heightmap_rect)
 layout(location = 0) out vec4 o_colour;
 
 void main() {

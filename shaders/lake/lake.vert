@@ -2,14 +2,13 @@
 // world position, incidence vector, normal, Fresnel term, reflection and
 // refraction vectors of the flat water plane. The fragment stage refines
 // them with the ripple normal.
+// u_view_proj and u_eye come from the ScenePass block, u_water_level,
+// u_ior and u_fresnel_exact from LakeWater.
 #include "common/optics.glsl"
+#include "common/scene.glsl"
+#include "lake_water.glsl"
 #include "common/surface_layers.glsl"
 layout(location = 0) in vec3 a_position;  // on the plane y = 0, m
-uniform mat4 u_view_proj;
-uniform vec3 u_eye;
-uniform float u_water_level = 0.0;
-uniform float u_ior = 1.333;         // n of water
-uniform int u_fresnel_exact = 0;
 out vec3 v_world;
 out vec2 v_rest;  // rest position on the plane, where the layers are sampled
 out vec3 v_incident;

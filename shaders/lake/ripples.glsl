@@ -9,9 +9,8 @@
 // (U in m/s at 12.5 m), so strength 1 is a light breeze of ~1.5 m/s.
 // Waves shorter than ~3 pixels are faded out (they would alias into noise)
 // and their slope variance is handed to the sun glint as roughness.
-uniform float u_ripple_strength = 1.0;
-uniform float u_time = 0.0;            // s
-uniform vec2 u_wind_dir = vec2(0.6, -0.8);
+// u_ripple_strength, u_time (s) and u_wind_dir come from the LakeWater block.
+#include "lake_water.glsl"
 
 const int kWaves = 24;
 const float kG = 9.81;

@@ -34,6 +34,44 @@ LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, i
   return r;
 }
 
+ScenePassBlock scene_pass_block(const ScenePass& pass) {
+  ScenePassBlock b;
+  b.u_view_proj = pass.view_proj;
+  b.u_clip_plane = pass.clip_plane;
+  b.u_eye = pass.eye;
+  b.u_sky_ambient_lod = pass.sky_ambient_lod;
+  b.u_sun_dir = pass.sun_dir;
+  b.u_visibility_m = pass.visibility_m;
+  b.u_sun_irradiance = pass.sun_irradiance;
+  return b;
+}
+
+ScenePassBlock lake_surface_pass_block(const LakeDrawParams& p) {
+  ScenePassBlock b;  // no clip plane; ambient and haze are not the water's
+  b.u_view_proj = p.view_proj;
+  b.u_eye = p.eye;
+  b.u_sun_dir = p.sun_dir;
+  b.u_sun_irradiance = p.sun_irradiance;
+  return b;
+}
+
+LakeWaterBlock lake_water_block(const LakeDrawParams& p) {
+  LakeWaterBlock b;
+  b.u_heightmap_rect = p.heightmap_rect;
+  b.u_water_level = p.water_level_m;
+  b.u_extinction = p.extinction_per_m;
+  b.u_ior = p.ior;
+  b.u_fresnel_exact = p.exact_fresnel ? 1 : 0;
+  b.u_water_radiance = p.water_radiance;
+  b.u_wind_dir = p.wind_dir;
+  b.u_ripple_strength = p.ripple_strength;
+  // Ripple phases need seconds modulo a long period in float: 2^-10 s
+  // resolution up to ~4.6 h is plenty; wrap at an hour.
+  b.u_time = static_cast<float>(std::fmod(p.time_s, 3600.0));
+  b.u_sun_visible = p.sun_glint ? 1.0f : 0.0f;
+  return b;
+}
+
 OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSky& sky,
                                  const glm::dvec3& overcast_irradiance) {
   OceanRadiometry r;

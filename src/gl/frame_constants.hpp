@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "marea/gl/frame.hpp"
+#include "marea/gl/lake.hpp"
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/renderer.hpp"
+#include "marea/gl/scene.hpp"
 #include "marea/ocean_mesh.hpp"
 #include "marea/sky_model.hpp"
 #include "marea/view.hpp"
@@ -46,6 +48,15 @@ struct LakeRadiometry {
 
 // `st` clamped (settings_clamp.hpp); `sky_mip_levels` of the sky cube map.
 LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, int sky_mip_levels);
+
+// The ScenePass block of a terrain/objects pass (marea/gl/scene.hpp).
+ScenePassBlock scene_pass_block(const ScenePass& pass);
+
+// The lake surface's draw: its ScenePass (camera, eye, sun) and its
+// LakeWater block (the reflection technique binds its own maps and
+// constants, marea/gl/reflection.hpp).
+ScenePassBlock lake_surface_pass_block(const LakeDrawParams& p);
+LakeWaterBlock lake_water_block(const LakeDrawParams& p);
 
 // ---- The ocean ----
 

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "frame_constants.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "scene_refraction.hpp"
 #include "surface_layers.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 
@@ -37,6 +39,8 @@ struct detail::LakeSurfaceState {
     current = module;
     return it->second;
   }
+  detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
+  detail::UniformBuffer<detail::LakeWaterBlock> water_block{detail::kLakeWaterBinding};
 };
 
 LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
@@ -80,29 +84,18 @@ LakeSurface& LakeSurface::operator=(LakeSurface&&) noexcept = default;
 void LakeSurface::draw(const LakeDrawParams& p) {
   detail::LakeSurfaceState& s = *impl_;
   const Program& prog = s.program_for(p.reflection ? p.reflection->fragment_module() : s.current);
+  // The camera, the sun and the water's constants as the ScenePass and
+  // LakeWater blocks (frame_constants.hpp); the maps are the height map's
+  // and the reflection technique's samplers.
+  s.pass_block.upload(detail::lake_surface_pass_block(p));
+  s.water_block.upload(detail::lake_water_block(p));
   prog.use();
-  prog.set("u_view_proj", p.view_proj);
-  prog.set("u_eye", p.eye);
-  prog.set("u_water_level", p.water_level_m);
-  prog.set("u_ior", p.ior);
-  prog.set("u_fresnel_exact", p.exact_fresnel ? 1 : 0);
-  prog.set("u_ripple_strength", p.ripple_strength);
-  prog.set("u_wind_dir", p.wind_dir);
-  // Ripple phases need seconds modulo a long period in float: 2^-10 s
-  // resolution up to ~4.6 h is plenty; wrap at an hour.
-  prog.set("u_time", static_cast<float>(std::fmod(p.time_s, 3600.0)));
   prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap);
-  prog.set("u_heightmap_rect", p.heightmap_rect);
   detail::bind_surface_layers(prog, p.layers, 1);
   constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
                                 s.scene_logged);
   if (p.reflection) p.reflection->bind(prog, kSceneUnit + detail::kSceneRefractionUnits);
-  prog.set("u_extinction", p.extinction_per_m);
-  prog.set("u_water_radiance", p.water_radiance);
-  prog.set("u_sun_dir", p.sun_dir);
-  prog.set("u_sun_irradiance", p.sun_irradiance);
-  prog.set("u_sun_visible", p.sun_glint ? 1.0f : 0.0f);
   prog.set("u_display", detail::display_mode(p.display, p.output));
   prog.set("u_exposure", p.exposure);
   glEnable(GL_DEPTH_TEST);

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "gl_state.hpp"
+#include "frame_constants.hpp"
 #include "gl_util.hpp"
 #include "scene_meshes.hpp"
 #include "uniform_buffer.hpp"
@@ -33,19 +34,6 @@ void upload(const detail::MeshData& m, GlObject& vbo, GlObject& ibo, GlObject& v
   detail::vertex_attribute(vao.id(), 0, 3, offsetof(detail::MeshVertex, position));
   detail::vertex_attribute(vao.id(), 1, 3, offsetof(detail::MeshVertex, normal));
   detail::vertex_attribute(vao.id(), 2, 3, offsetof(detail::MeshVertex, albedo));
-}
-
-// The pass's constants as the ScenePass block (common/scene.glsl).
-detail::ScenePassBlock pass_block(const ScenePass& pass) {
-  detail::ScenePassBlock b;
-  b.u_view_proj = pass.view_proj;
-  b.u_clip_plane = pass.clip_plane;
-  b.u_eye = pass.eye;
-  b.u_sky_ambient_lod = pass.sky_ambient_lod;
-  b.u_sun_dir = pass.sun_dir;
-  b.u_visibility_m = pass.visibility_m;
-  b.u_sun_irradiance = pass.sun_irradiance;
-  return b;
 }
 
 // What stays a uniform: the output mode, the exposure, the sky sampler.
@@ -97,7 +85,7 @@ void LakeScene::draw(const ScenePass& pass) const {
   glDepthFunc(detail::depth_less(pass.depth));
   glDepthMask(GL_TRUE);
   glEnable(GL_CLIP_DISTANCE0);
-  s.pass_block.upload(pass_block(pass));
+  s.pass_block.upload(detail::scene_pass_block(pass));
   set_pass(s.terrain_program, pass);
   glBindVertexArray(s.terrain_vao.id());
   glDrawElements(GL_TRIANGLES, s.terrain_indices, GL_UNSIGNED_INT, nullptr);

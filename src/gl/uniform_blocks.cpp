@@ -37,6 +37,15 @@ std::vector<Std140Member> std140_members(const OceanFrameBlock*) {
   return m;
 }
 
+std::vector<Std140Member> std140_members(const LakeWaterBlock*) {
+  using T = LakeWaterBlock;
+  return {MAREA_STD140(T, u_heightmap_rect, vec4),    MAREA_STD140(T, u_extinction, vec3),
+          MAREA_STD140(T, u_water_level, float_),     MAREA_STD140(T, u_water_radiance, vec3),
+          MAREA_STD140(T, u_ior, float_),             MAREA_STD140(T, u_wind_dir, vec2),
+          MAREA_STD140(T, u_ripple_strength, float_), MAREA_STD140(T, u_time, float_),
+          MAREA_STD140(T, u_fresnel_exact, int_),     MAREA_STD140(T, u_sun_visible, float_)};
+}
+
 #undef MAREA_STD140
 
 }  // namespace marea::gl::detail

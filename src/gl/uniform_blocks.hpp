@@ -10,6 +10,7 @@
 //   block        binding  GLSL                             filled by
 //   ScenePass    8        shaders/common/scene.glsl        every pass of terrain, objects, ocean
 //   OceanFrame   9        shaders/ocean/ocean_frame.glsl   OceanRenderer, once a frame
+//   LakeWater    10       shaders/lake/lake_water.glsl     LakeSurface, each draw
 //
 // A vec3 member is followed by a scalar that fills its fourth slot, as
 // std140 allows; names are the GLSL names, so a member is found by grep in
@@ -17,6 +18,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -31,10 +33,11 @@ namespace marea::gl::detail {
 // render() saves and restores what the caller had bound there.
 inline constexpr unsigned kScenePassBinding = 8;
 inline constexpr unsigned kOceanFrameBinding = 9;
-inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 9;
+inline constexpr unsigned kLakeWaterBinding = 10;
+inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 10;
 
 // What a member is in GLSL (for the layout test's type check).
-enum class Std140Type { float_, int_, vec3, vec4, mat4 };
+enum class Std140Type { float_, int_, vec2, vec3, vec4, mat4 };
 
 struct Std140Member {
   std::string name;  // as glGetProgramResourceName reports it, e.g. "u_cascade[2].log_band"
@@ -93,6 +96,22 @@ struct OceanFrameBlock {
   OceanCascadeStd140 u_cascade[kMaxCascades];
 };
 
+// The lake's water surface (shaders/lake/*); its camera and sun are the
+// ScenePass block's.
+struct LakeWaterBlock {
+  glm::vec4 u_heightmap_rect{0.0f};   // terrain heights: uv = (xz - rect.xy) * rect.zw
+  glm::vec3 u_extinction{0.0f};       // 1/m, per channel (absorption + scattering)
+  float u_water_level = 0.0f;         // m
+  glm::vec3 u_water_radiance{0.0f};   // in-scattered radiance of deep water, kcd/m^2
+  float u_ior = 1.333f;               // n of water
+  glm::vec2 u_wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel
+  float u_ripple_strength = 1.0f;     // 0 = a mirror, 1 = RMS slope 0.1
+  float u_time = 0.0f;                // s, modulo an hour
+  int u_fresnel_exact = 0;            // 0 Schlick, 1 exact
+  float u_sun_visible = 1.0f;         // 0 with a user environment (no known sun)
+  float pad0 = 0.0f, pad1 = 0.0f;
+};
+
 // The std140 offsets, by hand (the GL test checks them against the driver).
 static_assert(std::is_standard_layout_v<ScenePassBlock> && std::is_standard_layout_v<OceanFrameBlock>);
 static_assert(offsetof(ScenePassBlock, u_clip_plane) == 64 && offsetof(ScenePassBlock, u_eye) == 80 &&
@@ -109,9 +128,17 @@ static_assert(offsetof(OceanFrameBlock, u_sky_irradiance) == 64 && offsetof(Ocea
               offsetof(OceanFrameBlock, u_foam_softness) == 160 && offsetof(OceanFrameBlock, u_cascade) == 176 &&
               sizeof(OceanFrameBlock) == 176 + 32 * kMaxCascades);
 
+static_assert(std::is_standard_layout_v<LakeWaterBlock>);
+static_assert(offsetof(LakeWaterBlock, u_extinction) == 16 && offsetof(LakeWaterBlock, u_water_level) == 28 &&
+              offsetof(LakeWaterBlock, u_water_radiance) == 32 && offsetof(LakeWaterBlock, u_ior) == 44 &&
+              offsetof(LakeWaterBlock, u_wind_dir) == 48 && offsetof(LakeWaterBlock, u_ripple_strength) == 56 &&
+              offsetof(LakeWaterBlock, u_time) == 60 && offsetof(LakeWaterBlock, u_fresnel_exact) == 64 &&
+              offsetof(LakeWaterBlock, u_sun_visible) == 68 && sizeof(LakeWaterBlock) == 80);
+
 // Every member of a block with its offset and type, in declaration order
 // (padding left out): what the layout test compares with the driver's view.
 std::vector<Std140Member> std140_members(const ScenePassBlock*);
 std::vector<Std140Member> std140_members(const OceanFrameBlock*);
+std::vector<Std140Member> std140_members(const LakeWaterBlock*);
 
 }  // namespace marea::gl::detail

@@ -45,6 +45,49 @@ TEST(LakeConstants, RadiometryFollowsItsDefinitions) {
   expect_near(r.extinction_per_m, glm::dvec3(0.45 + 0.5, 0.056 + 0.5, 0.0145 + 0.5), 1e-6);
 }
 
+TEST(LakeConstants, WaterAndPassBlocksCarryTheDrawParameters) {
+  gl::LakeDrawParams p;
+  p.view_proj = glm::mat4(2.0f);
+  p.eye = {1, 2, 3};
+  p.water_level_m = 0.5f;
+  p.ior = 1.4f;
+  p.exact_fresnel = true;
+  p.ripple_strength = 0.25f;
+  p.wind_dir = {0, 1};
+  p.time_s = 7200.0 + 3.0;
+  p.heightmap_rect = {1, 2, 3, 4};
+  p.extinction_per_m = {0.5f, 0.25f, 0.125f};
+  p.water_radiance = {7, 8, 9};
+  p.sun_dir = {0, 0.6f, 0.8f};
+  p.sun_irradiance = {40, 41, 42};
+  p.sun_glint = false;
+  const gl::detail::LakeWaterBlock w = gl::detail::lake_water_block(p);
+  EXPECT_EQ(w.u_water_level, 0.5f);
+  EXPECT_EQ(w.u_ior, 1.4f);
+  EXPECT_EQ(w.u_fresnel_exact, 1);
+  EXPECT_EQ(w.u_ripple_strength, 0.25f);
+  EXPECT_EQ(w.u_wind_dir, glm::vec2(0, 1));
+  EXPECT_FLOAT_EQ(w.u_time, 3.0f) << "time wraps at an hour";
+  EXPECT_EQ(w.u_heightmap_rect, glm::vec4(1, 2, 3, 4));
+  EXPECT_EQ(w.u_extinction, p.extinction_per_m);
+  EXPECT_EQ(w.u_water_radiance, p.water_radiance);
+  EXPECT_EQ(w.u_sun_visible, 0.0f);
+  const gl::detail::ScenePassBlock pass = gl::detail::lake_surface_pass_block(p);
+  EXPECT_EQ(pass.u_view_proj, p.view_proj);
+  EXPECT_EQ(pass.u_eye, p.eye);
+  EXPECT_EQ(pass.u_sun_dir, p.sun_dir);
+  EXPECT_EQ(pass.u_sun_irradiance, p.sun_irradiance);
+  EXPECT_EQ(pass.u_clip_plane, glm::vec4(0, 0, 0, 1)) << "the water keeps everything";
+  gl::ScenePass sp;
+  sp.clip_plane = {0, -1, 0, 0.25f};
+  sp.visibility_m = 1234;
+  sp.sky_ambient_lod = 3;
+  const gl::detail::ScenePassBlock b = gl::detail::scene_pass_block(sp);
+  EXPECT_EQ(b.u_clip_plane, sp.clip_plane);
+  EXPECT_EQ(b.u_visibility_m, 1234.0f);
+  EXPECT_EQ(b.u_sky_ambient_lod, 3.0f);
+}
+
 TEST(OceanConstants, CloudDeckMovesTheLightFromTheSunToTheSky) {
   const PreethamSky m = sky(40);
   const glm::dvec3 overcast(3.0, 3.1, 3.3);

@@ -130,8 +130,8 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
   glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
   glTextureStorage2D(cube, 1, GL_RGBA8, 4, 4);
   glCreateSamplers(1, &sampler);
-  // The engine's own uniform buffers, on marea's binding points (8: a
-  // range, 9: the whole buffer) and on the generic binding.
+  // The engine's own uniform buffers, on marea's binding points (8 and 10:
+  // ranges, 9: the whole buffer) and on the generic binding.
   GLuint ubo[3] = {};
   glCreateBuffers(3, ubo);
   for (GLuint b : ubo) glNamedBufferStorage(b, 1024, nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -170,6 +170,7 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
       glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &ubo_align);
       glBindBufferRange(GL_UNIFORM_BUFFER, 8, ubo[0], ubo_align, 512);
       glBindBufferBase(GL_UNIFORM_BUFFER, 9, ubo[1]);
+      glBindBufferRange(GL_UNIFORM_BUFFER, 10, ubo[2], 0, 256);
       glBindBufferBase(GL_UNIFORM_BUFFER, 3, ubo[1]);
       glBindBuffer(GL_UNIFORM_BUFFER, ubo[2]);
       const GlStateSnapshot before = snapshot_gl_state();
@@ -192,7 +193,7 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
       glDepthMask(GL_TRUE);
       glClearDepth(1.0);
       glBindSampler(1, 0);
-      for (GLuint b : {3u, 8u, 9u}) glBindBufferBase(GL_UNIFORM_BUFFER, b, 0);
+      for (GLuint b : {3u, 8u, 9u, 10u}) glBindBufferBase(GL_UNIFORM_BUFFER, b, 0);
       glBindBuffer(GL_UNIFORM_BUFFER, 0);
       glActiveTexture(GL_TEXTURE0);
       glUseProgram(0);

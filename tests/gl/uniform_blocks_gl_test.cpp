@@ -27,6 +27,7 @@ GLenum gl_type(Std140Type t) {
   switch (t) {
     case Std140Type::float_: return GL_FLOAT;
     case Std140Type::int_: return GL_INT;
+    case Std140Type::vec2: return GL_FLOAT_VEC2;
     case Std140Type::vec3: return GL_FLOAT_VEC3;
     case Std140Type::vec4: return GL_FLOAT_VEC4;
     case Std140Type::mat4: return GL_FLOAT_MAT4;
@@ -47,7 +48,10 @@ std::vector<BlockSpec> blocks() {
            gl::detail::std140_members(static_cast<const gl::detail::ScenePassBlock*>(nullptr)), "common/scene.glsl"},
           {"OceanFrame", gl::detail::kOceanFrameBinding, sizeof(gl::detail::OceanFrameBlock),
            gl::detail::std140_members(static_cast<const gl::detail::OceanFrameBlock*>(nullptr)),
-           "ocean/ocean_frame.glsl"}};
+           "ocean/ocean_frame.glsl"},
+          {"LakeWater", gl::detail::kLakeWaterBinding, sizeof(gl::detail::LakeWaterBlock),
+           gl::detail::std140_members(static_cast<const gl::detail::LakeWaterBlock*>(nullptr)),
+           "lake/lake_water.glsl"}};
 }
 
 struct Active {
@@ -96,6 +100,9 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
        {"ScenePass", "OceanFrame"}},
       {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass"}},
       {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass"}},
+      {"lake", {"lake/lake.vert", "lake/lake.frag"}, {gl::DynamicCubemap::module_path()}, {"ScenePass", "LakeWater"}},
+      {"lake", {"lake/lake.vert", "lake/lake.frag"}, {gl::StaticEnvironment::module_path()},
+       {"ScenePass", "LakeWater"}},
   };
   size_t checked = 0, expected = 0;
   for (const Case& c : cases) {

@@ -77,8 +77,10 @@ class LakeSurface {
 
   // Draws the water with depth testing (LESS, GREATER reversed) and depth
   // writes into the bound framebuffer. Sets depth test and func, the
-  // program, texture units 0.. and the vertex array (unbound after) without
-  // restoring them; LakeRenderer::render() restores all.
+  // program, texture units 0.., the vertex array (unbound after) and
+  // uniform buffer bindings 8 and 10 (the ScenePass and LakeWater blocks;
+  // and the generic GL_UNIFORM_BUFFER binding) without restoring them;
+  // LakeRenderer::render() restores all.
   // Links the program with params.reflection's fragment module (built the
   // first time a module is seen, then kept) and binds the technique to
   // texture units 7.. (the terrain height map is unit 0, the layers 1..4,

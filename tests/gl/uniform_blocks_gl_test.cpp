@@ -7,6 +7,9 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -167,6 +170,46 @@ TEST_F(UniformBlocksGLTest, EachBlockIsDeclaredInOneEmbeddedFile) {
         EXPECT_NE(e.text.find(binding), std::string_view::npos) << "expected: " << binding;
       }
   }
+}
+
+// Hot reload through a block's include: an edit of the block file in an
+// override directory rebuilds the program that includes it; a broken edit
+// keeps the last good program and names the block file and line.
+TEST_F(UniformBlocksGLTest, HotReloadSeesAnEditedBlockFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(MAREA_TEST_OUTPUT_DIR) / "uniform_blocks_gl_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "ocean");
+  const fs::path file = dir / "ocean" / "ocean_frame.glsl";
+  std::string text;
+  for (const auto& e : gl::detail::embedded_shaders())
+    if (e.path == "ocean/ocean_frame.glsl") text = std::string(e.text);
+  ASSERT_FALSE(text.empty());
+  auto write = [&](const std::string& t, int bump_s) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << t;
+    fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(bump_s));
+  };
+  write(text, 0);
+  gl::ShaderLibrary lib(logger());
+  lib.set_override_dir(dir);
+  gl::Program p = gl::Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}},
+                                     {gl::StaticEnvironment::module_path()}, lib, logger());
+  ASSERT_TRUE(p.ok()) << captured.dump();
+  EXPECT_FALSE(p.reload_if_changed());
+  write("// edited\n" + text, 2);
+  EXPECT_TRUE(p.reload_if_changed()) << captured.dump();
+  EXPECT_TRUE(p.ok());
+  EXPECT_NE(glGetUniformBlockIndex(p.id(), "OceanFrame"), GL_INVALID_INDEX);
+  // A member without its type: the build fails, the last good program stays.
+  std::string broken = text;
+  broken.replace(broken.find("float u_hs;"), 11, "u_hs;");
+  write(broken, 4);
+  EXPECT_FALSE(p.reload_if_changed());
+  EXPECT_TRUE(p.ok()) << "the last good program keeps running";
+  ASSERT_TRUE(p.last_error().has_value());
+  EXPECT_NE(p.last_error()->message.find("ocean/ocean_frame.glsl:"), std::string::npos) << p.last_error()->message;
+  captured.entries.clear();  // the reload failure was logged on purpose
+  MAREA_VERIFY_NO_GL_ERROR();
 }
 
 }  // namespace

@@ -35,8 +35,8 @@ std::optional<glm::ivec4> frame_viewport(const char* scene, const FrameView& vie
                                          const Logger& log) {
   const glm::ivec4 vp = resolve_viewport(target.viewport);
   if (vp.z < 1 || vp.w < 1) {
-    log.error(std::string(scene) + ".bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" +
-                                                        std::to_string(vp.w) + " is empty; nothing drawn");
+    log.error(std::string(scene) + ".bad_viewport",
+              "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) + " is empty; nothing drawn");
     return std::nullopt;
   }
   if (std::string why; !valid_view(view, why)) {
@@ -49,8 +49,8 @@ std::optional<glm::ivec4> frame_viewport(const char* scene, const FrameView& vie
 FrameTarget resolve_target(const FrameTarget& target, float& aspect) {
   FrameTarget t = target;
   t.viewport = resolve_viewport(target.viewport);
-  aspect = t.viewport.w > 0 && t.viewport.z > 0 ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
-                                                : 1.0f;
+  aspect =
+      t.viewport.w > 0 && t.viewport.z > 0 ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w) : 1.0f;
   return t;
 }
 

@@ -37,13 +37,13 @@ float visibility_from_turbidity(float turbidity);
 // ---- The lake ----
 
 struct LakeRadiometry {
-  float exposure = 0;                 // settings.exposure * kLakeBaseExposure
-  glm::vec3 sun_dir{0, 1, 0};         // unit, toward the sun
-  glm::vec3 sun_irradiance{0};        // klux, at normal incidence
-  float visibility_m = 0;             // haze of terrain and objects
-  float sky_ambient_lod = 0;          // the sky cube map's mip for ambient light
-  glm::vec3 water_radiance{0};        // in-scattered radiance of the water body, kcd/m^2
-  glm::vec3 extinction_per_m{0};      // absorption of pure water plus 1 / clarity
+  float exposure = 0;             // settings.exposure * kLakeBaseExposure
+  glm::vec3 sun_dir{0, 1, 0};     // unit, toward the sun
+  glm::vec3 sun_irradiance{0};    // klux, at normal incidence
+  float visibility_m = 0;         // haze of terrain and objects
+  float sky_ambient_lod = 0;      // the sky cube map's mip for ambient light
+  glm::vec3 water_radiance{0};    // in-scattered radiance of the water body, kcd/m^2
+  glm::vec3 extinction_per_m{0};  // absorption of pure water plus 1 / clarity
 };
 
 // `st` clamped (settings_clamp.hpp); `sky_mip_levels` of the sky cube map.
@@ -62,11 +62,11 @@ LakeWaterBlock lake_water_block(const LakeDrawParams& p);
 
 // What the ocean's constants need of one cascade of the simulation.
 struct CascadeStats {
-  double patch_m = 1;             // L_c
-  bool has_band = false;          // the CPU core's band is known (else the patch's own: 2 pi / L .. pi n / L)
-  double k_min_rad_per_m = 0;     // the band, when has_band
+  double patch_m = 1;          // L_c
+  bool has_band = false;       // the CPU core's band is known (else the patch's own: 2 pi / L .. pi n / L)
+  double k_min_rad_per_m = 0;  // the band, when has_band
   double k_max_rad_per_m = 0;
-  double slope_variance = 0;      // mean-square slope of the band (both axes)
+  double slope_variance = 0;  // mean-square slope of the band (both axes)
   double height_variance_m2 = 0;
 };
 
@@ -77,12 +77,12 @@ struct OceanSimStats {
 };
 
 struct OceanRadiometry {
-  glm::dvec3 sun_dir{0, 1, 0};   // unit, toward the sun
-  glm::dvec3 e_sun{0};           // direct sun through the cloud deck, at normal incidence
-  glm::dvec3 e_sky{0};           // sky on a horizontal surface (clear and overcast parts)
-  glm::dvec3 e_down{0};          // downwelling on a horizontal surface, E_sun cos(z) + E_sky
-  float exposure = 0;            // settings.exposure * kOceanBaseExposure
-  bool sun_disc = true;          // the disc is drawn (less than half overcast)
+  glm::dvec3 sun_dir{0, 1, 0};  // unit, toward the sun
+  glm::dvec3 e_sun{0};          // direct sun through the cloud deck, at normal incidence
+  glm::dvec3 e_sky{0};          // sky on a horizontal surface (clear and overcast parts)
+  glm::dvec3 e_down{0};         // downwelling on a horizontal surface, E_sun cos(z) + E_sky
+  float exposure = 0;           // settings.exposure * kOceanBaseExposure
+  bool sun_disc = true;         // the disc is drawn (less than half overcast)
 };
 
 // `overcast_irradiance`: the fully overcast sky's horizontal irradiance (OceanSky).
@@ -90,10 +90,10 @@ OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSk
                                  const glm::dvec3& overcast_irradiance);
 
 struct OceanFrameConstants {
-  OceanFrameBlock frame;        // binding kOceanFrameBinding
-  ScenePassBlock pass;          // binding kScenePassBinding (view_proj absolute, no clip plane)
-  double resolved_mss = 0;      // sum of the cascades' slope variance
-  double sub_cascade_mss = 0;   // Cox & Munk's mean-square slope not held by the cascades
+  OceanFrameBlock frame;       // binding kOceanFrameBinding
+  ScenePassBlock pass;         // binding kScenePassBinding (view_proj absolute, no clip plane)
+  double resolved_mss = 0;     // sum of the cascades' slope variance
+  double sub_cascade_mss = 0;  // Cox & Munk's mean-square slope not held by the cascades
 };
 
 // The ocean's sky cube map (ambient light reads a low mip of it; the

@@ -31,7 +31,6 @@ FrameTarget resolve_target(const FrameTarget& target, float& aspect);
 // `vp`, the caller's scissor, clip control with the caller's origin and the
 // view's depth range, the clear `target.clear` asks for (inside vp), depth
 // writes on.
-void begin_main_pass(const GlStateScope& scope, const glm::ivec4& vp, const FrameTarget& target,
-                     const FrameView& view);
+void begin_main_pass(const GlStateScope& scope, const glm::ivec4& vp, const FrameTarget& target, const FrameView& view);
 
 }  // namespace marea::gl::detail

@@ -192,8 +192,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                                               .turbidity = st.turbidity,
                                               .ground_albedo = 0.2});
   stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, preetham_updated) || preetham_updated;
-  const detail::OceanRadiometry light =
-      detail::ocean_radiometry(st, s.sky.model(), s.ocean_sky.overcast_irradiance());
+  const detail::OceanRadiometry light = detail::ocean_radiometry(st, s.sky.model(), s.ocean_sky.overcast_irradiance());
 
   // Reflection: the ocean sees only the technique. Built in: the sky as it
   // is, or with a scene hook a mirrored-eye capture of the sky and the
@@ -272,10 +271,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // ScenePass blocks; the samplers, the output mode and the per-level
   // values stay uniforms.
   const SurfaceCascades sim = surface.cascades();
-  const detail::OceanFrameConstants k =
-      detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
-                                    {.mip_levels = s.ocean_sky.mip_levels()},
-                                    time_s);
+  const detail::OceanFrameConstants k = detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
+                                                                      {.mip_levels = s.ocean_sky.mip_levels()}, time_s);
   stats.resolved_mss = k.resolved_mss;
   stats.sub_cascade_mss = k.sub_cascade_mss;
   s.frame_block.upload(k.frame);

@@ -5,8 +5,8 @@
 
 #include <cstddef>
 
-#include "gl_state.hpp"
 #include "frame_constants.hpp"
+#include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "scene_meshes.hpp"
 #include "uniform_buffer.hpp"

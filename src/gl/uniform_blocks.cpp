@@ -3,7 +3,8 @@
 
 namespace marea::gl::detail {
 
-#define MAREA_STD140(T, member, type) Std140Member{#member, offsetof(T, member), Std140Type::type}
+#define MAREA_STD140(T, member, type) \
+  Std140Member { #member, offsetof(T, member), Std140Type::type }
 
 std::vector<Std140Member> std140_members(const ScenePassBlock*) {
   using T = ScenePassBlock;
@@ -15,17 +16,26 @@ std::vector<Std140Member> std140_members(const ScenePassBlock*) {
 
 std::vector<Std140Member> std140_members(const OceanFrameBlock*) {
   using T = OceanFrameBlock;
-  std::vector<Std140Member> m = {
-      MAREA_STD140(T, u_view_proj_rel, mat4),  MAREA_STD140(T, u_sky_irradiance, vec3),
-      MAREA_STD140(T, u_sub_mss, float_),      MAREA_STD140(T, u_body_radiance, vec3),
-      MAREA_STD140(T, u_hs, float_),           MAREA_STD140(T, u_absorption, vec3),
-      MAREA_STD140(T, u_ior, float_),          MAREA_STD140(T, u_half2, float_),
-      MAREA_STD140(T, u_skirt_scale, float_),  MAREA_STD140(T, u_resolution, float_),
-      MAREA_STD140(T, u_max_lod, float_),      MAREA_STD140(T, u_cascades, int_),
-      MAREA_STD140(T, u_fresnel_exact, int_),  MAREA_STD140(T, u_flags, int_),
-      MAREA_STD140(T, u_time, float_),         MAREA_STD140(T, u_subsurface, float_),
-      MAREA_STD140(T, u_foam_intensity, float_), MAREA_STD140(T, u_foam_albedo, float_),
-      MAREA_STD140(T, u_foam_threshold, float_), MAREA_STD140(T, u_foam_softness, float_)};
+  std::vector<Std140Member> m = {MAREA_STD140(T, u_view_proj_rel, mat4),
+                                 MAREA_STD140(T, u_sky_irradiance, vec3),
+                                 MAREA_STD140(T, u_sub_mss, float_),
+                                 MAREA_STD140(T, u_body_radiance, vec3),
+                                 MAREA_STD140(T, u_hs, float_),
+                                 MAREA_STD140(T, u_absorption, vec3),
+                                 MAREA_STD140(T, u_ior, float_),
+                                 MAREA_STD140(T, u_half2, float_),
+                                 MAREA_STD140(T, u_skirt_scale, float_),
+                                 MAREA_STD140(T, u_resolution, float_),
+                                 MAREA_STD140(T, u_max_lod, float_),
+                                 MAREA_STD140(T, u_cascades, int_),
+                                 MAREA_STD140(T, u_fresnel_exact, int_),
+                                 MAREA_STD140(T, u_flags, int_),
+                                 MAREA_STD140(T, u_time, float_),
+                                 MAREA_STD140(T, u_subsurface, float_),
+                                 MAREA_STD140(T, u_foam_intensity, float_),
+                                 MAREA_STD140(T, u_foam_albedo, float_),
+                                 MAREA_STD140(T, u_foam_threshold, float_),
+                                 MAREA_STD140(T, u_foam_softness, float_)};
   using C = OceanCascadeStd140;
   const Std140Member fields[] = {MAREA_STD140(C, inv_patch, float_), MAREA_STD140(C, texel_m, float_),
                                  MAREA_STD140(C, longest_m, float_), MAREA_STD140(C, slope_var, float_),
@@ -39,11 +49,16 @@ std::vector<Std140Member> std140_members(const OceanFrameBlock*) {
 
 std::vector<Std140Member> std140_members(const LakeWaterBlock*) {
   using T = LakeWaterBlock;
-  return {MAREA_STD140(T, u_heightmap_rect, vec4),    MAREA_STD140(T, u_extinction, vec3),
-          MAREA_STD140(T, u_water_level, float_),     MAREA_STD140(T, u_water_radiance, vec3),
-          MAREA_STD140(T, u_ior, float_),             MAREA_STD140(T, u_wind_dir, vec2),
-          MAREA_STD140(T, u_ripple_strength, float_), MAREA_STD140(T, u_time, float_),
-          MAREA_STD140(T, u_fresnel_exact, int_),     MAREA_STD140(T, u_sun_visible, float_)};
+  return {MAREA_STD140(T, u_heightmap_rect, vec4),
+          MAREA_STD140(T, u_extinction, vec3),
+          MAREA_STD140(T, u_water_level, float_),
+          MAREA_STD140(T, u_water_radiance, vec3),
+          MAREA_STD140(T, u_ior, float_),
+          MAREA_STD140(T, u_wind_dir, vec2),
+          MAREA_STD140(T, u_ripple_strength, float_),
+          MAREA_STD140(T, u_time, float_),
+          MAREA_STD140(T, u_fresnel_exact, int_),
+          MAREA_STD140(T, u_sun_visible, float_)};
 }
 
 #undef MAREA_STD140

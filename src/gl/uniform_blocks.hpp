@@ -49,13 +49,13 @@ struct Std140Member {
 // transform, the clip plane of reflection/refraction captures, the eye,
 // and the sun and sky light (common/lighting.glsl).
 struct ScenePassBlock {
-  glm::mat4 u_view_proj{1.0f};                      // world -> clip
-  glm::vec4 u_clip_plane{0.0f, 0.0f, 0.0f, 1.0f};   // kept where dot(plane, (p, 1)) >= 0
-  glm::vec3 u_eye{0.0f};                            // camera or capture point, world m
-  float u_sky_ambient_lod = 5.0f;                   // mip of u_sky sampled for ambient light
-  glm::vec3 u_sun_dir{0.0f, 1.0f, 0.0f};            // unit, toward the sun
-  float u_visibility_m = 25000.0f;                  // meteorological visibility (Koschmieder haze)
-  glm::vec3 u_sun_irradiance{0.0f};                 // klux, linear sRGB, at normal incidence
+  glm::mat4 u_view_proj{1.0f};                     // world -> clip
+  glm::vec4 u_clip_plane{0.0f, 0.0f, 0.0f, 1.0f};  // kept where dot(plane, (p, 1)) >= 0
+  glm::vec3 u_eye{0.0f};                           // camera or capture point, world m
+  float u_sky_ambient_lod = 5.0f;                  // mip of u_sky sampled for ambient light
+  glm::vec3 u_sun_dir{0.0f, 1.0f, 0.0f};           // unit, toward the sun
+  float u_visibility_m = 25000.0f;                 // meteorological visibility (Koschmieder haze)
+  glm::vec3 u_sun_irradiance{0.0f};                // klux, linear sRGB, at normal incidence
   float pad0 = 0.0f;
 };
 
@@ -72,25 +72,25 @@ struct alignas(16) OceanCascadeStd140 {
 
 // The ocean program's per-frame constants (shaders/ocean/*).
 struct OceanFrameBlock {
-  glm::mat4 u_view_proj_rel{1.0f};  // projection * view with the camera at the origin
+  glm::mat4 u_view_proj_rel{1.0f};   // projection * view with the camera at the origin
   glm::vec3 u_sky_irradiance{0.0f};  // klux, on a horizontal surface
   float u_sub_mss = 0.0f;            // Cox & Munk slope variance below the finest cascade
   glm::vec3 u_body_radiance{0.0f};   // water-leaving radiance of the body, Rrs E_d, kcd/m^2
   float u_hs = 1.0f;                 // significant wave height of the cascades, m
   glm::vec3 u_absorption{0.0f};      // 1/m
   float u_ior = 1.333f;
-  float u_half2 = 0.0f;              // 2M: lattice coordinate of a level's centre
-  float u_skirt_scale = 1.0f;        // the skirt's far ring, in lattice half-extents
-  float u_resolution = 256.0f;       // n texels per cascade side
-  float u_max_lod = 8.0f;            // log2(n), the last mip
-  int u_cascades = 0;                // layers in use, 0 = flat sea
-  int u_fresnel_exact = 0;           // 0 Schlick, 1 exact
-  int u_flags = 255;                 // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
-  float u_time = 0.0f;               // s, modulo an hour
-  float u_subsurface = 1.0f;         // strength of the light through crests
+  float u_half2 = 0.0f;         // 2M: lattice coordinate of a level's centre
+  float u_skirt_scale = 1.0f;   // the skirt's far ring, in lattice half-extents
+  float u_resolution = 256.0f;  // n texels per cascade side
+  float u_max_lod = 8.0f;       // log2(n), the last mip
+  int u_cascades = 0;           // layers in use, 0 = flat sea
+  int u_fresnel_exact = 0;      // 0 Schlick, 1 exact
+  int u_flags = 255;            // 1 sun, 2 sky, 4 body, 8 subsurface, 16 foam, 32 haze, 64 pixel normals, 128 roughness
+  float u_time = 0.0f;          // s, modulo an hour
+  float u_subsurface = 1.0f;    // strength of the light through crests
   float u_foam_intensity = 1.0f;
   float u_foam_albedo = 0.75f;
-  float u_foam_threshold = 0.62f;    // summed Jacobian below which crests break
+  float u_foam_threshold = 0.62f;  // summed Jacobian below which crests break
   float u_foam_softness = 0.25f;
   float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;  // u_cascade starts on a 16-byte boundary
   OceanCascadeStd140 u_cascade[kMaxCascades];

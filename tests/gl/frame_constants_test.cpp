@@ -17,8 +17,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 PreethamSky sky(float elevation = 30, float turbidity = 2.5f) {
-  return PreethamSky({.sun_elevation_deg = elevation, .sun_azimuth_deg = 120, .turbidity = turbidity,
-                      .ground_albedo = 0.2});
+  return PreethamSky(
+      {.sun_elevation_deg = elevation, .sun_azimuth_deg = 120, .turbidity = turbidity, .ground_albedo = 0.2});
 }
 
 void expect_near(const glm::vec3& a, const glm::dvec3& b, double rel) {
@@ -122,8 +122,7 @@ gl::detail::OceanFrameConstants constants(const gl::detail::OceanSimStats& sim, 
   v.view = glm::lookAt(v.eye, v.eye + glm::vec3(0.3f, -0.1f, -1.0f), glm::vec3(0, 1, 0));
   v.projection = perspective(glm::radians(55.0f), 1.5f, 0.1f, kInfiniteFar, {});
   const gl::detail::OceanRadiometry light = gl::detail::ocean_radiometry(st, sky(), glm::dvec3(0));
-  return gl::detail::ocean_frame_constants(st, v, light, sim, OceanMeshDesc{}, {.mip_levels = 8},
-                                           time_s);
+  return gl::detail::ocean_frame_constants(st, v, light, sim, OceanMeshDesc{}, {.mip_levels = 8}, time_s);
 }
 
 TEST(OceanConstants, BandConstantsOfEachCascade) {
@@ -131,8 +130,12 @@ TEST(OceanConstants, BandConstantsOfEachCascade) {
   sim.resolution = 256;
   sim.wind_speed_mps = 10;
   // A cascade with the CPU core's band, one without (its patch's own band).
-  sim.cascades.push_back({.patch_m = 500, .has_band = true, .k_min_rad_per_m = 0.05, .k_max_rad_per_m = 0.9,
-                          .slope_variance = 0.01, .height_variance_m2 = 0.3});
+  sim.cascades.push_back({.patch_m = 500,
+                          .has_band = true,
+                          .k_min_rad_per_m = 0.05,
+                          .k_max_rad_per_m = 0.9,
+                          .slope_variance = 0.01,
+                          .height_variance_m2 = 0.3});
   sim.cascades.push_back({.patch_m = 50, .has_band = false, .slope_variance = 0.004, .height_variance_m2 = 0.01});
   const gl::detail::OceanFrameConstants k = constants(sim);
   const gl::detail::OceanFrameBlock& f = k.frame;
@@ -203,10 +206,10 @@ TEST(OceanConstants, SettingsReachTheirMembers) {
   EXPECT_FLOAT_EQ(constants({}, st).pass.u_visibility_m, 5000.0f);
   // Each toggle is one bit.
   bool gl::OceanRenderSettings::*toggles[] = {
-      &gl::OceanRenderSettings::sun_specular,       &gl::OceanRenderSettings::sky_reflection,
-      &gl::OceanRenderSettings::body_colour,        &gl::OceanRenderSettings::subsurface_scattering,
-      &gl::OceanRenderSettings::foam,               &gl::OceanRenderSettings::aerial_perspective,
-      &gl::OceanRenderSettings::pixel_normals,      &gl::OceanRenderSettings::unresolved_roughness};
+      &gl::OceanRenderSettings::sun_specular,  &gl::OceanRenderSettings::sky_reflection,
+      &gl::OceanRenderSettings::body_colour,   &gl::OceanRenderSettings::subsurface_scattering,
+      &gl::OceanRenderSettings::foam,          &gl::OceanRenderSettings::aerial_perspective,
+      &gl::OceanRenderSettings::pixel_normals, &gl::OceanRenderSettings::unresolved_roughness};
   for (int bit = 0; bit < 8; ++bit) {
     gl::OceanRenderSettings off;
     off.*toggles[bit] = false;

@@ -28,12 +28,18 @@ using gl::detail::Std140Type;
 
 GLenum gl_type(Std140Type t) {
   switch (t) {
-    case Std140Type::float_: return GL_FLOAT;
-    case Std140Type::int_: return GL_INT;
-    case Std140Type::vec2: return GL_FLOAT_VEC2;
-    case Std140Type::vec3: return GL_FLOAT_VEC3;
-    case Std140Type::vec4: return GL_FLOAT_VEC4;
-    case Std140Type::mat4: return GL_FLOAT_MAT4;
+    case Std140Type::float_:
+      return GL_FLOAT;
+    case Std140Type::int_:
+      return GL_INT;
+    case Std140Type::vec2:
+      return GL_FLOAT_VEC2;
+    case Std140Type::vec3:
+      return GL_FLOAT_VEC3;
+    case Std140Type::vec4:
+      return GL_FLOAT_VEC4;
+    case Std140Type::mat4:
+      return GL_FLOAT_MAT4;
   }
   return 0;
 }
@@ -47,14 +53,13 @@ struct BlockSpec {
 };
 
 std::vector<BlockSpec> blocks() {
-  return {{"ScenePass", gl::detail::kScenePassBinding, sizeof(gl::detail::ScenePassBlock),
-           gl::detail::std140_members(static_cast<const gl::detail::ScenePassBlock*>(nullptr)), "common/scene.glsl"},
-          {"OceanFrame", gl::detail::kOceanFrameBinding, sizeof(gl::detail::OceanFrameBlock),
-           gl::detail::std140_members(static_cast<const gl::detail::OceanFrameBlock*>(nullptr)),
-           "ocean/ocean_frame.glsl"},
-          {"LakeWater", gl::detail::kLakeWaterBinding, sizeof(gl::detail::LakeWaterBlock),
-           gl::detail::std140_members(static_cast<const gl::detail::LakeWaterBlock*>(nullptr)),
-           "lake/lake_water.glsl"}};
+  return {
+      {"ScenePass", gl::detail::kScenePassBinding, sizeof(gl::detail::ScenePassBlock),
+       gl::detail::std140_members(static_cast<const gl::detail::ScenePassBlock*>(nullptr)), "common/scene.glsl"},
+      {"OceanFrame", gl::detail::kOceanFrameBinding, sizeof(gl::detail::OceanFrameBlock),
+       gl::detail::std140_members(static_cast<const gl::detail::OceanFrameBlock*>(nullptr)), "ocean/ocean_frame.glsl"},
+      {"LakeWater", gl::detail::kLakeWaterBinding, sizeof(gl::detail::LakeWaterBlock),
+       gl::detail::std140_members(static_cast<const gl::detail::LakeWaterBlock*>(nullptr)), "lake/lake_water.glsl"}};
 }
 
 struct Active {
@@ -97,14 +102,20 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
     std::vector<const char*> uses;
   };
   const std::vector<Case> cases = {
-      {"ocean", {"ocean/ocean.vert", "ocean/ocean.frag"}, {gl::StaticEnvironment::module_path()},
+      {"ocean",
+       {"ocean/ocean.vert", "ocean/ocean.frag"},
+       {gl::StaticEnvironment::module_path()},
        {"ScenePass", "OceanFrame"}},
-      {"ocean", {"ocean/ocean.vert", "ocean/ocean.frag"}, {gl::DynamicCubemap::module_path()},
+      {"ocean",
+       {"ocean/ocean.vert", "ocean/ocean.frag"},
+       {gl::DynamicCubemap::module_path()},
        {"ScenePass", "OceanFrame"}},
       {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass"}},
       {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass"}},
       {"lake", {"lake/lake.vert", "lake/lake.frag"}, {gl::DynamicCubemap::module_path()}, {"ScenePass", "LakeWater"}},
-      {"lake", {"lake/lake.vert", "lake/lake.frag"}, {gl::StaticEnvironment::module_path()},
+      {"lake",
+       {"lake/lake.vert", "lake/lake.frag"},
+       {gl::StaticEnvironment::module_path()},
        {"ScenePass", "LakeWater"}},
   };
   size_t checked = 0, expected = 0;
@@ -192,8 +203,9 @@ TEST_F(UniformBlocksGLTest, HotReloadSeesAnEditedBlockFile) {
   write(text, 0);
   gl::ShaderLibrary lib(logger());
   lib.set_override_dir(dir);
-  gl::Program p = gl::Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}},
-                                     {gl::StaticEnvironment::module_path()}, lib, logger());
+  gl::Program p =
+      gl::Program::build({.name = "ocean", .stages = {"ocean/ocean.vert", "ocean/ocean.frag"}, .defines = {}},
+                         {gl::StaticEnvironment::module_path()}, lib, logger());
   ASSERT_TRUE(p.ok()) << captured.dump();
   EXPECT_FALSE(p.reload_if_changed());
   write("// edited\n" + text, 2);

@@ -3,36 +3,55 @@
 #include "marea/gl/ocean_renderer.hpp"
 
 #include <epoxy/gl.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 
+#include "frame_constants.hpp"
+#include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/ocean_mesh.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
-#include "marea/spectrum.hpp"
 #include "ocean_renderer_sky.hpp"
 #include "scene_refraction.hpp"
+#include "settings_clamp.hpp"
 #include "surface_layers.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 namespace {
 
-// Display value per kcd/m^2 at exposure 1 (as the lake scene's).
-constexpr float kBaseExposure = 0.08f;
 constexpr float kMinEyeHeight = 0.5f;  // m above the mean level
-constexpr double kPi = 3.14159265358979323846;
+
+// What the per-frame constants need of the surface's cascades
+// (frame_constants.hpp): those drawn (none without textures: a flat sea)
+// and their bands.
+detail::OceanSimStats simulation_stats(const SurfaceCascades& sim) {
+  detail::OceanSimStats st;
+  st.resolution = sim.resolution;
+  const bool have_textures = sim.displacement && sim.slope_foam;
+  const int cascades = have_textures ? std::min(static_cast<int>(sim.cascades.size()), detail::kMaxCascades) : 0;
+  for (int c = 0; c < cascades; ++c) {
+    const CascadeInfo& info = sim.cascades[static_cast<size_t>(c)];
+    detail::CascadeStats cs;
+    cs.patch_m = info.patch_size_m;
+    cs.has_band = info.k_max_rad_per_m > 0;  // (0, 0): the patch's own band
+    cs.k_min_rad_per_m = info.k_min_rad_per_m;
+    cs.k_max_rad_per_m = info.k_max_rad_per_m;
+    cs.slope_variance = info.slope_variance;
+    cs.height_variance_m2 = info.height_variance_m2;
+    st.cascades.push_back(cs);
+  }
+  st.wind_speed_mps = sim.wind_speed_mps;
+  return st;
+}
 
 }  // namespace
 
@@ -46,7 +65,7 @@ struct OceanRenderer::Impl {
   // One program per reflection module linked in (marea/gl/reflection.hpp).
   std::map<std::string, Program> programs;
   uint64_t frame = 0;
-  std::set<std::string> clamp_logged;
+  detail::ClampLogged clamp_logged;
   SceneHook hook;
   bool layers_logged = false;          // "surface.bad_layer" said once
   std::set<std::string> scene_logged;  // scene-texture problems said once
@@ -56,6 +75,8 @@ struct OceanRenderer::Impl {
   std::unique_ptr<DynamicCubemap> scene_reflection;
   std::shared_ptr<ReflectionTechnique> injected;
   const ReflectionTechnique* last_technique = nullptr;
+  detail::UniformBuffer<detail::OceanFrameBlock> frame_block{detail::kOceanFrameBinding};
+  detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
 
   Impl(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -83,20 +104,6 @@ struct OceanRenderer::Impl {
     }
     d.sky_face_size = std::clamp(d.sky_face_size, 16, 1024);
     return d;
-  }
-
-  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
-  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
-    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
-    if (c != v && clamp_logged.insert(field).second)
-      log.warning("ocean.setting_clamped", std::string("OceanRenderSettings::") + field + " = " + std::to_string(v) +
-                                               " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                               "; using " + std::to_string(c));
-    return c;
-  }
-  glm::vec3 clamp_setting(const char* field, glm::vec3 v, float lo, float hi, glm::vec3 def) {
-    for (int i = 0; i < 3; ++i) v[i] = clamp_setting(field, v[i], lo, hi, def[i]);
-    return v;
   }
 };
 
@@ -155,11 +162,8 @@ FrameView OceanRenderer::frame_view(const Camera& camera_in, float aspect, const
 
 OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSettings& settings,
                                       const SurfaceInputs& sim, double time_s, const FrameTarget& target) {
-  FrameTarget t = target;
-  t.viewport = detail::resolve_viewport(target.viewport);
-  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
-                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
-                           : 1.0f;
+  float aspect = 1.0f;
+  const FrameTarget t = detail::resolve_target(target, aspect);
   return render(frame_view(camera, aspect), settings, sim, time_s, t);
 }
 
@@ -169,38 +173,12 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   Impl& s = *impl_;
   OceanFrameStats stats;
   stats.frame = ++s.frame;
-  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
-  if (vp.z < 1 || vp.w < 1) {
-    s.log.error("ocean.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
-                                          " is empty; nothing drawn");
-    return stats;
-  }
-  if (std::string why; !detail::valid_view(view, why)) {
-    s.log.error("ocean.bad_view", "render(): " + why + "; nothing drawn");
-    return stats;
-  }
+  const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("ocean", view, target, s.log);
+  if (!frame_vp) return stats;
+  const glm::ivec4 vp = *frame_vp;
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
-  const OceanRenderSettings def;
-  OceanRenderSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
-  st.overcast = s.clamp_setting("overcast", in.overcast, 0, 1, def.overcast);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
-  // visibility 0 means "from turbidity"; a NaN falls back to that default.
-  if (in.visibility_m != 0.0f)
-    st.visibility_m = s.clamp_setting("visibility_m", in.visibility_m, 100, 1e6f, def.visibility_m);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
-  st.body_reflectance_per_sr =
-      s.clamp_setting("body_reflectance_per_sr", in.body_reflectance_per_sr, 0, 0.1f, def.body_reflectance_per_sr);
-  st.absorption_per_m = s.clamp_setting("absorption_per_m", in.absorption_per_m, 0, 10, def.absorption_per_m);
-  st.subsurface = s.clamp_setting("subsurface", in.subsurface, 0, 4, def.subsurface);
-  st.foam_intensity = s.clamp_setting("foam_intensity", in.foam_intensity, 0, 4, def.foam_intensity);
-  st.foam_albedo = s.clamp_setting("foam_albedo", in.foam_albedo, 0, 1, def.foam_albedo);
-  st.foam_jacobian_threshold =
-      s.clamp_setting("foam_jacobian_threshold", in.foam_jacobian_threshold, -1, 1, def.foam_jacobian_threshold);
-  st.foam_softness = s.clamp_setting("foam_softness", in.foam_softness, 0.01f, 2, def.foam_softness);
+  const OceanRenderSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
   if (!std::isfinite(time_s)) time_s = 0;
   const glm::vec3 eye = view.eye;
 
@@ -213,21 +191,13 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                                               .sun_azimuth_deg = st.sun_azimuth_deg,
                                               .turbidity = st.turbidity,
                                               .ground_albedo = 0.2});
-  const PreethamSky& model = s.sky.model();
   stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, preetham_updated) || preetham_updated;
-  const glm::dvec3 sun_dir = model.sun_direction();
-  const double clear = 1.0 - static_cast<double>(st.overcast);
-  // Light reaching the sea: the direct sun is cut by the cloud deck; the
-  // overcast sky's own light is what OceanSky put in the cube map.
-  const glm::dvec3 e_sun = model.sun_irradiance() * clear;
-  const glm::dvec3 e_sky = model.sky_irradiance() * clear + s.ocean_sky.overcast_irradiance() * (1.0 - clear);
-  const glm::dvec3 e_down = e_sun * std::max(sun_dir.y, 0.0) + e_sky;
+  const detail::OceanRadiometry light = detail::ocean_radiometry(st, s.sky.model(), s.ocean_sky.overcast_irradiance());
 
   // Reflection: the ocean sees only the technique. Built in: the sky as it
   // is, or with a scene hook a mirrored-eye capture of the sky and the
   // caller's scene above the water (exact for a flat sea; its mips blur it
   // as the sky's do), every frame.
-  const float exposure = st.exposure * kBaseExposure;
   ReflectionTechnique* technique = &s.sky_reflection;
   s.sky_reflection.set(s.ocean_sky.cubemap(), 1.0f, s.ocean_sky.face_size(), s.ocean_sky.mip_levels());
   if (s.injected) {
@@ -249,14 +219,14 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     ctx.viewport = vp;
     ctx.water_level_m = 0.0f;
     ctx.frame = s.frame;
-    ctx.exposure = exposure;
+    ctx.exposure = light.exposure;
     ctx.draw_scene = [&](const ScenePassRequest& request) {
       s.sky.draw(request.view, request.projection,
                  {.environment = s.ocean_sky.cubemap(),
                   .environment_scale = 1.0f,
                   .sun_disc = false,
                   .display = false,
-                  .exposure = exposure});
+                  .exposure = light.exposure});
       if (s.hook) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -274,20 +244,16 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass (the sky captures above restored the binding); clear only if asked.
-  glViewport(vp.x, vp.y, vp.z, vp.w);
-  keep.begin_main_pass(view.depth);
-  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
+  detail::begin_main_pass(keep, vp, target, view);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // rough reflections read low mips across face edges
-  glDepthMask(GL_TRUE);
-  const glm::mat4& proj = view.projection;
   if (st.draw_sky)
-    s.sky.draw(view.view, proj,
+    s.sky.draw(view.view, view.projection,
                {.environment = s.ocean_sky.cubemap(),
                 .environment_scale = 1.0f,
-                .sun_disc = st.overcast < 0.5f,
+                .sun_disc = light.sun_disc,
                 .display = true,
                 .output = target.output,
-                .exposure = exposure,
+                .exposure = light.exposure,
                 .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
 
@@ -301,52 +267,23 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   stats.finest_cell_m = layout.levels.front().cell_m;
   stats.outer_extent_m = layout.outer_half_extent_m;
 
-  // Per-frame uniforms.
+  // Per-frame constants (frame_constants.hpp) into the OceanFrame and
+  // ScenePass blocks; the samplers, the output mode and the per-level
+  // values stay uniforms.
+  const SurfaceCascades sim = surface.cascades();
+  const detail::OceanFrameConstants k = detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
+                                                                      {.mip_levels = s.ocean_sky.mip_levels()}, time_s);
+  stats.resolved_mss = k.resolved_mss;
+  stats.sub_cascade_mss = k.sub_cascade_mss;
+  s.frame_block.upload(k.frame);
+  s.pass_block.upload(k.pass);
   const Program& p = s.program_for(technique->fragment_module());
   p.use();
-  // Camera-relative: positions arrive as P - eye, so the view's own
-  // translation cancels (exactly zero for a view built from `eye`).
-  const glm::mat4 view_rel = view.view * glm::translate(glm::mat4(1.0f), eye);
-  p.set("u_view_proj_rel", proj * view_rel);
-  p.set("u_eye", eye);
-  p.set("u_half2", 2.0f * static_cast<float>(md.ring_half_cells));
-  p.set("u_skirt_scale", static_cast<float>(md.skirt_scale));
-  const SurfaceCascades sim = surface.cascades();
-  const bool have_textures = sim.displacement && sim.slope_foam;
-  const int cascades = have_textures ? std::min(static_cast<int>(sim.cascades.size()), 8) : 0;
-  const int n = std::max(sim.resolution, 1);
-  p.set("u_cascades", cascades);
-  p.set("u_resolution", static_cast<float>(n));
-  p.set("u_max_lod", static_cast<float>(std::log2(static_cast<double>(n))));
-  double m0 = 0;
-  for (int c = 0; c < cascades; ++c) {
-    const CascadeInfo& info = sim.cascades[static_cast<size_t>(c)];
-    const double patch = info.patch_size_m;
-    double k_lo = 2 * kPi / patch, k_hi = kPi * n / patch;
-    if (info.k_max_rad_per_m > 0) {
-      k_lo = std::max(info.k_min_rad_per_m, 2 * kPi / patch);
-      k_hi = std::max(info.k_max_rad_per_m, k_lo * 1.0001);
-    }
-    auto element = [c](const char* array) {
-      char name[48];
-      std::snprintf(name, sizeof name, "%s[%d]", array, c);
-      return std::string(name);
-    };
-    p.set(element("u_inv_patch"), static_cast<float>(1.0 / patch));
-    p.set(element("u_texel_m"), static_cast<float>(patch / n));
-    p.set(element("u_longest_m"), static_cast<float>(2 * kPi / k_lo));
-    p.set(element("u_slope_var"), static_cast<float>(info.slope_variance));
-    p.set(element("u_log_band"), static_cast<float>(std::log(k_hi / k_lo)));
-    stats.resolved_mss += info.slope_variance;
-    m0 += info.height_variance_m2;
-  }
-  // Cox & Munk's clean-surface mean-square slope is the whole sea's; what
-  // the cascades do not hold is the sub-cascade (capillary) band.
-  stats.sub_cascade_mss = std::max(cox_munk_mean_square_slope(sim.wind_speed_mps) - stats.resolved_mss, 0.0);
-  p.set("u_sub_mss", static_cast<float>(stats.sub_cascade_mss));
-  p.set("u_hs", static_cast<float>(4.0 * std::sqrt(m0)));
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement.id);
   p.set_texture("u_slope_foam", 1, GL_TEXTURE_2D_ARRAY, sim.slope_foam.id);
+  // The sky for ambient light and haze (common/lighting.glsl); the extra
+  // surface layers' maps from unit 3, the caller's scene textures, then the
+  // reflection technique's.
   p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
   const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
   detail::bind_surface_layers(p, layers, 3);
@@ -355,28 +292,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
                                 view.depth, kSceneUnit, s.log, s.scene_logged);
   technique->bind(p, kSceneUnit + detail::kSceneRefractionUnits);
-  p.set("u_sky_ambient_lod", static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2)));
-  p.set("u_visibility_m", st.visibility_m > 0 ? st.visibility_m : 75000.0f / st.turbidity);
-  p.set("u_sun_dir", glm::vec3(sun_dir));
-  p.set("u_sun_irradiance", glm::vec3(e_sun));
-  p.set("u_sky_irradiance", glm::vec3(e_sky));
-  p.set("u_ior", st.ior);
-  p.set("u_fresnel_exact", st.fresnel == FresnelModel::exact ? 1 : 0);
-  // Water-leaving radiance L_w = Rrs E_d (the definition of the remote-sensing reflectance).
-  p.set("u_body_radiance", glm::vec3(glm::dvec3(st.body_reflectance_per_sr) * e_down));
-  p.set("u_absorption", st.absorption_per_m);
-  p.set("u_subsurface", st.subsurface);
-  p.set("u_foam_intensity", st.foam_intensity);
-  p.set("u_foam_albedo", st.foam_albedo);
-  p.set("u_foam_threshold", st.foam_jacobian_threshold);
-  p.set("u_foam_softness", st.foam_softness);
-  p.set("u_time", static_cast<float>(std::fmod(time_s, 3600.0)));
-  const int flags = (st.sun_specular ? 1 : 0) | (st.sky_reflection ? 2 : 0) | (st.body_colour ? 4 : 0) |
-                    (st.subsurface_scattering ? 8 : 0) | (st.foam ? 16 : 0) | (st.aerial_perspective ? 32 : 0) |
-                    (st.pixel_normals ? 64 : 0) | (st.unresolved_roughness ? 128 : 0);
-  p.set("u_flags", flags);
   p.set("u_display", detail::display_mode(true, target.output));
-  p.set("u_exposure", exposure);
+  p.set("u_exposure", light.exposure);
 
   // Draw every level, finest first (front to back for early depth rejection), then the skirt.
   glEnable(GL_DEPTH_TEST);

@@ -8,9 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <set>
 #include <string>
 
+#include "frame_constants.hpp"
+#include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "surface_layers.hpp"
@@ -19,6 +20,7 @@
 #include "marea/gl/scene.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/sky_model.hpp"
+#include "settings_clamp.hpp"
 
 namespace marea::gl {
 
@@ -26,9 +28,6 @@ const char* to_string(FresnelModel m) { return m == FresnelModel::exact ? "exact
 const char* to_string(ReflectionMode m) { return m == ReflectionMode::static_environment ? "static" : "dynamic"; }
 
 namespace {
-// Display value per kcd/m^2 at exposure 1: a clear sky's ~5-10 kcd/m^2 lands
-// in the middle of the tone curve.
-constexpr float kBaseExposure = 0.06f;
 // A user environment's values (sRGB-decoded LDR 0..1, or HDR relative
 // radiance) mapped to kcd/m^2 so that 1.0 displays like a bright sky.
 constexpr float kUserEnvScale = 10.0f;
@@ -49,7 +48,7 @@ struct LakeRenderer::Impl {
   bool layers_logged = false;
   std::optional<Texture> user_env;
   uint64_t frame = 0;
-  std::set<std::string> clamp_logged;
+  detail::ClampLogged clamp_logged;
   SceneHook user_hook;
 
   Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
@@ -69,16 +68,6 @@ struct LakeRenderer::Impl {
                              .grid = 96,
                              .reflection_module = DynamicCubemap::module_path()}),
         dynamic(d.reflection_face_size, 1) {}
-
-  // Clamps a setting into [lo, hi] (NaN -> def), logging once per field.
-  float clamp_setting(const char* field, float v, float lo, float hi, float def) {
-    const float c = std::isfinite(v) ? std::clamp(v, lo, hi) : def;
-    if (c != v && clamp_logged.insert(field).second)
-      log.warning("lake.setting_clamped", std::string("LakeSettings::") + field + " = " + std::to_string(v) +
-                                              " is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                              "; using " + std::to_string(c));
-    return c;
-  }
 };
 
 LakeRenderer::LakeRenderer(const ShaderLibrary& shaders, const Logger& log, const LakeSceneDesc& desc)
@@ -159,11 +148,8 @@ FrameView LakeRenderer::frame_view(const Camera& camera, float aspect, const Dep
 
 FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settings, double time_s,
                                 const FrameTarget& target) {
-  FrameTarget t = target;
-  t.viewport = detail::resolve_viewport(target.viewport);
-  const float aspect = t.viewport.w > 0 && t.viewport.z > 0
-                           ? static_cast<float>(t.viewport.z) / static_cast<float>(t.viewport.w)
-                           : 1.0f;
+  float aspect = 1.0f;
+  const FrameTarget t = detail::resolve_target(target, aspect);
   return render(frame_view(camera, aspect), settings, time_s, t);
 }
 
@@ -173,30 +159,12 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   Impl& s = *impl_;
   FrameStats stats;
   stats.frame = ++s.frame;
-  const glm::ivec4 vp = detail::resolve_viewport(target.viewport);
-  if (vp.z < 1 || vp.w < 1) {
-    s.log.error("lake.bad_viewport", "render() viewport " + std::to_string(vp.z) + "x" + std::to_string(vp.w) +
-                                         " is empty; nothing drawn");
-    return stats;
-  }
-  if (std::string why; !detail::valid_view(view, why)) {
-    s.log.error("lake.bad_view", "render(): " + why + "; nothing drawn");
-    return stats;
-  }
+  const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("lake", view, target, s.log);
+  if (!frame_vp) return stats;
+  const glm::ivec4 vp = *frame_vp;
   // Settings, clamped to their documented ranges; NaN and infinities take
   // the struct's default, the one documented value per setting.
-  const LakeSettings def;
-  LakeSettings st = in;
-  st.sun_elevation_deg = s.clamp_setting("sun_elevation_deg", in.sun_elevation_deg, -10, 90, def.sun_elevation_deg);
-  st.sun_azimuth_deg = s.clamp_setting("sun_azimuth_deg", in.sun_azimuth_deg, -720, 720, def.sun_azimuth_deg);
-  st.turbidity = s.clamp_setting("turbidity", in.turbidity, 1.7f, 10, def.turbidity);
-  st.exposure = s.clamp_setting("exposure", in.exposure, 0.01f, 100, def.exposure);
-  st.ior = s.clamp_setting("ior", in.ior, 1.0f, 3.0f, def.ior);
-  st.ripple_strength = s.clamp_setting("ripple_strength", in.ripple_strength, 0, 4, def.ripple_strength);
-  st.water_clarity_m = s.clamp_setting("water_clarity_m", in.water_clarity_m, 0.1f, 100, def.water_clarity_m);
-  st.reflection_update_every = static_cast<int>(s.clamp_setting("reflection_update_every",
-                                                                static_cast<float>(in.reflection_update_every), 1,
-                                                                1000, static_cast<float>(def.reflection_update_every)));
+  const LakeSettings st = detail::clamp_settings(in, s.log, s.clamp_logged);
   if (!std::isfinite(time_s)) time_s = 0;
 
   // Everything changed below is restored as found (marea/gl/frame.hpp).
@@ -216,14 +184,15 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   const unsigned env = s.user_env ? s.user_env->id() : s.sky.cubemap();
   const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
 
+  // Per-frame constants (frame_constants.hpp).
+  const detail::LakeRadiometry light = detail::lake_radiometry(st, model, s.sky.mip_levels());
   ScenePass lighting;
-  lighting.exposure = st.exposure * kBaseExposure;
-  lighting.sun_dir = glm::vec3(model.sun_direction());
-  lighting.sun_irradiance = glm::vec3(model.sun_irradiance());
+  lighting.exposure = light.exposure;
+  lighting.sun_dir = light.sun_dir;
+  lighting.sun_irradiance = light.sun_irradiance;
   lighting.sky_cubemap = s.sky.cubemap();
-  lighting.sky_ambient_lod = static_cast<float>(std::max(0, s.sky.mip_levels() - 2));
-  // Koschmieder visibility from turbidity: ~25 km at T = 3 (clear), ~8 km at T = 10.
-  lighting.visibility_m = 75000.0f / st.turbidity;
+  lighting.sky_ambient_lod = light.sky_ambient_lod;
+  lighting.visibility_m = light.visibility_m;
 
   // The lake's own terrain and objects, drawn through the same hook type a
   // caller's scene uses (marea/gl/scene_hook.hpp).
@@ -290,10 +259,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
 
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass: the captures above restored the binding; clear only if asked.
-  glViewport(vp.x, vp.y, vp.z, vp.w);
-  keep.begin_main_pass(view.depth);
-  keep.clear({vp.x, vp.y, vp.z, vp.w}, target.clear, view.depth);
-  glDepthMask(GL_TRUE);
+  detail::begin_main_pass(keep, vp, target, view);
   ScenePass main = lighting;
   main.view_proj = view.projection * view.view;
   main.eye = view.eye;
@@ -322,11 +288,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     own_objects(r);
   }
 
-  // Water. In-scattered radiance of the water body: remote-sensing
-  // reflectance of a clear, slightly green lake, Rrs ~ 0.002-0.006 /sr
-  // (typical inland waters, e.g. Mobley 1994, ch. 1), times the downwelling
-  // irradiance E_d = E_sun cos(z) + E_sky.
-  const glm::dvec3 e_d = model.sun_irradiance() * std::max(model.sun_direction().y, 0.0) + model.sky_irradiance();
+  // Water.
   LakeDrawParams lp;
   lp.view_proj = main.view_proj;
   lp.eye = view.eye;
@@ -342,10 +304,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   stats.surface_layers = static_cast<int>(s.layers.size());
   lp.heightmap = s.scene.heightmap_texture();
   lp.heightmap_rect = s.scene.heightmap_rect();
-  // Extinction: pure water absorption at 680/550/440 nm (Pope & Fry 1997:
-  // 0.45, 0.056, 0.0145 /m) plus particle attenuation 1 / clarity.
-  lp.extinction_per_m = glm::vec3(0.45f, 0.056f, 0.0145f) + glm::vec3(1.0f / st.water_clarity_m);
-  lp.water_radiance = glm::vec3(glm::dvec3(0.0020, 0.0055, 0.0050) * e_d);
+  lp.extinction_per_m = light.extinction_per_m;
+  lp.water_radiance = light.water_radiance;
   lp.sun_dir = lighting.sun_dir;
   lp.sun_irradiance = lighting.sun_irradiance;
   lp.sun_glint = !s.user_env;

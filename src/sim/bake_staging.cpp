@@ -106,44 +106,47 @@ bool is_bake_file_name(const std::string& name) {
 }
 
 Result<BakeStaging> BakeStaging::open(const std::string& dir, const std::string& params_text, bool overwrite,
-                                      bool resume, const Logger& log) {
-  if (dir.empty()) return logged_error(log, "bake.output_dir", "bake: no output directory given");
+                                      bool resume, const Logger& log,
+                                      const StagingLayout& layout) {
+  const StagingLayout& L = layout;
+  if (dir.empty()) return logged_error(log, "bake.output_dir", std::string(L.what) + ": no output directory given");
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) return logged_error(log, "bake.output_dir", "bake: cannot create output directory " + dir + ": " + ec.message());
+  if (ec) return logged_error(log, "bake.output_dir", std::string(L.what) + ": cannot create output directory " + dir + ": " + ec.message());
   if (!fs::is_directory(dir, ec))
-    return logged_error(log, "bake.output_dir", "bake: output path " + dir + " is not a directory");
+    return logged_error(log, "bake.output_dir", std::string(L.what) + ": output path " + dir + " is not a directory");
   BakeStaging s;
   s.dir_ = dir;
-  s.staging_ = (fs::path(dir) / kStaging).string();
+  s.staging_ = (fs::path(dir) / L.staging).string();
   s.log_ = log;
-  const fs::path manifest = fs::path(dir) / kManifest;
+  s.layout_ = layout;
+  const fs::path manifest = fs::path(dir) / L.manifest;
   // bake.json must be replaceable (not a symlink, a directory, ...) and the
   // directory writable: checked now, not after the frames.
   if (auto ok = check_output_path(manifest.string(), {}, log); !ok)
-    return logged_error(log, "bake.output_dir", "bake: output directory " + dir + ": " + ok.error().message);
+    return logged_error(log, "bake.output_dir", std::string(L.what) + ": output directory " + dir + ": " + ok.error().message);
 
   const bool has_staging = fs::exists(s.staging_, ec);
   if (has_staging && !fs::is_directory(s.staging_, ec))
-    return logged_error(log, "bake.output_dir", "bake: " + s.staging_ + " is not a directory");
+    return logged_error(log, "bake.output_dir", std::string(L.what) + ": " + s.staging_ + " is not a directory");
   if (resume && !has_staging)
-    return logged_error(log, "bake.resume", "bake: nothing to resume in " + dir + " (no interrupted bake there)");
+    return logged_error(log, "bake.resume", std::string(L.what) + ": nothing to resume in " + dir + " (no interrupted " + std::string(L.noun) + " there)");
   if (has_staging && !resume && !overwrite)
     return logged_error(log, "bake.not_empty",
-                        "bake: " + dir + " holds an interrupted bake (" + std::string(kStaging) +
+                        std::string(L.what) + ": " + dir + " holds an interrupted " + std::string(L.noun) + " (" + std::string(L.staging) +
                             "/): --resume continues it, --overwrite starts again");
 
   // What DIR holds besides the staging directory.
   std::vector<std::string> present;
   for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename() != kStaging) present.push_back(e.path().filename().string());
+    if (e.path().filename() != L.staging) present.push_back(e.path().filename().string());
   std::sort(present.begin(), present.end());
   if (!present.empty() && !overwrite && !has_staging)
     return logged_error(log, "bake.not_empty",
-                        "bake: " + dir + " is not empty (it holds " + present.front() +
+                        std::string(L.what) + ": " + dir + " is not empty (it holds " + present.front() +
                             (present.size() > 1 ? " and " + std::to_string(present.size() - 1) + " more" : "") +
-                            "): give an empty or new directory, or --overwrite to replace the bake it holds (only "
-                            "the files its bake.json lists are removed)");
+                            "): give an empty or new directory, or --overwrite to replace the " + std::string(L.noun) + " it holds (only the files its " +
+                            std::string(L.manifest) + " lists are removed)");
 
   // Which present files belong to a bake: the manifest's, and the previous
   // manifest of a commit that was interrupted.
@@ -154,16 +157,16 @@ Result<BakeStaging> BakeStaging::open(const std::string& dir, const std::string&
     const auto files = j ? manifest_of(*j) : std::nullopt;
     if (!files)
       return logged_error(log, "bake.not_empty",
-                          "bake: cannot tell which files in " + dir + " belong to its bake: " + m.string() +
+                          std::string(L.what) + ": cannot tell which files in " + dir + " belong to its " + std::string(L.noun) + ": " + m.string() +
                               " has no readable manifest (written by an older marea?); remove them by hand");
     for (const BakeFile& f : *files) owned.insert(f.name);
   }
   if (overwrite || has_staging) {
     for (const std::string& name : present) {
-      if (is_bake_file_name(name) && name != kManifest && !owned.count(name))
+      if (L.is_unit_file(name) && name != L.manifest && !owned.count(name))
         return logged_error(log, "bake.not_empty",
-                            "bake: the bake would replace " + (fs::path(dir) / name).string() +
-                                ", which no bake manifest in " + dir + " lists; move it away first");
+                            std::string(L.what) + ": the " + std::string(L.noun) + " would replace " + (fs::path(dir) / name).string() +
+                                ", which no " + std::string(L.noun) + " manifest in " + dir + " lists; move it away first");
     }
   }
 
@@ -172,7 +175,7 @@ Result<BakeStaging> BakeStaging::open(const std::string& dir, const std::string&
     const auto old = read_all(params);
     if (!old || std::string(old->begin(), old->end()) != params_text)
       return logged_error(log, "bake.resume",
-                          "bake: the interrupted bake in " + dir + " was made with other parameters (see " +
+                          std::string(L.what) + ": the interrupted " + std::string(L.noun) + " in " + dir + " was made with other parameters (see " +
                               params.string() + "); --overwrite starts again");
     // Frames 0, 1, ... whose record and files verify (in staging, or already
     // moved into DIR by an interrupted commit).
@@ -195,7 +198,7 @@ Result<BakeStaging> BakeStaging::open(const std::string& dir, const std::string&
       if (!ok) break;
       s.done_.push_back(std::move(r));
     }
-    log.info("bake.resume", "bake: resuming " + dir + " after " + std::to_string(s.done_.size()) + " complete frames");
+    log.info("bake.resume", std::string(L.what) + ": resuming " + dir + " after " + std::to_string(s.done_.size()) + " complete frames");
     return s;
   }
   if (has_staging) {
@@ -204,13 +207,13 @@ Result<BakeStaging> BakeStaging::open(const std::string& dir, const std::string&
     // still removes the files of the bake before.
     for (const auto& e : fs::directory_iterator(s.staging_, ec)) {
       const std::string name = e.path().filename().string();
-      if (is_bake_file_name(name) || name == "params.json" || std::regex_match(name, std::regex(R"(frame\.[0-9]+\.json)")) ||
+      if (L.is_unit_file(name) || name == "params.json" || std::regex_match(name, std::regex(R"(frame\.[0-9]+\.json)")) ||
           name.find(".tmp-") != std::string::npos)
         fs::remove(e.path(), ec);
     }
   }
   fs::create_directories(s.staging_, ec);
-  if (ec) return logged_error(log, "bake.output_dir", "bake: cannot create " + s.staging_ + ": " + ec.message());
+  if (ec) return logged_error(log, "bake.output_dir", std::string(L.what) + ": cannot create " + s.staging_ + ": " + ec.message());
   if (auto ok = write_file_atomic(params.string(), params_text, {}, log); !ok) return ok.error();
   return s;
 }
@@ -231,14 +234,15 @@ Result<void> BakeStaging::frame_done(const FrameRecord& r) {
 }
 
 Result<void> BakeStaging::commit(const std::vector<BakeFile>& files, ordered_json manifest_json) const {
+  const StagingLayout& L = layout_;
   manifest_json["complete"] = true;
   manifest_json["manifest"] = ordered_json::array();
   for (const BakeFile& f : files) manifest_json["manifest"].push_back(to_json(f));
   std::error_code ec;
   const fs::path out(dir_), stage(staging_);
-  const fs::path manifest = out / kManifest, previous = stage / "previous.json";
+  const fs::path manifest = out / L.manifest, previous = stage / "previous.json";
   auto fail = [&](const std::string& what) {
-    return logged_error(log_, "bake.write_failed", "bake: commit into " + dir_ + ": " + what);
+    return logged_error(log_, "bake.write_failed", std::string(L.what) + ": commit into " + dir_ + ": " + what);
   };
   // 1. The bake being replaced stops claiming completeness.
   if (fs::exists(manifest, ec) && !fs::exists(previous, ec)) {
@@ -271,7 +275,7 @@ Result<void> BakeStaging::commit(const std::vector<BakeFile>& files, ordered_jso
   if (auto ok = write_file_atomic(manifest.string(), manifest_json.dump(2) + "\n", {}, log_); !ok) return ok.error();
   // 5. The staging directory, whose every entry is ours.
   fs::remove_all(stage, ec);
-  if (ec) log_.warning("bake.cleanup", "bake: cannot remove " + stage.string() + ": " + ec.message());
+  if (ec) log_.warning("bake.cleanup", std::string(L.what) + ": cannot remove " + stage.string() + ": " + ec.message());
   return {};
 }
 

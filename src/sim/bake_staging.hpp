@@ -1,4 +1,5 @@
-// bake_staging.hpp (internal) -- how bake() makes a bake a unit.
+// bake_staging.hpp (internal) -- how bake() makes a bake a unit (and
+// simulate() a simulation: the same staging with other names, StagingLayout).
 //
 // Layout of an output directory DIR:
 //   DIR/bake.json             written last, atomically: the manifest of a
@@ -32,11 +33,27 @@
 
 namespace marea::detail {
 
+// Is `name` a file name bake() writes ("height.c0.0001.npy", "bake.json")?
+bool is_bake_file_name(const std::string& name);
+
 struct FrameRecord {
   int frame = 0;
   double hs_m = 0;  // 4 sqrt(sum_c Var h_c) of this frame
   double mss = 0;   // sum_c mean(sx^2 + sz^2) of this frame
   std::vector<BakeFile> files;
+};
+
+// What kind of unit a staged directory holds: bake() uses the defaults;
+// simulate() (marea/scenario.hpp) its own names. Strings must outlive the
+// staging (string literals).
+struct StagingLayout {
+  const char* what = "bake";              // message prefix ("bake: ...")
+  const char* noun = "bake";              // "an interrupted bake"
+  const char* staging = ".bake-partial";  // staging directory inside DIR
+  const char* manifest = "bake.json";     // the commit point inside DIR
+  // Names the unit writes into DIR (the manifest included): what
+  // --overwrite may replace only when a manifest lists it.
+  bool (*is_unit_file)(const std::string& name) = is_bake_file_name;
 };
 
 class BakeStaging {
@@ -47,7 +64,7 @@ class BakeStaging {
   // (continue it, same parameters) or `overwrite` (discard it).
   // @errors "bake.output_dir", "bake.not_empty", "bake.resume", "output.*".
   static Result<BakeStaging> open(const std::string& dir, const std::string& params_text, bool overwrite, bool resume,
-                                  const Logger& log);
+                                  const Logger& log, const StagingLayout& layout = {});
 
   // Frames already complete and verified (resume), in order from 0.
   const std::vector<FrameRecord>& done() const { return done_; }
@@ -65,9 +82,8 @@ class BakeStaging {
   std::string dir_, staging_;
   std::vector<FrameRecord> done_;
   Logger log_;
+  StagingLayout layout_;
 };
 
-// Is `name` a file name bake() writes ("height.c0.0001.npy", "bake.json")?
-bool is_bake_file_name(const std::string& name);
 
 }  // namespace marea::detail

@@ -1,0 +1,212 @@
+// marea/scenario.hpp -- scenarios: a JSON file that says what happens to the
+// water (the scene, the sea, the dynamic-wave window, stones and moving
+// disturbances, when to take snapshots), a GL-free runner that plays it on a
+// marea::WaveField, and simulate(), which writes the snapshots to a
+// directory (what `marea simulate` runs).
+//
+// What it does NOT do: no rendering (a renderer runs the scenario to its
+// time with run_scenario() and draws the field), no FFT ocean (the "sea" is
+// parsed, validated and echoed for the renderer; the snapshots hold the
+// dynamic waves only), no surface flow or gusts (the "wind" block is parsed
+// and echoed; "gusts": true warns "scenario.not_simulated").
+//
+// The format (docs/interaction.md, "Scenarios", has every key, its default
+// and its range):
+//   {"water": {"scene": "ocean", "sea": "still", "depth_m": 1000, "density_kgm3": 1025},
+//    "waves": {"window_m": 256, "resolution": 512, "center_m": [0, 0]},
+//    "wind": {"speed_mps": 0, "direction_deg": 0, "gusts": false},
+//    "disturbances": [
+//      {"type": "impulse", "t_s": 0, "position_m": [0, 0], "radius_m": 0.5, "strength_m": 0.2},
+//      {"type": "moving", "t_s": 0, "duration_s": 25, "position_m": [-60, 0],
+//       "velocity_mps": [3, 0], "radius_m": 0.6, "strength_m": 0.05}],
+//    "output": {"snapshots_s": [4.0, 8.0], "sample_hz": 60}}
+// Positions are world (x, z) metres, y up, still water at y = 0; directions
+// are compass azimuths (marea/azimuth.hpp). Every key is optional (a default
+// each) except a disturbance's "type", "position_m" and a moving one's
+// "velocity_mps"; an unknown key is an error.
+//
+// Usage:
+//   auto sc = marea::load_scenario("examples/scenarios/stone.json", log);
+//   if (!sc) return;                                    // sc.error().message names the JSON path
+//   auto field = marea::run_scenario(*sc, 8.0, log);    // the WaveField at t = 8 s
+//   // or step by step (a viewer):
+//   auto run = marea::ScenarioRunner::create(*sc, log);
+//   run->advance_to(t_s);  const marea::WaveField& f = run->field();
+//
+// Errors: Result<> values, logged: "scenario.bad_file" (cannot be read),
+// "scenario.bad_json" (not JSON: the parser's position), "scenario.invalid"
+// ("<file>: <json.path>: <reason>", e.g. "s.json: disturbances[1].radius_m:
+// must be > 0, got -2"), "scenario.bad_time"; simulate() adds the bake
+// staging's "bake.output_dir", "bake.not_empty", "bake.write_failed" and
+// "output.*". Nothing throws or prints.
+//
+// Thread safety: parse/load/validate are pure. A ScenarioRunner is not safe
+// to modify from two threads. Results are bit-identical for any thread
+// count and any caller step.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "marea/log.hpp"
+#include "marea/result.hpp"
+#include "marea/spectrum.hpp"
+#include "marea/terrain.hpp"
+#include "marea/waves.hpp"
+
+namespace marea {
+
+enum class ScenarioScene { ocean, lake };
+enum class ScenarioSeaKind { still, preset, spectrum };
+
+struct ScenarioWater {
+  ScenarioScene scene = ScenarioScene::ocean;  // "ocean" | "lake"
+  // "sea": "still" (no FFT waves), a preset name (marea/ocean_presets.hpp:
+  // calm, beaufort4, beaufort6, beaufort8), or a spectrum object whose keys
+  // are SpectrumDesc's fields as bake.json writes them ("type",
+  // "wind_speed_mps", "fetch_km", ..., "swell": {...}); its depth_m
+  // defaults to water.depth_m. The lake takes "still" only.
+  ScenarioSeaKind sea = ScenarioSeaKind::still;
+  std::string sea_preset = {};  // the preset's name when sea == preset
+  SpectrumDesc spectrum = {};   // the sea when preset or spectrum (the preset's filled in)
+  // Ocean: the depth everywhere, (0, 11000] m. Lake: not allowed in the
+  // file (the depth is the lake terrain's, see scenario_lake_basin()).
+  double depth_m = 1000.0;
+  double density_kgm3 = 1025.0;  // (0, 1e5]; default 1025 (sea water) on the ocean, 1000 on the lake
+};
+
+struct ScenarioWaves {
+  double window_m = 256.0;                      // side of the WaveField window, [1e-3, 1e5] m
+  int resolution = 512;                         // power of two, 16..2048
+  std::array<double, 2> center_m = {0.0, 0.0};  // world (x, z) of the window's centre
+  double time_step_s = 1.0 / 120.0;             // "time_step_s": the field's fixed step, (0, 1] s
+};
+
+struct ScenarioWind {
+  double speed_mps = 0.0;      // U10, [0, 75] m/s (recorded; no flow layer yet)
+  double direction_deg = 0.0;  // compass azimuth it blows toward, finite
+  bool gusts = false;          // not simulated yet: warns "scenario.not_simulated"
+};
+
+enum class DisturbanceType { impulse, moving };
+
+struct ScenarioDisturbance {
+  DisturbanceType type = DisturbanceType::impulse;
+  double t_s = 0.0;                                             // impulse: when; moving: start; [0, 1e7] s
+  double duration_s = std::numeric_limits<double>::infinity();  // moving only, > 0; default: to the end
+  std::array<double, 2> position_m = {0, 0};                    // world (x, z) at t_s (required)
+  std::array<double, 2> velocity_mps = {0, 0};                  // moving only (required), |v| <= 1000
+  double radius_m = 0.5;                                        // (0, window_m / 4]
+  double strength_m = 0.1;                                      // |.| <= 100, != 0; default 0.1 impulse, 0.05 moving
+};
+
+struct ScenarioOutput {
+  std::vector<double> snapshots_s = {};  // strictly increasing, each in [0, 1e7] s
+  double sample_hz = 60.0;               // caller rate of a viewer/renderer, (0, 1e4]; does not change the result
+};
+
+struct Scenario {
+  std::string source = {};  // the file name (or what parse_scenario was given), for messages
+  ScenarioWater water = {};
+  ScenarioWaves waves = {};
+  ScenarioWind wind = {};
+  std::vector<ScenarioDisturbance> disturbances = {};
+  ScenarioOutput output = {};
+};
+
+// Parses and validates a scenario; `source` names it in messages.
+// @errors "scenario.bad_json", "scenario.invalid". @thread_safety any thread.
+Result<Scenario> parse_scenario(const std::string& text, const std::string& source, const Logger& log = {});
+// Reads `path` and parses it. @errors "scenario.bad_file" and parse_scenario's.
+Result<Scenario> load_scenario(const std::string& path, const Logger& log = {});
+// The canonical JSON of a scenario (every key, defaults filled in), as
+// simulate.json echoes it; parse_scenario of it gives the same Scenario.
+std::string scenario_json(const Scenario& scenario);
+
+// The lake scene's world, as the renderer builds it (marea::gl::LakeRenderer
+// with its default LakeSceneDesc): the basin, and the objects standing in
+// the water as obstacles (ten jetty posts, r = 0.22 m; the rock as a
+// cylinder of its waterline's equal-area radius). The buoy floats: not an
+// obstacle.
+LakeBasinDesc scenario_lake_basin();
+std::vector<WaveObstacle> scenario_lake_obstacles();
+
+// The WaveFieldDesc a scenario runs with (ocean: depth_m everywhere; lake:
+// depth = -terrain height, dry land masked, depth bands 0.5, 2, 6 m).
+WaveFieldDesc scenario_wave_field_desc(const Scenario& scenario, unsigned threads = 1);
+
+// Plays a scenario on a WaveField with its fixed step, from t = 0.
+class ScenarioRunner {
+ public:
+  // Builds the field and schedules every disturbance.
+  // @errors "waves.*", "fft.bad_size". @thread_safety any thread.
+  static Result<ScenarioRunner> create(const Scenario& scenario, const Logger& log = {}, unsigned threads = 1);
+  // Runs the internal steps up to the last one ending at or before t_s
+  // (steps = floor(t_s / dt + 1e-9)); fields() are then those of time
+  // field().time_s(). `progress(steps done, steps to run)` is called about
+  // every 1 % of the steps; returning false stops ("scenario.cancelled").
+  // @errors "scenario.bad_time" (t_s earlier than now, or not finite).
+  Result<void> advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress = {});
+  const WaveField& field() const { return field_; }
+  WaveField& field() { return field_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  ScenarioRunner(Scenario s, WaveField f, Logger log)
+      : scenario_(std::move(s)), field_(std::move(f)), log_(std::move(log)) {}
+  Scenario scenario_;
+  WaveField field_;
+  Logger log_;
+};
+
+// The WaveField of `scenario` at t_s (run from 0 with the fixed step): what
+// `render --scenario FILE --time T` draws. Errors as ScenarioRunner's.
+Result<WaveField> run_scenario(const Scenario& scenario, double t_s, const Logger& log = {}, unsigned threads = 1);
+
+// What `marea simulate` does. Layout of out_dir (a unit, as a bake is:
+// staged in out_dir/.simulate-partial/, simulate.json written last):
+//   simulate.json     {"generator", "version", "scenario" (scenario_json),
+//                      "duration_s", "time_step_s", "snapshots": [{"file",
+//                      "t_s", "field_time_s", "steps", "origin_m": [x, z],
+//                      "texel_m", "resolution"}], "complete", "manifest"}
+//   waves.NNNN.npy    snapshot NNNN: float32 (n, n), the dynamic-wave height
+//                     (m), element [j][i] = texel (i, j), row j along +z
+struct SimulateDesc {
+  Scenario scenario = {};
+  double duration_s = 0;     // finite, (0, 1e7]
+  std::string out_dir = {};  // created if missing; empty unless overwrite
+  bool overwrite = false;    // replace the simulation in out_dir (only the files its simulate.json lists)
+  unsigned threads = 1;      // 0 = all cores; the files do not depend on it
+  // (steps done, steps in all); returning false cancels ("scenario.cancelled").
+  std::function<bool(int64_t, int64_t)> progress = {};
+};
+
+struct SimulateSnapshot {
+  std::string file;         // "waves.0000.npy"
+  double t_s = 0;           // requested time
+  double field_time_s = 0;  // steps * time_step_s, the state's actual time (<= t_s, within one step)
+  int64_t steps = 0;
+  double origin_x_m = 0, origin_z_m = 0;  // world (x, z) of texel (0, 0)
+  double texel_m = 0;
+  int resolution = 0;
+};
+
+struct SimulateSummary {
+  std::vector<SimulateSnapshot> snapshots;
+  // Snapshot times of the scenario beyond duration_s: not written (each
+  // also logged as the warning "scenario.snapshot_skipped").
+  std::vector<double> skipped_s;
+};
+
+// Snapshots: the scenario's snapshots_s within [0, duration_s] (later ones
+// are skipped with a warning; if every one is later it is an error), or,
+// when snapshots_s is empty, one at duration_s.
+// @errors "scenario.bad_time" (duration, or no snapshot within it),
+//         "scenario.cancelled", the runner's, "bake.output_dir",
+//         "bake.not_empty", "bake.write_failed", "output.*".
+Result<SimulateSummary> simulate(const SimulateDesc& desc, const Logger& log = {});
+
+}  // namespace marea

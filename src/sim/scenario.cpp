@@ -1,0 +1,259 @@
+// scenario.cpp -- playing a scenario (marea/scenario.hpp) on a WaveField,
+// and simulate(): its snapshots written as a unit through the bake staging.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <regex>
+
+#include "bake_formats.hpp"
+#include "bake_staging.hpp"
+#include "logged_error.hpp"
+#include "marea/scenario.hpp"
+#include "marea/version.hpp"
+
+namespace marea {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Steps of a fixed step dt that end at or before t: floor(t / dt) with a
+// little slack, so t = 4 at dt = 1/120 is 480 steps and not 479.
+int64_t steps_until(double t_s, double dt_s) { return static_cast<int64_t>(std::floor(t_s / dt_s + 1e-9)); }
+
+bool is_simulate_file_name(const std::string& name) {
+  static const std::regex re(R"(^waves\.[0-9]{4,}\.npy$)");
+  return name == "simulate.json" || std::regex_match(name, re);
+}
+
+std::string snapshot_name(size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "waves.%04zu.npy", index);
+  return buf;
+}
+
+}  // namespace
+
+LakeBasinDesc scenario_lake_basin() {
+  // marea::gl::LakeRenderer's basin for its default LakeSceneDesc
+  // (src/gl/renderer.cpp): 192 samples over 900 m, radius 75 m, 6 m deep,
+  // hills of 70 m, seed 7.
+  return LakeBasinDesc{.resolution = 192,
+                       .size_m = 900.0f,
+                       .lake_radius_m = 75.0f,
+                       .lake_depth_m = 6.0f,
+                       .hill_height_m = 70.0f,
+                       .seed = 7};
+}
+
+std::vector<WaveObstacle> scenario_lake_obstacles() {
+  // Where src/gl/scene_meshes.cpp (lake_objects, ObjectPlacement) puts
+  // them: two rows of five jetty posts, r = 0.22 m, and the rock, an
+  // ellipsoid centred 0.6 m under the water with radii (3.6, 2.4, 3.0) m,
+  // whose waterline ellipse (semi-axes 3.6 and 3.0 times sqrt(1 - (0.6 /
+  // 2.4)^2)) becomes the circle of the same area.
+  std::vector<WaveObstacle> o;
+  for (int i = 0; i < 5; ++i)
+    for (int row = 0; row < 2; ++row)
+      o.push_back({.x_m = 14.0 + 4.2 * i + (row ? 0.3 : 0.0), .z_m = 34.0 + 3.0 * row - 0.6 * i, .radius_m = 0.22});
+  const double shrink = std::sqrt(1.0 - (0.6 / 2.4) * (0.6 / 2.4));
+  o.push_back({.x_m = -21.0, .z_m = 38.0, .radius_m = std::sqrt(3.6 * 3.0) * shrink});
+  return o;
+}
+
+WaveFieldDesc scenario_wave_field_desc(const Scenario& s, unsigned threads) {
+  WaveFieldDesc d{.size_m = s.waves.window_m,
+                  .resolution = s.waves.resolution,
+                  .center_x_m = s.waves.center_m[0],
+                  .center_z_m = s.waves.center_m[1],
+                  .depth_m = s.water.depth_m,
+                  .capillary = s.water.sea != ScenarioSeaKind::still && s.water.spectrum.capillary,
+                  .time_step_s = s.waves.time_step_s,
+                  .density_kgm3 = s.water.density_kgm3,
+                  .threads = threads};
+  if (s.water.scene == ScenarioScene::lake) {
+    // Depth = -terrain height; dry land (depth <= 0) is masked. The basin
+    // is shared by every field made from this desc (it is immutable).
+    auto hf = std::make_shared<const Heightfield>(make_lake_basin(scenario_lake_basin()));
+    d.depth_at_m = [hf](double x, double z) {
+      return -static_cast<double>(hf->height_at(static_cast<float>(x), static_cast<float>(z)));
+    };
+    d.depth_bands_m = {0.5, 2.0, 6.0};
+  }
+  return d;
+}
+
+Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& log, unsigned threads) {
+  auto field = WaveField::create(scenario_wave_field_desc(s, threads), log);
+  if (!field) return field.error();
+  if (s.water.scene == ScenarioScene::lake) {
+    const auto obstacles = scenario_lake_obstacles();
+    if (auto ok = field->set_obstacles(obstacles); !ok) return ok.error();
+  }
+  if (s.wind.gusts)
+    log.warning("scenario.not_simulated", s.source + ": wind.gusts: gusts are not simulated yet (ignored)");
+  if (s.wind.speed_mps > 0)
+    log.info("scenario.not_simulated",
+             s.source + ": wind.speed_mps: recorded; the dynamic waves have no wind or surface flow yet");
+  // Every disturbance is scheduled now, in field time (steps * dt from 0).
+  for (size_t i = 0; i < s.disturbances.size(); ++i) {
+    const ScenarioDisturbance& d = s.disturbances[i];
+    Result<void> ok;
+    if (d.type == DisturbanceType::impulse) {
+      ok = field->add_impulse({.x_m = d.position_m[0],
+                               .z_m = d.position_m[1],
+                               .radius_m = d.radius_m,
+                               .strength_m = d.strength_m,
+                               .time_s = d.t_s});
+    } else {
+      auto id = field->add_disturbance({.x_m = d.position_m[0],
+                                        .z_m = d.position_m[1],
+                                        .velocity_x_mps = d.velocity_mps[0],
+                                        .velocity_z_mps = d.velocity_mps[1],
+                                        .radius_m = d.radius_m,
+                                        .strength_m = d.strength_m,
+                                        .start_s = d.t_s,
+                                        .duration_s = d.duration_s});
+      if (!id) ok = id.error();
+    }
+    if (!ok)
+      return detail::logged_error(log, "scenario.invalid",
+                                  s.source + ": disturbances[" + std::to_string(i) + "]: " + ok.error().message);
+  }
+  return ScenarioRunner(s, std::move(*field), log);
+}
+
+Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress) {
+  const double dt = field_.desc().time_step_s;
+  if (!std::isfinite(t_s) || t_s < 0)
+    return detail::logged_error(log_, "scenario.bad_time", "advance_to(" + fmt(t_s) + " s): must be finite and >= 0");
+  const int64_t target = steps_until(t_s, dt);
+  if (target < field_.steps())
+    return detail::logged_error(log_, "scenario.bad_time",
+                                "advance_to(" + fmt(t_s) + " s): the field is already at " + fmt(field_.time_s()) +
+                                    " s (a runner only goes forward)");
+  const int64_t first = field_.steps(), total = target - first;
+  // Chunks of whole steps (advance() refreshes the output fields once per
+  // call), at most the field's per-call limit, about 1 % of the run each.
+  const int64_t chunk = std::clamp<int64_t>(total / 100, 1, field_.desc().max_steps_per_advance);
+  while (field_.steps() < target) {
+    const int64_t want = std::min(field_.steps() + chunk, target);
+    if (auto ok = field_.advance(static_cast<double>(want - field_.steps()) * dt); !ok) return ok;
+    // advance() counts caller time in floating point; make the count exact.
+    while (field_.steps() < want) field_.step();
+    if (progress && !progress(field_.steps() - first, total))
+      return detail::logged_error(log_, "scenario.cancelled",
+                                  "scenario run cancelled at " + fmt(field_.time_s()) + " s");
+  }
+  return {};
+}
+
+Result<WaveField> run_scenario(const Scenario& scenario, double t_s, const Logger& log, unsigned threads) {
+  auto run = ScenarioRunner::create(scenario, log, threads);
+  if (!run) return run.error();
+  if (auto ok = run->advance_to(t_s); !ok) return ok.error();
+  return std::move(run->field());
+}
+
+Result<SimulateSummary> simulate(const SimulateDesc& desc, const Logger& log) {
+  const Scenario& sc = desc.scenario;
+  // Validate everything before touching the disk.
+  if (!std::isfinite(desc.duration_s) || desc.duration_s <= 0 || desc.duration_s > 1e7)
+    return detail::logged_error(log, "scenario.bad_time",
+                                "simulate: duration = " + fmt(desc.duration_s) + " s: must be finite, > 0 and <= 1e7");
+  SimulateSummary summary;
+  std::vector<double> times;
+  for (double t : sc.output.snapshots_s) {
+    if (t <= desc.duration_s) {
+      times.push_back(t);
+    } else {
+      summary.skipped_s.push_back(t);
+      log.warning("scenario.snapshot_skipped", sc.source + ": output.snapshots_s: " + fmt(t) +
+                                                   " s is beyond the duration (" + fmt(desc.duration_s) +
+                                                   " s): not written");
+    }
+  }
+  if (sc.output.snapshots_s.empty()) times.push_back(desc.duration_s);
+  if (times.empty())
+    return detail::logged_error(log, "scenario.bad_time",
+                                sc.source + ": output.snapshots_s: every snapshot time is beyond the duration (" +
+                                    fmt(desc.duration_s) + " s): nothing to write");
+  auto run = ScenarioRunner::create(sc, log, desc.threads);
+  if (!run) return run.error();
+
+  // What determines the files (so --overwrite of the same run is checked
+  // against nothing else; simulate has no resume).
+  ordered_json head{{"generator", "marea simulate"},
+                    {"version", version_string()},
+                    {"scenario", ordered_json::parse(scenario_json(sc))},
+                    {"source", sc.source},
+                    {"duration_s", desc.duration_s},
+                    {"time_step_s", run->field().desc().time_step_s}};
+  static constexpr detail::StagingLayout kLayout{.what = "simulate",
+                                                 .noun = "simulation",
+                                                 .staging = ".simulate-partial",
+                                                 .manifest = "simulate.json",
+                                                 .is_unit_file = is_simulate_file_name};
+  auto staging = detail::BakeStaging::open(desc.out_dir, head.dump(2), desc.overwrite, false, log, kLayout);
+  if (!staging) return staging.error();
+
+  const double dt = run->field().desc().time_step_s;
+  const int64_t total = steps_until(desc.duration_s, dt);
+  std::vector<BakeFile> files;
+  ordered_json snapshots = ordered_json::array();
+  for (size_t i = 0; i < times.size(); ++i) {
+    const int64_t before = run->field().steps();
+    auto ok = run->advance_to(
+        times[i], [&](int64_t done, int64_t) { return desc.progress ? desc.progress(before + done, total) : true; });
+    if (!ok) return ok.error();
+    const WaveField& f = run->field();
+    const WaveWindow w = f.window();
+    const size_t n = static_cast<size_t>(w.resolution);
+    const std::array<size_t, 2> shape{n, n};
+    SimulateSnapshot snap{.file = snapshot_name(i),
+                          .t_s = times[i],
+                          .field_time_s = f.time_s(),
+                          .steps = f.steps(),
+                          .origin_x_m = w.origin_x_m,
+                          .origin_z_m = w.origin_z_m,
+                          .texel_m = w.texel_m,
+                          .resolution = w.resolution};
+    auto bytes = detail::encode_npy(snap.file, f.fields().height.data(), shape, log);
+    if (!bytes) return bytes.error();
+    auto file = staging->write(snap.file, *bytes);
+    if (!file) return file.error();
+    files.push_back(*file);
+    snapshots.push_back({{"file", snap.file},
+                         {"t_s", snap.t_s},
+                         {"field_time_s", snap.field_time_s},
+                         {"steps", snap.steps},
+                         {"origin_m", {snap.origin_x_m, snap.origin_z_m}},
+                         {"texel_m", snap.texel_m},
+                         {"resolution", snap.resolution}});
+    summary.snapshots.push_back(snap);
+  }
+  // The rest of the duration (nothing more is written, but the run is the
+  // run asked for, and its progress reaches the end).
+  if (auto ok = run->advance_to(desc.duration_s,
+                                [&, before = run->field().steps()](int64_t done, int64_t) {
+                                  return desc.progress ? desc.progress(before + done, total) : true;
+                                });
+      !ok)
+    return ok.error();
+
+  ordered_json manifest = head;
+  manifest["snapshots"] = snapshots;
+  if (auto ok = staging->commit(files, manifest); !ok) return ok.error();
+  return summary;
+}
+
+}  // namespace marea

@@ -13,5 +13,6 @@ void register_render(CLI::App& root, int& exit_code);
 void register_view(CLI::App& root, int& exit_code);
 void register_bake(CLI::App& root, int& exit_code);
 void register_seastate(CLI::App& root, int& exit_code);
+void register_simulate(CLI::App& root, int& exit_code);
 
 }  // namespace marea::app

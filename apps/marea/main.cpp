@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   marea::app::register_view(root, exit_code);
   marea::app::register_bake(root, exit_code);
   marea::app::register_seastate(root, exit_code);
+  marea::app::register_simulate(root, exit_code);
   marea::app::require_finite_numbers(root);
   try {
     root.parse(argc, argv);
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     marea::app::register_view(again, exit_code);
     marea::app::register_bake(again, exit_code);
     marea::app::register_seastate(again, exit_code);
+    marea::app::register_simulate(again, exit_code);
     try {
       again.parse(static_cast<int>(cargs.size()), cargs.data());
     } catch (const CLI::ParseError& e) {

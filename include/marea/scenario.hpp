@@ -28,7 +28,7 @@
 // Usage:
 //   auto sc = marea::load_scenario("examples/scenarios/stone.json", log);
 //   if (!sc) return;                                    // sc.error().message names the JSON path
-//   auto field = marea::run_scenario(*sc, 8.0, log);    // the WaveField at t = 8 s
+//   auto field = marea::run_scenario(*sc, 8.0, log);    // the WaveField at t = 8 s (Result<WaveField>)
 //   // or step by step (a viewer):
 //   auto run = marea::ScenarioRunner::create(*sc, log);
 //   run->advance_to(t_s);  const marea::WaveField& f = run->field();

@@ -112,8 +112,11 @@ if(NOT scene STREQUAL "lake")
 endif()
 
 # A non-empty directory needs --overwrite; then the run replaces its files.
-run_simulate(again 2 --scenario "${stone}" --duration 1 --out "${OUT}/stone")
-run_simulate(overwrite 0 --scenario "${stone}" --duration 1 --out "${OUT}/stone" --overwrite --quiet)
+run_simulate(again 2 --scenario "${stone}" --duration 4 --out "${OUT}/stone")
+if(NOT err MATCHES "bake.not_empty.*--overwrite")
+  message(FATAL_ERROR "non-empty directory: ${err}")
+endif()
+run_simulate(overwrite 0 --scenario "${stone}" --duration 4 --out "${OUT}/stone" --overwrite --quiet)
 check_run("${OUT}/stone" 1 128)
 
 # 2. Bad scenarios: exit 2, the file and the JSON path in the message, no output.
@@ -163,7 +166,7 @@ endforeach()
 
 # 3. An output that cannot be written: exit 3, naming it.
 file(WRITE "${OUT}/a_file" "x")
-run_simulate(bad_dir 3 --scenario "${stone}" --duration 0.5 --out "${OUT}/a_file/sub")
+run_simulate(bad_dir 3 --scenario "${stone}" --duration 4 --out "${OUT}/a_file/sub")
 if(NOT err MATCHES "bake.output_dir" OR NOT err MATCHES "a_file/sub")
   message(FATAL_ERROR "unwritable output: ${err}")
 endif()

@@ -2,7 +2,8 @@
 # run with small windows (128^2) for a few seconds write simulate.json and
 # one NPY per snapshot with the right header and size; bad scenarios (not
 # JSON, an unknown key, a negative radius, a missing file) and bad flags exit
-# 2 naming the JSON path; an unwritable output exits 3.
+# 2 naming the JSON path; an unwritable output exits 3; a full disk or a
+# kill mid-run leaves the previous run whole.
 # Run by ctest with -DMAREA=<exe> -DOUT=<dir> -DDATA=<dir> -DSOURCE_DIR=<repo>.
 include(${CMAKE_CURRENT_LIST_DIR}/support/checks.cmake)
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
@@ -118,6 +119,40 @@ if(NOT err MATCHES "bake.not_empty.*--overwrite")
 endif()
 run_simulate(overwrite 0 --scenario "${stone}" --duration 4 --out "${OUT}/stone" --overwrite --quiet)
 check_run("${OUT}/stone" 1 128)
+
+# A full disk or a kill during an --overwrite run of another scenario leaves
+# the previous run whole (tests/support/write_fault.c at byte 30000, inside
+# the first 65 KiB snapshot); the next --overwrite then succeeds.
+set(shim_env "LD_PRELOAD=${FAULT_SHIM}:$ENV{LD_PRELOAD}" "ASAN_OPTIONS=verify_asan_link_order=0:$ENV{ASAN_OPTIONS}")
+file(READ "${stone}" json)
+string(JSON json SET "${json}" disturbances 0 strength_m 0.3)
+file(WRITE "${OUT}/stone_other.json" "${json}")
+file(SHA256 "${OUT}/stone/waves.0000.npy" npy_before)
+file(SHA256 "${OUT}/stone/simulate.json" json_before)
+foreach(fault ENOSPC KILL)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${shim_env} MAREA_FAULT_${fault}_AFTER=30000
+                          "${MAREA}" simulate --scenario "${OUT}/stone_other.json" --duration 4 --out "${OUT}/stone"
+                          --overwrite --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  message(STATUS "simulate with ${fault} at byte 30000: exit ${rc} ${err}")
+  if(fault STREQUAL "ENOSPC" AND (NOT rc EQUAL 3 OR NOT err MATCHES "No space left on device"))
+    message(FATAL_ERROR "simulate on a full disk: exit ${rc}, expected 3 naming ENOSPC: ${err}")
+  endif()
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "simulate killed at byte 30000 exited 0")
+  endif()
+  file(SHA256 "${OUT}/stone/waves.0000.npy" npy_after)
+  file(SHA256 "${OUT}/stone/simulate.json" json_after)
+  if(NOT npy_after STREQUAL npy_before OR NOT json_after STREQUAL json_before)
+    message(FATAL_ERROR "an interrupted run (${fault}) changed the previous run's files")
+  endif()
+endforeach()
+run_simulate(after_fault 0 --scenario "${OUT}/stone_other.json" --duration 4 --out "${OUT}/stone" --overwrite --quiet)
+check_run("${OUT}/stone" 1 128)
+file(SHA256 "${OUT}/stone/waves.0000.npy" npy_after)
+if(npy_after STREQUAL npy_before)
+  message(FATAL_ERROR "the run after the faults did not replace the snapshot")
+endif()
 
 # 2. Bad scenarios: exit 2, the file and the JSON path in the message, no output.
 file(WRITE "${OUT}/not_json.json" "{\"water\": {\"scene\": \"ocean\",}")

@@ -8,7 +8,7 @@
 namespace marea::gl {
 
 void CubeCapture::render(const CubeCaptureDesc& desc, const std::function<void(const CubeFace&)>& draw_face) {
-  if (desc.cubemap == 0 || desc.face_size < 1) return;
+  if (!desc.cubemap || desc.cubemap.target != GL_TEXTURE_CUBE_MAP || desc.face_size < 1) return;
   if (!fbo_) {
     GLuint id = 0;
     glCreateFramebuffers(1, &id);
@@ -29,12 +29,12 @@ void CubeCapture::render(const CubeCaptureDesc& desc, const std::function<void(c
   CubeFace face;
   face.projection = detail::cube_face_projection(desc.near_m, desc.far_m);
   for (int f = 0; f < 6; ++f) {
-    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, desc.cubemap, 0, f);
+    glNamedFramebufferTextureLayer(fbo_.id(), GL_COLOR_ATTACHMENT0, desc.cubemap.id, 0, f);
     face.index = f;
     face.view = views[static_cast<size_t>(f)];
     draw_face(face);
   }
-  if (desc.mip_levels > 1) glGenerateTextureMipmap(desc.cubemap);
+  if (desc.mip_levels > 1) glGenerateTextureMipmap(desc.cubemap.id);
 }
 
 }  // namespace marea::gl

@@ -90,7 +90,7 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   s.pass_block.upload(detail::lake_surface_pass_block(p));
   s.water_block.upload(detail::lake_water_block(p));
   prog.use();
-  prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap);
+  prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap.id);
   detail::bind_surface_layers(prog, p.layers, 1);
   constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,

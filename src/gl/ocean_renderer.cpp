@@ -55,7 +55,7 @@ detail::OceanSimStats simulation_stats(const SurfaceCascades& sim) {
 
 }  // namespace
 
-struct OceanRenderer::Impl {
+struct detail::OceanRendererState {
   Logger log;
   OceanSceneDesc desc;
   Sky sky;
@@ -78,7 +78,7 @@ struct OceanRenderer::Impl {
   detail::UniformBuffer<detail::OceanFrameBlock> frame_block{detail::kOceanFrameBinding};
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
 
-  Impl(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
+  OceanRendererState(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
         desc(sanitize(d, l)),
         sky(library, l, desc.sky_face_size),
@@ -108,7 +108,7 @@ struct OceanRenderer::Impl {
 };
 
 OceanRenderer::OceanRenderer(const ShaderLibrary& shaders, const Logger& log, const OceanSceneDesc& desc)
-    : impl_(std::make_unique<Impl>(shaders, log, desc)) {}
+    : impl_(std::make_unique<detail::OceanRendererState>(shaders, log, desc)) {}
 OceanRenderer::~OceanRenderer() = default;
 OceanRenderer::OceanRenderer(OceanRenderer&&) noexcept = default;
 OceanRenderer& OceanRenderer::operator=(OceanRenderer&&) noexcept = default;
@@ -170,7 +170,7 @@ OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSet
 OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSettings& in,
                                       const SurfaceInputs& surface, double time_s, const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
-  Impl& s = *impl_;
+  detail::OceanRendererState& s = *impl_;
   OceanFrameStats stats;
   stats.frame = ++s.frame;
   const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("ocean", view, target, s.log);
@@ -284,7 +284,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // The sky for ambient light and haze (common/lighting.glsl); the extra
   // surface layers' maps from unit 3, the caller's scene textures, then the
   // reflection technique's.
-  p.set_texture("u_sky", 2, GL_TEXTURE_CUBE_MAP, s.ocean_sky.cubemap());
+  p.set_texture("u_sky", 2, s.ocean_sky.cubemap());
   const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
   detail::bind_surface_layers(p, layers, 3);
   stats.surface_layers = static_cast<int>(layers.size());

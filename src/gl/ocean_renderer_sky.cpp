@@ -48,12 +48,12 @@ bool OceanSky::update(const Sky& sky, float overcast, bool force) {
   const GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
   program_.use();
-  program_.set_texture("u_clear", 0, GL_TEXTURE_CUBE_MAP, sky.cubemap());
+  program_.set_texture("u_clear", 0, sky.cubemap());
   program_.set("u_overcast", overcast);
   program_.set("u_overcast_zenith", static_cast<float>(lz));
   program_.set("u_overcast_tint", kOvercastTint);
   glBindVertexArray(vao_.id());
-  capture_.render({.cubemap = cubemap_.id(), .face_size = face_size_, .mip_levels = levels_},
+  capture_.render({.cubemap = cubemap(), .face_size = face_size_, .mip_levels = levels_},
                   [&](const CubeFace& face) {
                     program_.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
                     glDrawArrays(GL_TRIANGLES, 0, 3);

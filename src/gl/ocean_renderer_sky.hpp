@@ -26,7 +26,7 @@ class OceanSky {
   // (7 pi / 9 Lz for the Moon & Spencer distribution), as last rendered.
   glm::dvec3 overcast_irradiance() const { return overcast_irradiance_; }
 
-  unsigned cubemap() const { return cubemap_.id(); }
+  TextureRef cubemap() const { return {cubemap_.id(), 0x8513 /* GL_TEXTURE_CUBE_MAP */}; }
   int face_size() const { return face_size_; }
   int mip_levels() const { return levels_; }
   bool reload_if_changed();

@@ -37,7 +37,7 @@ bool has_storage(const GlObject& tex) {
   return immutable == GL_TRUE;
 }
 
-void fill_flat(OceanSimulation::Impl& s) {
+void fill_flat(detail::OceanSimulationState& s) {
   // Still water: no displacement, no slope, J = 1 (no compression), no foam.
   const float zero[4] = {0, 0, 0, 0};
   const float flat_slope[4] = {0, 0, 1, 0};
@@ -61,14 +61,14 @@ std::string gl_error_text(GLenum e) {
 
 }  // namespace
 
-OceanSimulation::OceanSimulation() : impl_(std::make_unique<Impl>()) {}
-OceanSimulation::OceanSimulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+OceanSimulation::OceanSimulation() : impl_(std::make_unique<detail::OceanSimulationState>()) {}
+OceanSimulation::OceanSimulation(std::unique_ptr<detail::OceanSimulationState> impl) : impl_(std::move(impl)) {}
 OceanSimulation::OceanSimulation(OceanSimulation&&) noexcept = default;
 OceanSimulation& OceanSimulation::operator=(OceanSimulation&&) noexcept = default;
 OceanSimulation::~OceanSimulation() = default;
 
 OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLibrary& shaders, const Logger& log) {
-  auto s = std::make_unique<Impl>();
+  auto s = std::make_unique<detail::OceanSimulationState>();
   s->log = log;
   s->desc = desc;
   s->desc.foam = validated_foam(desc.foam, log);
@@ -157,7 +157,7 @@ OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLi
 }
 
 void OceanSimulation::update(double time_s) {
-  Impl& s = *impl_;
+  detail::OceanSimulationState& s = *impl_;
   if (!std::isfinite(time_s)) {
     s.log.warning("ocean.bad_time", "OceanSimulation::update: time_s = " + std::to_string(time_s) +
                                         " is not finite; the frame is skipped");
@@ -232,7 +232,7 @@ bool OceanSimulation::reload_shaders_if_changed() {
 }
 
 SurfaceCascades OceanSimulation::cascades() const {
-  const Impl& s = *impl_;
+  const detail::OceanSimulationState& s = *impl_;
   SurfaceCascades c;
   if (!s.displacement || !s.slope_foam) return c;  // no textures: a flat sea
   c.displacement = {s.displacement.id(), GL_TEXTURE_2D_ARRAY};
@@ -257,7 +257,7 @@ SurfaceCascades OceanSimulation::cascades() const {
 }
 
 const Ocean* OceanSimulation::ocean() const {
-  const Impl& s = *impl_;
+  const detail::OceanSimulationState& s = *impl_;
   if (s.ocean && s.has_time && s.path != OceanSimPath::flat && s.ocean->time_s() != s.time_s && !s.stale_logged) {
     s.stale_logged = true;
     s.log.warning("ocean.query_stale", "OceanSimulation::ocean(): the CPU Ocean is at t = " +

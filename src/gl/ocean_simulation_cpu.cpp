@@ -18,7 +18,7 @@
 
 namespace marea::gl::detail {
 
-void cpu_init(OceanSimulation::Impl& s) {
+void cpu_init(detail::OceanSimulationState& s) {
   s.cpu = std::make_unique<CpuSim>();
   const size_t texels = static_cast<size_t>(s.n) * static_cast<size_t>(s.n) * static_cast<size_t>(s.cascades);
   s.cpu->foam.assign(texels, 0.0f);
@@ -26,9 +26,9 @@ void cpu_init(OceanSimulation::Impl& s) {
   s.cpu->slope_foam.assign(texels * 4, 0.0f);
 }
 
-void cpu_reset_foam(OceanSimulation::Impl& s) { std::fill(s.cpu->foam.begin(), s.cpu->foam.end(), 0.0f); }
+void cpu_reset_foam(detail::OceanSimulationState& s) { std::fill(s.cpu->foam.begin(), s.cpu->foam.end(), 0.0f); }
 
-void cpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s) {
+void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s) {
   CpuSim& cpu = *s.cpu;
   const auto start = std::chrono::steady_clock::now();
   // 1. The CPU synthesis of every cascade at t.

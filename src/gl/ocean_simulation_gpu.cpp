@@ -22,7 +22,7 @@ namespace {
 
 const char* image_format_name(GLenum format) { return format == GL_RGBA32F ? "rgba32f" : "rgba16f"; }
 
-Program build_pass(const char* name, const char* file, const OceanSimulation::Impl& s, const ShaderLibrary& shaders) {
+Program build_pass(const char* name, const char* file, const detail::OceanSimulationState& s, const ShaderLibrary& shaders) {
   return Program::build({.name = std::string("ocean_sim.") + name,
                          .stages = {file},
                          .defines = {"MAX_CASCADES " + std::to_string(kMaxCascades),
@@ -32,7 +32,7 @@ Program build_pass(const char* name, const char* file, const OceanSimulation::Im
 }
 
 // phi_ref = fract(f t_ref) in double for every bin, uploaded with f.
-void rebase_phases(OceanSimulation::Impl& s, double t_ref_s) {
+void rebase_phases(detail::OceanSimulationState& s, double t_ref_s) {
   GpuSim& g = *s.gpu;
   const size_t nn = static_cast<size_t>(s.n) * static_cast<size_t>(s.n);
   std::vector<float> waves(nn * 2 * static_cast<size_t>(s.cascades));
@@ -78,7 +78,7 @@ class UnpackScope {
 
 }  // namespace
 
-Result<void> gpu_init(OceanSimulation::Impl& s, const ShaderLibrary& shaders) {
+Result<void> gpu_init(detail::OceanSimulationState& s, const ShaderLibrary& shaders) {
   s.gpu = std::make_unique<GpuSim>();
   GpuSim& g = *s.gpu;
   g.evolve = build_pass("evolve", "ocean_sim/evolve.comp", s, shaders);
@@ -133,12 +133,12 @@ Result<void> gpu_init(OceanSimulation::Impl& s, const ShaderLibrary& shaders) {
   return {};
 }
 
-void gpu_reset_foam(OceanSimulation::Impl& s) {
+void gpu_reset_foam(detail::OceanSimulationState& s) {
   const float zero[4] = {0, 0, 0, 0};
   glClearTexImage(s.gpu->foam_state.id(), 0, GL_RED, GL_FLOAT, zero);
 }
 
-void gpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s) {
+void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s) {
   GpuSim& g = *s.gpu;
   GLint previous_program = 0;
   glGetIntegerv(GL_CURRENT_PROGRAM, &previous_program);

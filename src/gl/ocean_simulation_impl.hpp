@@ -72,7 +72,7 @@ struct CpuSim {
 
 }  // namespace detail
 
-struct OceanSimulation::Impl {
+struct detail::OceanSimulationState {
   Logger log;
   OceanSimDesc desc;
   OceanSimPath path = OceanSimPath::flat;
@@ -95,15 +95,15 @@ struct OceanSimulation::Impl {
 
 namespace detail {
 // ocean_simulation_gpu.cpp
-Result<void> gpu_init(OceanSimulation::Impl& s, const ShaderLibrary& shaders);
-void gpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s);
-void gpu_reset_foam(OceanSimulation::Impl& s);
+Result<void> gpu_init(detail::OceanSimulationState& s, const ShaderLibrary& shaders);
+void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s);
+void gpu_reset_foam(detail::OceanSimulationState& s);
 // ocean_simulation_cpu.cpp
-void cpu_init(OceanSimulation::Impl& s);
-void cpu_update(OceanSimulation::Impl& s, double time_s, double dt_foam_s);
-void cpu_reset_foam(OceanSimulation::Impl& s);
+void cpu_init(detail::OceanSimulationState& s);
+void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s);
+void cpu_reset_foam(detail::OceanSimulationState& s);
 // ocean_simulation.cpp
-void fill_flat(OceanSimulation::Impl& s);
+void fill_flat(detail::OceanSimulationState& s);
 // A 2D-array texture n x n x layers with `levels` levels; filtered and
 // repeating when levels > 1, nearest otherwise.
 GlObject make_texture_array(GLenum format, int n, int layers, int levels);

@@ -15,11 +15,11 @@ int mip_count(int face_size) { return 1 + static_cast<int>(std::floor(std::log2(
 
 }  // namespace
 
-StaticEnvironment::StaticEnvironment(unsigned cubemap, float radiance_scale, int face_size, int mip_levels) {
+StaticEnvironment::StaticEnvironment(TextureRef cubemap, float radiance_scale, int face_size, int mip_levels) {
   set(cubemap, radiance_scale, face_size, mip_levels);
 }
 
-void StaticEnvironment::set(unsigned cubemap, float radiance_scale, int face_size, int mip_levels) {
+void StaticEnvironment::set(TextureRef cubemap, float radiance_scale, int face_size, int mip_levels) {
   cubemap_ = cubemap;
   scale_ = radiance_scale;
   face_size_ = std::max(face_size, 0);
@@ -27,7 +27,7 @@ void StaticEnvironment::set(unsigned cubemap, float radiance_scale, int face_siz
 }
 
 int StaticEnvironment::bind(const Program& program, int unit) const {
-  program.set_texture("u_env_cube", unit, GL_TEXTURE_CUBE_MAP, cubemap_);
+  program.set_texture("u_env_cube", unit, GL_TEXTURE_CUBE_MAP, cubemap_.id);
   program.set("u_env_scale", scale_);
   if (program.has_uniform("u_env_face")) program.set("u_env_face", static_cast<float>(face_size_));
   if (program.has_uniform("u_env_lods")) program.set("u_env_lods", static_cast<float>(mip_levels_ - 1));
@@ -69,7 +69,7 @@ bool DynamicCubemap::update(const ReflectionContext& ctx) {
   reflection_origin_ = glm::vec3(eye.x, 2.0f * w - eye.y, eye.z);
   // Keep what is on the camera's side of the water.
   const glm::vec4 keep_above(0.0f, 1.0f, 0.0f, -w), keep_below(0.0f, -1.0f, 0.0f, w);
-  auto capture = [&](CubeCapture& cap, unsigned cube, int size, int levels, const glm::vec3& origin,
+  auto capture = [&](CubeCapture& cap, TextureRef cube, int size, int levels, const glm::vec3& origin,
                      const glm::vec4& clip, ScenePassKind kind) {
     cap.render({.cubemap = cube,
                 .face_size = size,
@@ -90,13 +90,13 @@ bool DynamicCubemap::update(const ReflectionContext& ctx) {
                  if (ctx.draw_scene) ctx.draw_scene(r);
                });
   };
-  capture(reflection_capture_, reflection_.id(), desc_.face_size, desc_.mipmaps ? mip_count(desc_.face_size) : 1,
+  capture(reflection_capture_, cubemap(), desc_.face_size, desc_.mipmaps ? mip_count(desc_.face_size) : 1,
           reflection_origin_, above ? keep_above : keep_below, ScenePassKind::reflection);
   // Refraction: what lies under the water, from just below the surface under
   // the eye (the lake's lookup re-aims each ray at the bed it hits).
   if (desc_.refraction) {
     refraction_origin_ = glm::vec3(eye.x, w + (above ? -0.05f : 0.05f), eye.z);
-    capture(refraction_capture_, refraction_.id(), refraction_size_, 1, refraction_origin_,
+    capture(refraction_capture_, refraction_cubemap(), refraction_size_, 1, refraction_origin_,
             above ? keep_below : keep_above, ScenePassKind::refraction);
   }
   return true;

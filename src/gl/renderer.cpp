@@ -34,7 +34,7 @@ constexpr float kUserEnvScale = 10.0f;
 constexpr float kWaterLevel = 0.0f;
 }  // namespace
 
-struct LakeRenderer::Impl {
+struct detail::LakeRendererState {
   Logger log;
   LakeSceneDesc desc;
   Sky sky;
@@ -51,7 +51,7 @@ struct LakeRenderer::Impl {
   detail::ClampLogged clamp_logged;
   SceneHook user_hook;
 
-  Impl(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
+  LakeRendererState(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
       : log(l),
         desc(d),
         sky(shaders, l, d.sky_face_size),
@@ -71,7 +71,7 @@ struct LakeRenderer::Impl {
 };
 
 LakeRenderer::LakeRenderer(const ShaderLibrary& shaders, const Logger& log, const LakeSceneDesc& desc)
-    : impl_(std::make_unique<Impl>(shaders, log, desc)) {}
+    : impl_(std::make_unique<detail::LakeRendererState>(shaders, log, desc)) {}
 LakeRenderer::~LakeRenderer() = default;
 LakeRenderer::LakeRenderer(LakeRenderer&&) noexcept = default;
 LakeRenderer& LakeRenderer::operator=(LakeRenderer&&) noexcept = default;
@@ -156,7 +156,7 @@ FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settin
 FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, double time_s,
                                 const FrameTarget& target) {
   const auto t0 = std::chrono::steady_clock::now();
-  Impl& s = *impl_;
+  detail::LakeRendererState& s = *impl_;
   FrameStats stats;
   stats.frame = ++s.frame;
   const std::optional<glm::ivec4> frame_vp = detail::frame_viewport("lake", view, target, s.log);
@@ -181,7 +181,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     if (s.injected) s.injected->invalidate();
   }
   const PreethamSky& model = s.sky.model();
-  const unsigned env = s.user_env ? s.user_env->id() : s.sky.cubemap();
+  const TextureRef env = s.user_env ? s.user_env->ref() : s.sky.cubemap();
   const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
 
   // Per-frame constants (frame_constants.hpp).

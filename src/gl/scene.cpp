@@ -41,7 +41,7 @@ void set_pass(const Program& p, const ScenePass& pass) {
   p.use();
   p.set("u_display", detail::display_mode(pass.display, pass.output));
   p.set("u_exposure", pass.exposure);
-  p.set_texture("u_sky", 0, GL_TEXTURE_CUBE_MAP, pass.sky_cubemap);
+  p.set_texture("u_sky", 0, GL_TEXTURE_CUBE_MAP, pass.sky_cubemap.id);
 }
 
 }  // namespace
@@ -99,7 +99,7 @@ void LakeScene::draw(const ScenePass& pass) const {
 }
 
 const Heightfield& LakeScene::heightfield() const { return impl_->hf; }
-unsigned LakeScene::heightmap_texture() const { return impl_->heightmap.id(); }
+TextureRef LakeScene::heightmap_texture() const { return {impl_->heightmap.id(), GL_TEXTURE_2D}; }
 
 glm::vec4 LakeScene::heightmap_rect() const {
   // uv = ((x - x0) / spacing + 0.5) / n maps sample centres to texel centres.

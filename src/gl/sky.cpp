@@ -67,7 +67,7 @@ Sky::Sky(Sky&&) noexcept = default;
 Sky& Sky::operator=(Sky&&) noexcept = default;
 
 const PreethamSky& Sky::model() const { return impl_->model; }
-unsigned Sky::cubemap() const { return impl_->cubemap.id(); }
+TextureRef Sky::cubemap() const { return {impl_->cubemap.id(), GL_TEXTURE_CUBE_MAP}; }
 int Sky::face_size() const { return impl_->face_size; }
 int Sky::mip_levels() const { return impl_->levels; }
 bool Sky::ok() const { return impl_->cube_program.ok() && impl_->skybox_program.ok(); }
@@ -84,7 +84,7 @@ bool Sky::update(const SkyModelDesc& desc) {
   s.cube_program.use();
   set_model_uniforms(s.cube_program, s.model);
   glBindVertexArray(s.vao.id());
-  s.capture.render({.cubemap = s.cubemap.id(), .face_size = s.face_size, .mip_levels = s.levels},
+  s.capture.render({.cubemap = {s.cubemap.id(), GL_TEXTURE_CUBE_MAP}, .face_size = s.face_size, .mip_levels = s.levels},
                    [&](const CubeFace& face) {
                      s.cube_program.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
                      glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -111,7 +111,7 @@ void Sky::draw(const glm::mat4& view, const glm::mat4& projection, const SkyDraw
   s.skybox_program.set("u_inv_view_proj", glm::inverse(projection * rot));
   s.skybox_program.set("u_far_z", ndc_far_z(p.depth));
   s.skybox_program.set("u_near_z", ndc_near_z(p.depth));
-  s.skybox_program.set_texture("u_environment", 0, GL_TEXTURE_CUBE_MAP, p.environment ? p.environment : s.cubemap.id());
+  s.skybox_program.set_texture("u_environment", 0, GL_TEXTURE_CUBE_MAP, p.environment ? p.environment.id : s.cubemap.id());
   s.skybox_program.set("u_env_scale", p.environment ? p.environment_scale : 1.0f);
   s.skybox_program.set("u_draw_sun", p.sun_disc && s.model.sun_direction().y > -0.02 ? 1 : 0);
   s.skybox_program.set("u_sun_dir", glm::vec3(s.model.sun_direction()));

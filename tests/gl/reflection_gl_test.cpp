@@ -75,8 +75,8 @@ TEST_F(ReflectionGLTest, DynamicCubemapCapturesFromTheMirroredCamera) {
   EXPECT_EQ(dyn.reflection_origin(), glm::vec3(3.0f, -1.5f, -4.0f));
   // Each capture landed in its own map, on every face.
   for (int face = 0; face < 6; ++face) {
-    EXPECT_EQ(texel(dyn.cubemap(), 32, face), glm::vec4(1, 0, 0, 1)) << face;
-    EXPECT_EQ(texel(dyn.refraction_cubemap(), 16, face), glm::vec4(0, 0, 1, 1)) << face;
+    EXPECT_EQ(texel(dyn.cubemap().id, 32, face), glm::vec4(1, 0, 0, 1)) << face;
+    EXPECT_EQ(texel(dyn.refraction_cubemap().id, 16, face), glm::vec4(0, 0, 1, 1)) << face;
   }
   // Every 2 frames; invalidate() forces one.
   ctx.frame = 2;
@@ -104,26 +104,28 @@ TEST_F(ReflectionGLTest, MipmappedCaptureWithoutRefractionForTheOcean) {
   Recorder rec;
   ASSERT_TRUE(dyn.update(context_at({0.0f, 5.0f, 0.0f}, 0.0f, 1, rec)));
   EXPECT_EQ(rec.passes.size(), 6u);  // reflection faces only
-  EXPECT_EQ(dyn.refraction_cubemap(), 0u);
+  EXPECT_FALSE(dyn.refraction_cubemap());
   EXPECT_FALSE(dyn.refraction_origin().has_value());
   GLint levels = 0;
-  glGetTextureParameteriv(dyn.cubemap(), GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+  glGetTextureParameteriv(dyn.cubemap().id, GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+  EXPECT_EQ(dyn.cubemap().target, static_cast<unsigned>(GL_TEXTURE_CUBE_MAP));
   EXPECT_EQ(levels, 6);  // 32, 16, 8, 4, 2, 1
   // The last level is the mean of a uniformly red capture: still red.
   std::vector<float> px(6 * 4);
-  glGetTextureImage(dyn.cubemap(), 5, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+  glGetTextureImage(dyn.cubemap().id, 5, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
   EXPECT_NEAR(px[0], 1.0f, 1e-3f);
   EXPECT_NEAR(px[2], 0.0f, 1e-3f);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
 TEST_F(ReflectionGLTest, StaticEnvironmentNeverRenders) {
-  gl::StaticEnvironment env(42u, 10.0f);
+  gl::StaticEnvironment env({42u, GL_TEXTURE_CUBE_MAP}, 10.0f);
   gl::ReflectionTechnique& tech = env;
   Recorder rec;
   EXPECT_FALSE(tech.update(context_at({0, 1, 0}, 0.0f, 1, rec)));
   EXPECT_TRUE(rec.passes.empty());
-  EXPECT_EQ(env.cubemap(), 42u);
+  EXPECT_EQ(env.cubemap().id, 42u);
+  EXPECT_EQ(env.cubemap().target, static_cast<unsigned>(GL_TEXTURE_CUBE_MAP));
   EXPECT_EQ(env.radiance_scale(), 10.0f);
   EXPECT_STREQ(tech.name(), "static");
   EXPECT_EQ(tech.fragment_module(), "reflection/environment.frag");

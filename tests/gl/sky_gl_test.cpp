@@ -52,7 +52,7 @@ TEST_F(SkyGLTest, CubeMapMatchesTheCpuModelOnEveryTexel) {
   EXPECT_TRUE(sky.update(desc));
   EXPECT_FALSE(sky.update(desc)) << "unchanged sky must not re-render";
   std::vector<float> texels(static_cast<size_t>(n) * n * 4 * 6);
-  glGetTextureImage(sky.cubemap(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(texels.size() * sizeof(float)),
+  glGetTextureImage(sky.cubemap().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(texels.size() * sizeof(float)),
                     texels.data());
   const PreethamSky& cpu = sky.model();
   double max_rel = 0;
@@ -114,7 +114,7 @@ TEST_F(SkyGLTest, LowSunWarmsTheHorizonAroundIt) {
   sky.update({.sun_elevation_deg = 3, .sun_azimuth_deg = 90, .turbidity = 3});
   // The +X face (east) holds the sun; read its centre row near the horizon.
   std::vector<float> face(32 * 32 * 4 * 6);
-  glGetTextureImage(sky.cubemap(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(face.size() * sizeof(float)),
+  glGetTextureImage(sky.cubemap().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(face.size() * sizeof(float)),
                     face.data());
   const float* east = &face[(15 * 32 + 16) * 4];             // just above the horizon, east
   const float* west = &face[((1 * 32 + 15) * 32 + 16) * 4];  // -X face, same place

@@ -26,7 +26,7 @@ struct CubeFace {
 };
 
 struct CubeCaptureDesc {
-  unsigned cubemap = 0;  // the target (RGBA16F, made by make_float_cubemap)
+  TextureRef cubemap;  // GL_TEXTURE_CUBE_MAP to render into (an RGBA16F or other colour-renderable format)
   int face_size = 0;     // its level-0 size
   int mip_levels = 1;    // >1: glGenerateTextureMipmap after the six faces
   glm::vec3 origin{0.0f};

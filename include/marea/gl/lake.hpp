@@ -51,7 +51,7 @@ struct LakeDrawParams {
   const ReflectionTechnique* reflection = nullptr;
   std::vector<SurfaceLayer> layers;  // extra displacement layers (marea/gl/surface_inputs.hpp), usable ones
   TextureRef scene_colour, scene_depth;  // the caller's scene for refraction (FrameTarget), or none
-  unsigned heightmap = 0;          // R32F terrain heights, m
+  TextureRef heightmap;            // GL_TEXTURE_2D, R32F terrain heights, m
   glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
   glm::vec3 extinction_per_m{0.45f, 0.12f, 0.10f};
   glm::vec3 water_radiance{0.0f};  // in-scattered, kcd/m^2

@@ -145,6 +145,10 @@ struct OceanFrameStats {
   uint64_t frame = 0;
 };
 
+namespace detail {
+struct OceanRendererState;  // src/gl/ocean_renderer.cpp
+}  // namespace detail
+
 class OceanRenderer {
  public:
   // Builds programs, sky and mesh. Never fails: bad shaders give visible
@@ -208,8 +212,7 @@ class OceanRenderer {
   bool shaders_ok() const;           // every program built without falling back
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::OceanRendererState> impl_;
 };
 
 }  // namespace marea::gl

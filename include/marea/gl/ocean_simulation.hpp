@@ -122,6 +122,10 @@ struct OceanSimTimings {
   bool cpu_clock = false;
 };
 
+namespace detail {
+struct OceanSimulationState;  // src/gl/ocean_simulation_impl.hpp
+}  // namespace detail
+
 class OceanSimulation final : public SurfaceInputs {
  public:
   // Never fails: always returns a simulation whose textures can be bound
@@ -195,11 +199,10 @@ class OceanSimulation final : public SurfaceInputs {
   const Ocean* ocean() const;
   Ocean* ocean();
 
-  struct Impl;  // public only so the library's own files can name it
 
  private:
-  explicit OceanSimulation(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  explicit OceanSimulation(std::unique_ptr<detail::OceanSimulationState> impl);
+  std::unique_ptr<detail::OceanSimulationState> impl_;
 };
 
 }  // namespace marea::gl

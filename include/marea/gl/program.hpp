@@ -185,6 +185,10 @@ class Program {
   // ("shader.sampler_target_mismatch"). Precondition: 0 <= unit <
   // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (asserted; ignored in release).
   void set_texture(std::string_view name, int unit, unsigned target, unsigned texture) const;
+  // The same with a typed handle (its target travels with it).
+  void set_texture(std::string_view name, int unit, TextureRef texture) const {
+    set_texture(name, unit, texture.target, texture.id);
+  }
 
   // Hot reload: when any file the program was built from (stages and their
   // includes) changed on disk, rebuilds. On success switches to the new

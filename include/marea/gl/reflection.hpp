@@ -106,19 +106,19 @@ class StaticEnvironment final : public ReflectionTechnique {
   // `cubemap` is not owned; scale converts its values to kcd/m^2; with
   // mip_levels > 1, rough lookups read the level whose texel matches the
   // lobe (face_size is level 0's size).
-  explicit StaticEnvironment(unsigned cubemap = 0, float radiance_scale = 1.0f, int face_size = 0,
+  explicit StaticEnvironment(TextureRef cubemap = {}, float radiance_scale = 1.0f, int face_size = 0,
                              int mip_levels = 1);
-  void set(unsigned cubemap, float radiance_scale, int face_size = 0, int mip_levels = 1);
+  void set(TextureRef cubemap, float radiance_scale, int face_size = 0, int mip_levels = 1);
   const char* name() const override { return "static"; }
   static constexpr const char* module_path() { return "reflection/environment.frag"; }
   std::string fragment_module() const override { return module_path(); }
   bool update(const ReflectionContext&) override { return false; }
   int bind(const Program& program, int first_unit) const override;
-  unsigned cubemap() const { return cubemap_; }
+  TextureRef cubemap() const { return cubemap_; }
   float radiance_scale() const { return scale_; }
 
  private:
-  unsigned cubemap_ = 0;
+  TextureRef cubemap_;
   float scale_ = 1.0f;
   int face_size_ = 0, mip_levels_ = 1;
 };
@@ -133,6 +133,7 @@ struct DynamicCubemapDesc {
 
 class DynamicCubemap final : public ReflectionTechnique {
  public:
+  static constexpr unsigned kCubeMapTarget = 0x8513;  // GL_TEXTURE_CUBE_MAP (no GL header here)
   explicit DynamicCubemap(const DynamicCubemapDesc& desc);
   // face_size clamped to 16..2048; update_every clamped to 1..1000 frames.
   explicit DynamicCubemap(int face_size = 256, int update_every = 1);
@@ -146,9 +147,9 @@ class DynamicCubemap final : public ReflectionTechnique {
   int update_every() const { return desc_.update_every; }
   int face_size() const { return desc_.face_size; }
   const DynamicCubemapDesc& desc() const { return desc_; }
-  unsigned cubemap() const { return reflection_.id(); }
-  // 0 without DynamicCubemapDesc::refraction.
-  unsigned refraction_cubemap() const { return refraction_.id(); }
+  TextureRef cubemap() const { return {reflection_.id(), kCubeMapTarget}; }
+  // Empty without DynamicCubemapDesc::refraction.
+  TextureRef refraction_cubemap() const { return {refraction_.id(), refraction_ ? kCubeMapTarget : 0u}; }
   // Where the last reflection capture was taken (the mirrored eye), and the
   // refraction capture (just below the surface under the eye).
   glm::vec3 reflection_origin() const { return reflection_origin_; }

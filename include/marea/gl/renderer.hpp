@@ -99,6 +99,10 @@ struct FrameStats {
   uint64_t frame = 0;               // frames rendered so far, this one included
 };
 
+namespace detail {
+struct LakeRendererState;  // src/gl/renderer.cpp
+}  // namespace detail
+
 class LakeRenderer {
  public:
   // Builds programs, sky, terrain, objects and the lake. Never fails: bad
@@ -170,8 +174,7 @@ class LakeRenderer {
   static glm::vec3 sun_direction(float elevation_deg, float azimuth_deg);
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::LakeRendererState> impl_;
 };
 
 }  // namespace marea::gl

@@ -38,7 +38,7 @@ struct ScenePass {
   float exposure = 0.08f;
   glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
   glm::vec3 sun_irradiance{0.0f};       // klux, linear sRGB
-  unsigned sky_cubemap = 0;             // ambient source (mipmapped cube map)
+  TextureRef sky_cubemap;               // ambient source (mipmapped GL_TEXTURE_CUBE_MAP)
   float sky_ambient_lod = 5.0f;         // mip level sampled for ambient light
   float visibility_m = 25000.0f;        // meteorological visibility (haze)
 };
@@ -72,7 +72,7 @@ class LakeScene {
   const Heightfield& heightfield() const;
   // R32F texture of the heightfield (metres) and the mapping from world
   // (x, z) to its texture coordinates: uv = (xz - rect.xy) * rect.zw.
-  unsigned heightmap_texture() const;
+  TextureRef heightmap_texture() const;  // GL_TEXTURE_2D, R32F heights, m
   glm::vec4 heightmap_rect() const;
   int object_triangles() const;
   int terrain_triangles() const;

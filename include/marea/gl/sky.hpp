@@ -11,7 +11,7 @@
 //   marea::gl::Sky sky(shaders, log, 128);
 //   sky.update({.sun_elevation_deg = 18, .turbidity = 3});   // re-renders only on change
 //   sky.draw(view, projection, {.exposure = 0.08f});          // into the bound framebuffer
-//   glBindTextureUnit(0, sky.cubemap());                       // linear radiance, kcd/m^2
+//   glBindTextureUnit(0, sky.cubemap().id);                    // linear radiance, kcd/m^2
 //
 // Errors: shader failures fall back (program.hpp) and are logged. face_size
 // is clamped to 16..1024. Thread safety: GL thread only.
@@ -30,7 +30,7 @@
 namespace marea::gl {
 
 struct SkyDrawParams {
-  unsigned environment = 0;     // cube map to draw; 0 = this sky's own cube map
+  TextureRef environment = {};  // cube map to draw; empty = this sky's own cube map
   float environment_scale = 1;  // radiance units (kcd/m^2) per unit of `environment`
   bool sun_disc = true;
   bool display = true;               // true: final output as `output` says; false: linear radiance (captures)
@@ -55,7 +55,7 @@ class Sky {
   // first call); returns true when it did. Leaves framebuffer state as found.
   bool update(const SkyModelDesc& desc);
   const PreethamSky& model() const;
-  unsigned cubemap() const;  // GL texture name, GL_TEXTURE_CUBE_MAP, RGBA16F
+  TextureRef cubemap() const;  // GL_TEXTURE_CUBE_MAP, RGBA16F, mipmapped
   int face_size() const;
   int mip_levels() const;
 

@@ -109,6 +109,7 @@ class Texture {
 
   unsigned id() const { return object_.id(); }
   unsigned target() const { return target_; }  // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
+  TextureRef ref() const { return {object_.id(), target_}; }  // a typed, non-owning handle
   int width() const { return width_; }
   int height() const { return height_; }
   bool fallback() const { return fallback_; }

@@ -12,35 +12,12 @@
 #include <vector>
 
 #include "marea/gl/texture.hpp"
+#include "unpack_state.hpp"
 
 namespace marea::gl {
 namespace {
 
-// The pixel-unpack state an embedding engine may have changed (a bound
-// PBO, row length, alignment): set to tightly packed client memory for our
-// uploads, put back afterwards, so loading a texture disturbs nothing.
-class UnpackState {
- public:
-  UnpackState() {
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &buffer_);
-    for (size_t i = 0; i < kNames.size(); ++i) glGetIntegerv(kNames[i], &values_[i]);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-    for (size_t i = 0; i < kNames.size(); ++i) glPixelStorei(kNames[i], kNames[i] == GL_UNPACK_ALIGNMENT ? 1 : 0);
-  }
-  ~UnpackState() {
-    for (size_t i = 0; i < kNames.size(); ++i) glPixelStorei(kNames[i], values_[i]);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, static_cast<GLuint>(buffer_));
-  }
-  UnpackState(const UnpackState&) = delete;
-  UnpackState& operator=(const UnpackState&) = delete;
-
- private:
-  static constexpr std::array<GLenum, 7> kNames = {GL_UNPACK_ALIGNMENT,   GL_UNPACK_ROW_LENGTH,   GL_UNPACK_SKIP_ROWS,
-                                                   GL_UNPACK_SKIP_PIXELS, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES,
-                                                   GL_UNPACK_SWAP_BYTES};
-  GLint buffer_ = 0;
-  std::array<GLint, 7> values_{};
-};
+using detail::UnpackState;
 
 // Full mip chain length for a w x h base level: 1 + floor(log2(max(w, h))).
 GLsizei mip_levels(int w, int h, bool mipmaps) {

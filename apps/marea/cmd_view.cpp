@@ -154,6 +154,7 @@ int run_view(const ViewOptions& options, const CLI::App& cmd) {
   double sim_time = 0, reload_timer = 0;
   float time_scale = 1.0f;
   bool paused = false, show_log = false, want_screenshot = false, f12_was_down = false;
+  bool left_was_down = false, b_was_down = false;
   bool final_shot_written = false;
   int frame = 0;
 
@@ -184,6 +185,28 @@ int run_view(const ViewOptions& options, const CLI::App& cmd) {
     (*window)->framebuffer_size(fb_w, fb_h);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w, fb_h);
+    // Clicks and keys for the scene (stones, the boat), unless ImGui wants them.
+    ViewInput input;
+    const bool left = glfwGetMouseButton(handle, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (left && !left_was_down && !io.WantCaptureMouse) {
+      double cx = 0, cy = 0;
+      int win_w = 0, win_h = 0;
+      glfwGetCursorPos(handle, &cx, &cy);
+      glfwGetWindowSize(handle, &win_w, &win_h);
+      input.clicked = win_w > 0 && win_h > 0;
+      input.click_x = win_w > 0 ? cx * fb_w / win_w : 0;  // window to framebuffer pixels (HiDPI)
+      input.click_y = win_h > 0 ? cy * fb_h / win_h : 0;
+    }
+    left_was_down = left;
+    const auto key = [&](int k) { return !io.WantCaptureKeyboard && glfwGetKey(handle, k) == GLFW_PRESS; };
+    const bool b = key(GLFW_KEY_B);
+    input.toggle_boat = b && !b_was_down;
+    b_was_down = b;
+    input.turn_left = key(GLFW_KEY_LEFT);
+    input.turn_right = key(GLFW_KEY_RIGHT);
+    input.faster = key(GLFW_KEY_UP);
+    input.slower = key(GLFW_KEY_DOWN);
+    scene->input(input, camera, fb_w, fb_h);
     if (fb_w > 0 && fb_h > 0) scene->render(camera, sim_time, fb_w, fb_h);
     times.push(static_cast<float>(dt * 1000.0));
 
@@ -214,7 +237,8 @@ int run_view(const ViewOptions& options, const CLI::App& cmd) {
                   static_cast<double>(camera.position.y), static_cast<double>(camera.position.z),
                   static_cast<double>(fly.speed_mps));
       ImGui::SliderFloat("fov (deg)", &camera.fov_y_deg, 20.0f, 100.0f);
-      ImGui::TextUnformatted("WASD move, Q/E down/up, Shift fast,\nright-drag look, wheel speed, F12 screenshot");
+      ImGui::TextUnformatted("WASD move, Q/E down/up, Shift fast,\nright-drag look, wheel speed, F12 screenshot,\n"
+                             "left click: a stone, B: boat, arrows steer it");
     }
     if (ImGui::Button("screenshot (F12)")) want_screenshot = true;
     ImGui::SameLine();

@@ -1,8 +1,11 @@
 // The lake in the viewer: LakeRenderer plus its parameters in the panel.
 #include <imgui.h>
 
+#include <vector>
+
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/terrain.hpp"
 #include "view_scene.hpp"
 #include "view_widgets.hpp"
 
@@ -12,14 +15,30 @@ namespace {
 class LakeView final : public ViewScene {
  public:
   LakeView(const gl::ShaderLibrary& shaders, const Logger& log, const ViewSceneArgs& args)
-      : lake_(shaders, log), env_(args.env) {
+      : lake_(shaders, log, desc_),
+        env_(args.env),
+        basin_(lake_basin()),
+        waves_(log, desc_.lake_depth_m,
+               [this](double x, double z) {
+                 return -static_cast<double>(basin_.height_at(static_cast<float>(x), static_cast<float>(z)));
+               },
+               {0.5, 2.0, static_cast<double>(desc_.lake_depth_m)}) {
     if (!env_.empty() && !lake_.set_environment(gl::Texture::load_environment(env_, log)))
       log.warning("view.env_fallback", "environment '" + env_ + "' not usable; using the procedural sky");
   }
 
   Camera initial_camera() const override { return Camera::look_at({0.0f, 3.0f, 76.0f}, {0.0f, 1.0f, 0.0f}); }
 
+  void input(const ViewInput& in, const Camera& camera, int width, int height) override {
+    if (width > 0 && height > 0)
+      waves_.input(in, gl::LakeRenderer::frame_view(camera, static_cast<float>(width) / static_cast<float>(height)),
+                   width, height);
+  }
+
   void render(const Camera& camera, double time_s, int width, int height) override {
+    waves_.update(camera, time_s);
+    const auto layer = waves_.layer();
+    lake_.set_surface_layers(layer ? std::vector<gl::SurfaceLayer>{*layer} : std::vector<gl::SurfaceLayer>{});
     stats_ = lake_.render(camera, settings_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
   }
 
@@ -41,6 +60,7 @@ class LakeView final : public ViewScene {
       ImGui::SliderFloat("clarity (m)", &settings_.water_clarity_m, 0.1f, 50.0f, "%.1f",
                          ImGuiSliderFlags_Logarithmic);
     }
+    if (ImGui::CollapsingHeader("Dynamic waves", ImGuiTreeNodeFlags_DefaultOpen)) waves_.panel();
     if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
       enum_combo("technique", settings_.reflection,
                  {{gl::ReflectionMode::dynamic_cubemap, "dynamic cube map (scene)"},
@@ -53,10 +73,24 @@ class LakeView final : public ViewScene {
   bool shaders_ok() const override { return lake_.shaders_ok(); }
 
  private:
+  // The basin the renderer draws (the same description as LakeRenderer's:
+  // src/gl/renderer.cpp), for the waves' shores: depth = -terrain height.
+  Heightfield lake_basin() const {
+    return make_lake_basin({.resolution = desc_.terrain_resolution,
+                            .size_m = desc_.terrain_size_m,
+                            .lake_radius_m = desc_.lake_radius_m,
+                            .lake_depth_m = desc_.lake_depth_m,
+                            .hill_height_m = 70.0f,
+                            .seed = desc_.seed});
+  }
+
+  gl::LakeSceneDesc desc_;
   gl::LakeRenderer lake_;
   gl::LakeSettings settings_;
   gl::FrameStats stats_;
   std::string env_;
+  Heightfield basin_;
+  ViewWaves waves_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
@@ -19,7 +20,7 @@ namespace {
 class OceanView final : public ViewScene {
  public:
   OceanView(const gl::ShaderLibrary& shaders, const Logger& log, const ViewSceneArgs& args)
-      : shaders_(shaders), log_(log), renderer_(shaders, log) {
+      : shaders_(shaders), log_(log), renderer_(shaders, log), waves_(log, 1000.0) {
     const auto sea = find_sea_preset(args.preset.empty() ? "beaufort4" : args.preset);
     if (!sea) log.warning("view.unknown_preset", "unknown sea preset '" + args.preset + "'; using beaufort4");
     apply_sea_preset(sea.value_or(sea_preset(SeaPresetId::beaufort4)));
@@ -37,10 +38,19 @@ class OceanView final : public ViewScene {
     return c;
   }
 
+  void input(const ViewInput& in, const Camera& camera, int width, int height) override {
+    if (width > 0 && height > 0)
+      waves_.input(in, gl::OceanRenderer::frame_view(camera, static_cast<float>(width) / static_cast<float>(height)),
+                   width, height);
+  }
+
   void render(const Camera& camera, double time_s, int width, int height) override {
     if (dirty_) rebuild();
     sim_.update(time_s);
-    stats_ = renderer_.render(camera, settings_, sim_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
+    waves_.update(camera, time_s);
+    const auto layer = waves_.layer();
+    const gl::LayeredSurface surface(sim_, layer ? std::vector<gl::SurfaceLayer>{*layer} : std::vector<gl::SurfaceLayer>{});
+    stats_ = renderer_.render(camera, settings_, surface, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
   }
 
   void panel() override {
@@ -64,6 +74,7 @@ class OceanView final : public ViewScene {
     }
     if (ImGui::CollapsingHeader("Sea state", ImGuiTreeNodeFlags_DefaultOpen)) sea_controls();
     if (ImGui::CollapsingHeader("Foam")) foam_controls();
+    if (ImGui::CollapsingHeader("Dynamic waves", ImGuiTreeNodeFlags_DefaultOpen)) waves_.panel();
     if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
       sun_and_sky_controls(settings_.sun_elevation_deg, settings_.sun_azimuth_deg, settings_.turbidity,
                            settings_.exposure);
@@ -228,6 +239,7 @@ class OceanView final : public ViewScene {
   gl::OceanRenderSettings settings_;
   gl::OceanFrameStats stats_;
   bool dirty_ = false;
+  ViewWaves waves_;  // deep water: the ocean's waves it makes are much shorter than any sea-floor depth here
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "marea/camera.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/log.hpp"
+#include "view_waves.hpp"  // ViewInput
 
 namespace marea::app {
 
@@ -17,6 +18,9 @@ class ViewScene {
   virtual ~ViewScene() = default;
   // Where the camera starts.
   virtual Camera initial_camera() const = 0;
+  // This frame's clicks and keys for the scene (stones, the boat), before
+  // render(); width x height is the framebuffer the camera renders to.
+  virtual void input(const ViewInput& in, const Camera& camera, int width, int height) = 0;
   // Draws one frame at simulation time t into the bound framebuffer.
   virtual void render(const Camera& camera, double time_s, int width, int height) = 0;
   // ImGui widgets for the scene's parameters and its frame-time breakdown

@@ -1,0 +1,199 @@
+// The viewer's dynamic waves (view_waves.hpp).
+#include "view_waves.hpp"
+
+#include <imgui.h>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace marea::app {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Exponential smoothing of a displayed cost (about 20 frames).
+void smooth(double& shown, double v) { shown = shown == 0 ? v : 0.95 * shown + 0.05 * v; }
+
+// Where the ray through framebuffer pixel (px, py) (from the top-left)
+// meets the still-water plane y = 0, if it does in front of the eye. The
+// eye-space direction comes from the projection's focal terms (a symmetric
+// perspective), so any depth convention works.
+std::optional<glm::dvec2> water_under_pixel(const FrameView& v, double px, double py, int w, int h) {
+  const double nx = 2.0 * (px + 0.5) / w - 1.0, ny = 1.0 - 2.0 * (py + 0.5) / h;
+  const glm::dvec3 eye_dir(nx / static_cast<double>(v.projection[0][0]), ny / static_cast<double>(v.projection[1][1]), -1.0);
+  const glm::dmat3 to_world = glm::inverse(glm::dmat3(glm::dmat4(v.view)));
+  const glm::dvec3 d = to_world * eye_dir;
+  const glm::dvec3 o(v.eye);
+  if (!(d.y < -1e-9)) return std::nullopt;  // looking up or along the plane
+  const double t = -o.y / d.y;
+  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+  return glm::dvec2(o.x + t * d.x, o.z + t * d.z);
+}
+
+}  // namespace
+
+ViewWaves::ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth, std::vector<double> bands)
+    : log_(log), depth_m_(std::clamp(depth_m, 0.01, 11000.0)), depth_at_(std::move(depth)), bands_(std::move(bands)) {
+  rebuild();
+}
+
+void ViewWaves::rebuild() {
+  dirty_ = false;
+  boat_.reset();
+  const double cx = camera_ ? static_cast<double>(camera_->position.x) : 0.0;
+  const double cz = camera_ ? static_cast<double>(camera_->position.z) : 0.0;
+  auto f = WaveField::create({.size_m = size_m_,
+                              .resolution = resolution_,
+                              .center_x_m = cx,
+                              .center_z_m = cz,
+                              .depth_m = depth_m_,
+                              .depth_at_m = depth_at_,
+                              .depth_bands_m = bands_,
+                              .extra_damping_per_s = damping_per_s_,
+                              .threads = 0},
+                             log_);
+  if (!f) {
+    last_error_ = f.error().message;
+    field_.reset();
+    return;
+  }
+  last_error_.clear();
+  field_ = std::move(*f);
+  steps_last_frame_ = 0;
+}
+
+void ViewWaves::input(const ViewInput& in, const FrameView& view, int width, int height) {
+  if (!enabled_ || !field_ || width <= 0 || height <= 0) return;
+  if (in.clicked) {
+    // A stone where the click's ray meets the water, if inside the window.
+    if (const auto p = water_under_pixel(view, in.click_x, in.click_y, width, height)) {
+      const auto r = field_->add_impulse({.x_m = p->x, .z_m = p->y, .radius_m = stone_radius_m_,
+                                          .strength_m = stone_depth_m_});
+      if (!r) last_error_ = r.error().message;
+    }
+  }
+  if (in.toggle_boat || std::exchange(pending_toggle_, false)) {
+    if (boat_) {
+      (void)field_->remove_disturbance(*boat_);
+      boat_.reset();
+    } else if (camera_) {
+      // Launch it 12 m ahead of the camera on the water, heading where the camera looks.
+      const glm::vec3 f = camera_->forward();
+      const double fx = static_cast<double>(f.x), fz = static_cast<double>(f.z), len = std::hypot(fx, fz);
+      const double ux = len > 1e-6 ? fx / len : 0.0, uz = len > 1e-6 ? fz / len : -1.0;
+      boat_x_ = static_cast<double>(camera_->position.x) + 12.0 * ux;
+      boat_z_ = static_cast<double>(camera_->position.z) + 12.0 * uz;
+      boat_heading_deg_ = std::atan2(ux, -uz) * 180.0 / kPi;
+      const auto id = field_->add_disturbance({.x_m = boat_x_, .z_m = boat_z_, .radius_m = boat_radius_m_,
+                                               .strength_m = boat_strength_m_});
+      if (id) boat_ = *id;
+      else last_error_ = id.error().message;
+    }
+  }
+  if (boat_) {
+    // Steering is applied in update() over the frame's time.
+    turn_ = (in.turn_right ? 1 : 0) - (in.turn_left ? 1 : 0);
+    throttle_ = (in.faster ? 1 : 0) - (in.slower ? 1 : 0);
+  }
+}
+
+void ViewWaves::update(const Camera& camera, double time_s) {
+  camera_ = camera;
+  if (dirty_) rebuild();
+  if (!enabled_ || !field_) return;
+  // The frame's simulation time (0 while paused), at most 0.25 s so a
+  // stalled frame slows the waves instead of dropping steps.
+  const double dt = last_time_s_ < 0 ? 0.0 : std::clamp(time_s - last_time_s_, 0.0, 0.25);
+  last_time_s_ = time_s;
+  const auto t0 = Clock::now();
+  if (boat_) {
+    // Steer: 45 deg/s turns, 1 m/s^2 throttle, 0..8 m/s.
+    boat_heading_deg_ += 45.0 * turn_ * dt;
+    boat_speed_mps_ = std::clamp(boat_speed_mps_ + 1.0 * throttle_ * dt, 0.0, 8.0);
+    const double a = boat_heading_deg_ * kPi / 180.0;
+    const double vx = boat_speed_mps_ * std::sin(a), vz = -boat_speed_mps_ * std::cos(a);
+    // The patch's path from now: where it is, at this velocity.
+    (void)field_->update_disturbance(*boat_, {.x_m = boat_x_, .z_m = boat_z_, .velocity_x_mps = vx,
+                                              .velocity_z_mps = vz, .radius_m = boat_radius_m_,
+                                              .strength_m = boat_strength_m_});
+    boat_x_ += vx * dt;
+    boat_z_ += vz * dt;
+  }
+  // Follow the boat, or the point a quarter window ahead of the camera
+  // (more of the window is then in view).
+  double fx = static_cast<double>(camera.position.x), fz = static_cast<double>(camera.position.z);
+  if (boat_ && follow_boat_) {
+    fx = boat_x_;
+    fz = boat_z_;
+  } else {
+    const glm::vec3 f = camera.forward();
+    const double len = std::hypot(static_cast<double>(f.x), static_cast<double>(f.z));
+    if (len > 1e-6) {
+      fx += 0.25 * static_cast<double>(size_m_) * static_cast<double>(f.x) / len;
+      fz += 0.25 * static_cast<double>(size_m_) * static_cast<double>(f.z) / len;
+    }
+  }
+  (void)field_->follow(fx, fz);
+  const int64_t steps0 = field_->steps();
+  const auto t_adv = Clock::now();
+  (void)field_->advance(dt);
+  const double adv_ms = ms_since(t_adv);
+  steps_last_frame_ = field_->steps() - steps0;
+  if (steps_last_frame_ > 0) smooth(step_ms_, adv_ms / static_cast<double>(steps_last_frame_));
+  const auto t_up = Clock::now();
+  layer_.upload(*field_);
+  smooth(upload_ms_, ms_since(t_up));
+  smooth(frame_ms_, ms_since(t0));
+}
+
+std::optional<gl::SurfaceLayer> ViewWaves::layer() const {
+  if (!enabled_ || !field_ || !layer_.uploaded()) return std::nullopt;
+  return layer_.layer();
+}
+
+void ViewWaves::panel() {
+  ImGui::Checkbox("dynamic waves", &enabled_);
+  if (!field_) {
+    ImGui::TextWrapped("no wave field: %s", last_error_.c_str());
+  } else {
+    const WaveWindow w = field_->window();
+    ImGui::Text("window %.0f m, %d^2 (texel %.1f cm), origin (%.1f, %.1f) m", w.size_m, w.resolution,
+                100.0 * w.texel_m, w.origin_x_m, w.origin_z_m);
+    ImGui::Text("cost: %.2f ms per step (%lld steps this frame, dt %.1f ms),", step_ms_,
+                static_cast<long long>(steps_last_frame_), 1000.0 * field_->desc().time_step_s);
+    ImGui::Text("      upload %.2f ms, whole frame %.2f ms", upload_ms_, frame_ms_);
+  }
+  ImGui::SliderFloat("window size (m)", &size_m_, 8.0f, 256.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+  dirty_ |= ImGui::IsItemDeactivatedAfterEdit();
+  int res_index = std::clamp(static_cast<int>(std::log2(resolution_)) - 6, 0, 3);
+  const char* resolutions[] = {"64", "128", "256", "512"};
+  if (ImGui::Combo("wave resolution", &res_index, resolutions, 4)) {
+    resolution_ = 64 << res_index;
+    dirty_ = true;
+  }
+  ImGui::SliderFloat("extra damping (1/s)", &damping_per_s_, 0.0f, 2.0f, "%.2f");
+  dirty_ |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::TextUnformatted("left click on the water: a stone");
+  ImGui::SliderFloat("stone radius (m)", &stone_radius_m_, 0.1f, 2.0f);
+  ImGui::SliderFloat("stone depth (m)", &stone_depth_m_, 0.01f, 0.5f);
+  if (ImGui::Button(boat_ ? "stop the boat (B)" : "start a boat (B)")) {
+    pending_toggle_ = true;
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("window follows the boat", &follow_boat_);
+  if (boat_) {
+    ImGui::Text("boat at (%.1f, %.1f) m, heading %.0f deg, %.1f m/s (arrows steer)", boat_x_, boat_z_,
+                std::fmod(std::fmod(boat_heading_deg_, 360.0) + 360.0, 360.0), boat_speed_mps_);
+    ImGui::SliderFloat("boat radius (m)", &boat_radius_m_, 0.1f, 3.0f);
+    ImGui::SliderFloat("boat depression (m)", &boat_strength_m_, 0.005f, 0.3f);
+  }
+  if (!last_error_.empty()) ImGui::TextWrapped("%s", last_error_.c_str());
+}
+
+}  // namespace marea::app

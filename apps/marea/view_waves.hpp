@@ -1,0 +1,81 @@
+// The viewer's dynamic waves (marea/waves.hpp on screen through
+// marea/gl/wave_layer.hpp), shared by the lake and the ocean views: a
+// WaveField window that follows the camera (or the boat) in whole texels,
+// advanced with the viewer's simulation time; a left click on the water
+// throws a stone where the click's ray meets y = 0; B starts or stops a
+// moving pressure disturbance (a "boat" without a hull) steered with the
+// arrow keys; the panel has the window's size, resolution and damping and
+// shows the field's cost per step.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "marea/camera.hpp"
+#include "marea/gl/surface_inputs.hpp"
+#include "marea/gl/wave_layer.hpp"
+#include "marea/log.hpp"
+#include "marea/view.hpp"
+#include "marea/waves.hpp"
+
+namespace marea::app {
+
+// What the viewer's window saw this frame for the scene (cmd_view.cpp
+// fills it; input ImGui wants is left out).
+struct ViewInput {
+  bool clicked = false;             // left button pressed this frame
+  double click_x = 0, click_y = 0;  // framebuffer pixels, from the top-left corner
+  bool toggle_boat = false;         // B pressed this frame
+  bool turn_left = false, turn_right = false, faster = false, slower = false;  // arrow keys held
+};
+
+class ViewWaves {
+ public:
+  // depth: the world's water depth (the lake's basin), or empty for open
+  // water of depth_m everywhere.
+  ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth = {}, std::vector<double> bands = {});
+
+  // Stones and the boat from this frame's input; `view` is the FrameView
+  // the scene renders with, for the click's ray.
+  void input(const ViewInput& in, const FrameView& view, int width, int height);
+  // Follows, advances to time_s (the viewer's simulation time: pause and
+  // time scale apply) and uploads. GL thread.
+  void update(const Camera& camera, double time_s);
+  // The layer to draw, if the waves are on and uploaded.
+  std::optional<gl::SurfaceLayer> layer() const;
+  void panel();
+
+ private:
+  void rebuild();
+
+  Logger log_;
+  double depth_m_;
+  WaterDepthFunction depth_at_;
+  std::vector<double> bands_;
+  bool enabled_ = true;
+  float size_m_ = 64.0f;
+  int resolution_ = 256;
+  float damping_per_s_ = 0.0f;
+  float stone_radius_m_ = 0.4f, stone_depth_m_ = 0.15f;
+  bool follow_boat_ = true;
+  bool dirty_ = false;
+  std::optional<WaveField> field_;
+  gl::WaveLayer layer_;
+  double last_time_s_ = -1;
+  // The boat: a pressure patch at (x, z), heading in compass degrees
+  // (0 = north = -z, 90 = east = +x), speed in m/s.
+  std::optional<WaveDisturbanceId> boat_;
+  double boat_x_ = 0, boat_z_ = 0, boat_heading_deg_ = 90, boat_speed_mps_ = 2.0;
+  float boat_radius_m_ = 0.4f, boat_strength_m_ = 0.05f;
+  int turn_ = 0, throttle_ = 0;   // -1, 0, 1 from the arrow keys
+  bool pending_toggle_ = false;   // the panel's button, applied at the next input()
+  std::optional<Camera> camera_;
+  // Cost: wall time of advance() per internal step and of the upload, smoothed.
+  double step_ms_ = 0, upload_ms_ = 0, frame_ms_ = 0;
+  int64_t steps_last_frame_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace marea::app

@@ -412,6 +412,10 @@ TEST(Simulate, WritesTheSnapshotsAndTheirMetadata) {
   std::memcpy(data.data(), bytes.data() + 128, data.size() * sizeof(float));
   EXPECT_EQ(data, f->fields().height);
   EXPECT_TRUE(std::string(bytes.data() + 10, 118).find("'shape': (128, 128)") != std::string::npos);
+  // Closed before the overwrite below: Windows cannot rename or delete a
+  // file that is open.
+  in.close();
+  npy.close();
 
   // A second run into the same directory needs overwrite; with it, only
   // its own files are replaced.

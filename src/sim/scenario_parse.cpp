@@ -60,7 +60,9 @@ std::string child(const std::string& path, const std::string& key) { return path
 void expect_object(const json& j, const std::string& path, std::initializer_list<const char*> allowed,
                    const char* what = "an object") {
   if (!j.is_object()) fail(path.empty() ? "(top level)" : path, std::string("must be ") + what + ", got " + show(j));
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    // A named copy: clang 14 cannot capture a structured binding in a lambda.
+    const std::string& key = item.key();
     const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known) fail(child(path, key), "unknown key (expected one of " + join(allowed) + ")");
   }

@@ -17,9 +17,10 @@ namespace marea::gl::detail {
 inline constexpr int kSurfaceLayerUnits = 2 * kMaxSurfaceLayers;
 
 // The layers that can be drawn: a layer without a displacement texture, of
-// the wrong target, or with a non-finite or empty rectangle is skipped and
-// logged once per reason in `logged` ("surface.bad_layer"); past
-// kMaxSurfaceLayers, "surface.too_many_layers".
+// the wrong target, or with a non-finite or empty rectangle is skipped, as
+// are layers past kMaxSurfaceLayers. Only the first problem a renderer
+// meets is logged ("surface.bad_layer" or "surface.too_many_layers"):
+// `logged` remembers that one was said; later problems are silent.
 std::vector<SurfaceLayer> usable_layers(std::span<const SurfaceLayer> layers, const Logger& log, bool& logged);
 
 // Binds `layers` (usable ones, at most kMaxSurfaceLayers) to units

@@ -150,6 +150,7 @@ struct QueryOptions {
 inline constexpr QueryOptions kHeightQueryDefaults{.max_cascades = kMaxCascades, .tolerance_m = 1e-4};
 
 struct CascadeSpectrumData;  // marea/ocean_export.hpp
+class WaterSurface;          // marea/water_surface.hpp
 
 namespace detail {
 struct OceanState;  // src/sim/ocean_impl.hpp
@@ -209,6 +210,8 @@ class Ocean {
 
   // Reads the cascades' creation-time amplitudes (no recomputation).
   friend CascadeSpectrumData cascade_spectrum(const Ocean& ocean, int cascade);
+  // Samples the cascades beside the dynamic waves (marea/water_surface.hpp).
+  friend class WaterSurface;
 
  private:
   explicit Ocean(std::unique_ptr<detail::OceanState> impl);

@@ -4,8 +4,10 @@
 //   waves/evolve     one internal step without slope fields (desc.slopes =
 //                    false): the evolution alone, forward + inverse FFT
 //   waves/step       one internal step and the refresh of the fields
-//                    (height, vertical velocity, slopes): the default desc,
-//                    margin on, no sources
+//                    (height, vertical velocity, slopes): the default desc
+//                    (finite-difference slopes), margin on, no sources
+//   waves/step_spectral  the same with spectral slopes (slope_method =
+//                    spectral: one forward and one packed inverse FFT more)
 //   waves/step_boat  the same with one moving pressure disturbance (one
 //                    more forward FFT: its pressure head)
 //   waves/tick60     advance(1/60 s): two internal steps at 120 Hz, one
@@ -34,13 +36,18 @@ namespace {
 using cf = std::complex<float>;
 using clock_type = std::chrono::steady_clock;
 
-enum class Case { evolve, step, step_boat, tick60 };
+enum class Case { evolve, step, step_spectral, step_boat, tick60 };
 
 void run(benchmark::State& state, Case c) {
   const int n = static_cast<int>(state.range(0));
   const auto threads = static_cast<unsigned>(state.range(1));
   auto field = marea::WaveField::create(
-      {.size_m = 0.25 * n, .resolution = n, .slopes = c != Case::evolve, .threads = threads});
+      {.size_m = 0.25 * n,
+       .resolution = n,
+       .slopes = c != Case::evolve,
+       .slope_method = c == Case::step_spectral ? marea::WaveSlopeMethod::spectral
+                                                : marea::WaveSlopeMethod::finite_difference,
+       .threads = threads});
   auto fft = marea::Fft2d::create(n);
   if (!field || !fft) {
     state.SkipWithError("create");
@@ -78,6 +85,7 @@ void run(benchmark::State& state, Case c) {
 
 void BM_evolve(benchmark::State& state) { run(state, Case::evolve); }
 void BM_step(benchmark::State& state) { run(state, Case::step); }
+void BM_step_spectral(benchmark::State& state) { run(state, Case::step_spectral); }
 void BM_step_boat(benchmark::State& state) { run(state, Case::step_boat); }
 void BM_tick60(benchmark::State& state) { run(state, Case::tick60); }
 
@@ -108,6 +116,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_evolve)->Apply(sizes)->Name("waves/evolve");
 BENCHMARK(BM_step)->Apply(sizes)->Name("waves/step");
+BENCHMARK(BM_step_spectral)->Apply(sizes)->Name("waves/step_spectral");
 BENCHMARK(BM_step_boat)->Apply(sizes)->Name("waves/step_boat");
 BENCHMARK(BM_tick60)->Apply(sizes)->Name("waves/tick60");
 BENCHMARK(BM_fft_inverse)->Apply(sizes)->Name("fft/inverse");

@@ -76,6 +76,18 @@ namespace marea {
 // Depth of the water at world (x, z), m; <= 0 is dry land (blocks waves).
 using WaterDepthFunction = std::function<double(double x_m, double z_m)>;
 
+// How the slope fields are made from the height (WaveFieldDesc::slope_method).
+//   finite_difference  fourth-order central differences on the grid, no FFT
+//                      (the default: a step then costs the evolution only).
+//                      A mode of wavelength L texels has its slope scaled by
+//                      (8 sin(kh) - sin(2kh)) / (6 kh), kh = 2 pi / L: -1.2 %
+//                      at 8 texels, -15 % at 4 (the shortest resolved ripples
+//                      look slightly smoother); local, so a blocked texel
+//                      disturbs only its neighbours' slopes.
+//   spectral           exact derivative of the Fourier series, i k eta^: one
+//                      forward and one packed inverse FFT more per refresh.
+enum class WaveSlopeMethod { finite_difference, spectral };
+
 // Every field has a default; zero-initialised fields mean the default only
 // where the comment says so.
 struct WaveFieldDesc {
@@ -104,7 +116,8 @@ struct WaveFieldDesc {
   int margin_texels = -1;                // -1 = default: max(4, n/16)
   double margin_absorption_per_s = 0.0;  // [0, 1e4]; 0 = default: omega of a wave as long as the margin is wide
   double choppiness = 0.0;               // lambda of the horizontal displacement, as in the ocean core; 0 = none, [0, 10]
-  bool slopes = true;                    // keep slope fields (a forward and a packed inverse FFT per advance)
+  bool slopes = true;                    // keep slope fields (cost: slope_method)
+  WaveSlopeMethod slope_method = WaveSlopeMethod::finite_difference;
   double density_kgm3 = 1000.0;          // rho, for energy_J only, (0, 1e5]
   unsigned threads = 1;                  // worker threads counting the caller; 0 = all cores
   int max_steps_per_advance = 240;       // advance() drops older time beyond this ("waves.behind"), >= 1

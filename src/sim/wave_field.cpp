@@ -483,7 +483,9 @@ void detail::WaveFieldState::refresh() {
     heights_current = true;
   }
   const bool chop = desc.choppiness > 0;
-  if (!desc.slopes && !chop) return;
+  const bool spectral_slopes = desc.slopes && desc.slope_method == WaveSlopeMethod::spectral;
+  if (desc.slopes && !spectral_slopes) finite_difference_slopes();
+  if (!spectral_slopes && !chop) return;
   if (!spec_valid) {
     std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * nn);
     fft.forward(spec.data(), pool.get());
@@ -502,7 +504,7 @@ void detail::WaveFieldState::refresh() {
       }
     });
   };
-  if (desc.slopes) {
+  if (spectral_slopes) {
     build(false);
     fft.inverse_two_real(scratch_a.data(), scratch_b.data(), fields.slope_x.data(), fields.slope_z.data(), pool.get());
   }
@@ -511,6 +513,38 @@ void detail::WaveFieldState::refresh() {
     fft.inverse_two_real(scratch_a.data(), scratch_b.data(), fields.displacement_x.data(), fields.displacement_z.data(),
                          pool.get());
   }
+}
+
+// d eta/dx and d eta/dz by fourth-order central differences on the
+// periodic grid: f' = (8 (f[+1] - f[-1]) - (f[+2] - f[-2])) / (12 h).
+// Each element from the same five inputs in the same order: bit-identical
+// for any thread count.
+void detail::WaveFieldState::finite_difference_slopes() {
+  const size_t side = static_cast<size_t>(n), mask_i = side - 1;
+  const float inv12h = static_cast<float>(1.0 / (12.0 * texel));
+  const float* h = fields.height.data();
+  float* sx = fields.slope_x.data();
+  float* sz = fields.slope_z.data();
+  parallel_for(pool.get(), side, [&](size_t jb, size_t je) {
+    for (size_t j = jb; j < je; ++j) {
+      const float* r = h + j * side;
+      const float* up1 = h + ((j + 1) & mask_i) * side;
+      const float* up2 = h + ((j + 2) & mask_i) * side;
+      const float* dn1 = h + ((j + side - 1) & mask_i) * side;
+      const float* dn2 = h + ((j + side - 2) & mask_i) * side;
+      float* ox = sx + j * side;
+      float* oz = sz + j * side;
+      // Across rows: no wrap inside a row, so the loop vectorises.
+      for (size_t i = 0; i < side; ++i) oz[i] = (8.0f * (up1[i] - dn1[i]) - (up2[i] - dn2[i])) * inv12h;
+      // Along the row: the interior without wrap, then the four edge texels.
+      for (size_t i = 2; i + 2 < side; ++i) ox[i] = (8.0f * (r[i + 1] - r[i - 1]) - (r[i + 2] - r[i - 2])) * inv12h;
+      for (size_t i : {size_t{0}, size_t{1}, side - 2, side - 1}) {
+        const size_t ip1 = (i + 1) & mask_i, ip2 = (i + 2) & mask_i;
+        const size_t im1 = (i + side - 1) & mask_i, im2 = (i + side - 2) & mask_i;
+        ox[i] = (8.0f * (r[ip1] - r[im1]) - (r[ip2] - r[im2])) * inv12h;
+      }
+    }
+  });
 }
 
 void WaveField::step() {

@@ -85,6 +85,7 @@ struct detail::WaveFieldState {
   void rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press, cf* out) const;
   void run_step();
   void refresh();
+  void finite_difference_slopes();  // fields.slope_* from fields.height
   void odd_products_row(int n_side, size_t j, size_t jm, float lambda, float* rev);
 
   // wave_field_sources.cpp

@@ -617,6 +617,45 @@ TEST(WaveFieldMargin, AbsorbsWavesThatLeaveTheWindow) {
   }
 }
 
+// --- Slope fields -----------------------------------------------------------
+
+// Amplitude of field v projected on e^{i k.x}.
+double amplitude_of(const WaveField& f, const std::vector<float>& v, double kx, double kz) {
+  const int n = f.window().resolution;
+  double re = 0, im = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double ph = kx * tx(f, i) + kz * tz(f, j);
+      re += static_cast<double>(v[static_cast<size_t>(j) * n + i]) * std::cos(ph);
+      im += static_cast<double>(v[static_cast<size_t>(j) * n + i]) * std::sin(ph);
+    }
+  return 2 * std::hypot(re, im) / (static_cast<double>(n) * n);
+}
+
+TEST(WaveFieldSlopes, FiniteDifferencesScaleEachModeAsDocumentedAndSpectralIsExact) {
+  for (const int wavelength_texels : {4, 8, 32}) {
+    for (const marea::WaveSlopeMethod method :
+         {marea::WaveSlopeMethod::finite_difference, marea::WaveSlopeMethod::spectral}) {
+      WaveField f = make({.size_m = 16, .resolution = 64, .margin_texels = 0, .slope_method = method});
+      const double h = f.window().texel_m, k = 2 * kPi / (wavelength_texels * h), a = 0.01;
+      const double kh = k * h;
+      const double expected_ratio = method == marea::WaveSlopeMethod::spectral
+                                        ? 1.0
+                                        : (8 * std::sin(kh) - std::sin(2 * kh)) / (6 * kh);
+      for (const bool along_z : {false, true}) {
+        const double kx = along_z ? 0 : k, kz = along_z ? k : 0;
+        set_plane_wave(f, kx, kz, a, omega_ref(k, 1000));
+        const auto& sl = along_z ? f.fields().slope_z : f.fields().slope_x;
+        const auto& other = along_z ? f.fields().slope_x : f.fields().slope_z;
+        EXPECT_NEAR(amplitude_of(f, sl, kx, kz) / (a * k), expected_ratio, 1e-4)
+            << wavelength_texels << " texels, " << (along_z ? "z" : "x")
+            << (method == marea::WaveSlopeMethod::spectral ? ", spectral" : ", finite differences");
+        EXPECT_LT(rms(other), 1e-6 * a * k);
+      }
+    }
+  }
+}
+
 // --- The moving window ------------------------------------------------------
 
 TEST(WaveFieldWindow, FollowingMovesInWholeTexelsWithoutSmearing) {

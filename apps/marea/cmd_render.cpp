@@ -9,13 +9,17 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/gl/wave_layer.hpp"
 #include "marea/output_file.hpp"
+#include "marea/scenario.hpp"
 #include "headless_session.hpp"
 #include "render_ocean.hpp"
 #include "render_options.hpp"
@@ -50,12 +54,29 @@ struct RenderArgs {
   bool wireframe = false;
   bool strict = false;
   bool follow_symlinks = false;
+  std::string scenario;  // --scenario FILE: its scene, sea and dynamic waves at --time
   CLI::Option *sun_elevation_opt = nullptr, *sun_azimuth_opt = nullptr, *turbidity_opt = nullptr,
               *exposure_opt = nullptr;
 };
 
+// What --scenario adds to a render: the dynamic waves at --time, and the
+// scenario's sea and window (for the default camera).
+struct ScenarioFrame {
+  const Scenario* scenario = nullptr;
+  const WaveField* waves = nullptr;
+};
+
+// The default camera of a scenario render: above and south (+z) of the
+// window's centre, looking down at it at about 27 degrees, most of the
+// window in view.
+std::pair<glm::vec3, glm::vec3> scenario_camera(const Scenario& sc) {
+  const float s = static_cast<float>(sc.waves.window_m);
+  const glm::vec3 centre(static_cast<float>(sc.waves.center_m[0]), 0.0f, static_cast<float>(sc.waves.center_m[1]));
+  return {centre + glm::vec3(0.0f, 0.25f * s, 0.5f * s), centre};
+}
+
 // --scene ocean: the same size, time, camera and Fresnel options, plus the presets.
-int run_render_ocean(const RenderArgs& a) {
+int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
   OceanRenderArgs o;
   o.strict = a.strict;
   o.output = {.follow_symlinks = a.follow_symlinks};
@@ -96,6 +117,14 @@ int run_render_ocean(const RenderArgs& a) {
   o.wireframe = a.wireframe;
   o.shaders = a.shaders;
   o.verbose = a.verbose;
+  if (const Scenario* sc = scenario.scenario) {
+    o.waves = scenario.waves;
+    o.scenario = sc->source;
+    if (sc->water.sea == ScenarioSeaKind::still) o.sim_path = "flat";  // no FFT waves
+    if (sc->water.sea == ScenarioSeaKind::preset) o.preset = sc->water.sea_preset;
+    if (sc->water.sea == ScenarioSeaKind::spectrum) o.spectrum = sc->water.spectrum;
+    if (!o.camera && !o.look_at) std::tie(o.camera, o.look_at) = scenario_camera(*sc);
+  }
   return render_ocean(o);
 }
 
@@ -108,7 +137,51 @@ int check_out(const std::string& out, const OutputOptions& options) {
   return check_output_path(out, options, log) ? 0 : 3;
 }
 
+int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFrame& scenario);
+
+// --scenario FILE: load it, run its dynamic waves from 0 to --time with the
+// fixed step (as `marea simulate` does), then render its scene with them.
+int run_render_scenario(const RenderArgs& a, const CLI::App& cmd) {
+  const Logger log([](const LogMessage& m) {
+    std::fprintf(stderr, "marea render: %.*s\n", static_cast<int>(m.text.size()), m.text.data());
+  });
+  if (int rc = reject_flags_for_scene(cmd, "from --scenario", {"--preset", "--sim"})) return rc;
+  if (!std::isfinite(a.time_s) || a.time_s < 0 || a.time_s > 1e7) {
+    std::fprintf(stderr, "marea render: --time must be in [0, 1e7] s with --scenario, got %g\n", a.time_s);
+    return 2;
+  }
+  Result<Scenario> sc = load_scenario(a.scenario, log);
+  if (!sc) {
+    std::fprintf(stderr, "marea render: --scenario: cannot use it (see above)\n");
+    return 2;
+  }
+  RenderArgs b = a;
+  b.scene = sc->water.scene == ScenarioScene::lake ? "lake" : "ocean";
+  const CLI::Option* scene_opt = cmd.get_option_no_throw("--scene");
+  if (scene_opt != nullptr && scene_opt->count() > 0 && a.scene != b.scene) {
+    std::fprintf(stderr, "marea render: --scene %s contradicts the scenario '%s', whose scene is %s\n",
+                 a.scene.c_str(), a.scenario.c_str(), b.scene.c_str());
+    return 2;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Result<WaveField> waves = run_scenario(*sc, a.time_s, log, 0);  // the same field for any thread count
+  if (!waves) {
+    std::fprintf(stderr, "marea render: --scenario '%s' could not be simulated (see above)\n", a.scenario.c_str());
+    return 2;
+  }
+  std::printf("marea render: simulated scenario %s to t=%.4f s (%lld steps of %.5f s) in %.0f ms\n",
+              a.scenario.c_str(), waves->time_s(), static_cast<long long>(waves->steps()),
+              waves->desc().time_step_s,
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &*waves});
+}
+
 int run_render(const RenderArgs& a, const CLI::App& cmd) {
+  if (!a.scenario.empty()) return run_render_scenario(a, cmd);
+  return run_render_scene(a, cmd, {});
+}
+
+int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFrame& scenario) {
   // Flags of the other scene are errors, not silently ignored.
   if (a.scene == "ocean") {
     if (int rc = reject_flags_for_scene(cmd, a.scene, {"--env", "--ior", "--reflection", "--ripple"})) return rc;
@@ -118,7 +191,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
   }
   const OutputOptions output{.follow_symlinks = a.follow_symlinks};
   if (int rc = check_out(a.out, output)) return rc;
-  if (a.scene == "ocean") return run_render_ocean(a);
+  if (a.scene == "ocean") return run_render_ocean(a, scenario);
   const auto t0 = std::chrono::steady_clock::now();
   // Validate what the parser could not.
   const auto size = parse_size(a.size);
@@ -132,6 +205,10 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     return 2;
   }
   Camera camera;
+  if (scenario.scenario != nullptr && a.camera.empty() && a.look_at.empty()) {
+    const auto [eye, centre] = scenario_camera(*scenario.scenario);
+    camera = Camera::look_at(eye, centre, a.fov_deg);
+  }
   if (!a.camera.empty()) {
     const auto p = parse_vec3(a.camera);
     if (!p) {
@@ -178,15 +255,22 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
       a.reflection == "static" ? gl::ReflectionMode::static_environment : gl::ReflectionMode::dynamic_cubemap;
   s.ripple_strength = a.ripple;
 
+  gl::WaveLayer waves;  // the scenario's dynamic waves on the lake
+  if (scenario.waves != nullptr) {
+    waves.upload(*scenario.waves);
+    renderer.set_surface_layers({waves.layer()});
+  }
+
   session->bind_target();
   const gl::FrameStats st = renderer.render(camera, s, a.time_s,
                                             {.viewport = {0, 0, size->width, size->height}, .clear = gl::ClearMode::all});
   if (!session->write_png(a.out, output)) return 3;  // reading back waits for the GPU
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
-      "marea render: wrote %s (%dx%d, scene %s, t=%.3f s, sun %.1f/%.1f deg, ior %.3f, %s Fresnel, %s "
+      "marea render: wrote %s (%dx%d, scene %s%s%s, t=%.3f s, sun %.1f/%.1f deg, ior %.3f, %s Fresnel, %s "
       "reflection, ripple %.2f%s) in %.0f ms (frame submit %.1f ms)\n",
-      a.out.c_str(), size->width, size->height, a.scene.c_str(), a.time_s, static_cast<double>(s.sun_elevation_deg),
+      a.out.c_str(), size->width, size->height, a.scene.c_str(), scenario.scenario ? ", scenario " : "",
+      scenario.scenario ? a.scenario.c_str() : "", a.time_s, static_cast<double>(s.sun_elevation_deg),
       static_cast<double>(s.sun_azimuth_deg), static_cast<double>(s.ior), gl::to_string(s.fresnel),
       gl::to_string(s.reflection), static_cast<double>(s.ripple_strength),
       renderer.has_user_environment() ? ", user environment" : "", render_ms, st.cpu_ms);
@@ -251,6 +335,9 @@ void register_render(CLI::App& root, int& exit_code) {
   cmd->add_option("--resolution", args->resolution, "Ocean cascade texels per side (power of two, 16..2048)")
       ->capture_default_str();
   cmd->add_option("--sim", args->sim, "Ocean simulation path: auto, gpu, cpu, flat")->capture_default_str();
+  cmd->add_option("--scenario", args->scenario,
+                  "Scenario JSON (docs/interaction.md): render its scene with its dynamic waves at --time, simulated "
+                  "from 0 with the fixed step");
   cmd->add_flag("--wireframe", args->wireframe, "Ocean: draw the LOD mesh's edges over the surface");
   cmd->add_flag("--verbose,-v", args->verbose, "Also print debug messages");
   cmd->add_flag("--strict", args->strict,

@@ -11,6 +11,7 @@
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/wave_layer.hpp"
 #include "marea/ocean_presets.hpp"
 
 namespace marea::app {
@@ -46,6 +47,7 @@ int render_ocean(const OceanRenderArgs& a) {
   mesh.ring_half_cells = a.mesh_half_cells;
   if (const Result<void> ok = validate(mesh); !ok) return bad(ok.error().message.c_str());
   OceanDesc ocean = sea->ocean_desc(a.resolution, a.cascades, a.seed);
+  if (a.spectrum) ocean.spectrum = *a.spectrum;
   if (const Result<void> ok = validate(ocean); !ok) return bad(ok.error().message.c_str());
 
   // Settings: the time of day, then the overrides.
@@ -88,15 +90,26 @@ int render_ocean(const OceanRenderArgs& a) {
   scene.mesh = mesh;
   gl::OceanRenderer renderer(shaders, log, scene);
 
+  // The scenario's dynamic waves, a layer over their window on the sea.
+  gl::WaveLayer waves;
+  std::vector<gl::SurfaceLayer> layers;
+  if (a.waves != nullptr) {
+    waves.upload(*a.waves);
+    layers.push_back(waves.layer());
+  }
+  const gl::LayeredSurface surface(sim, layers);
+
   session->bind_target();
-  const gl::OceanFrameStats st = renderer.render(camera, s, sim, a.time_s,
+  const gl::OceanFrameStats st = renderer.render(camera, s, surface, a.time_s,
                                                  {.viewport = {0, 0, a.width, a.height}, .clear = gl::ClearMode::all});
   if (!session->write_png(a.out, a.output)) return 3;  // reading back waits for the GPU
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
-      "marea render: wrote %s (%dx%d, scene ocean, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
+      "marea render: wrote %s (%dx%d, scene ocean%s%s, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
       "sim %s: %s) in %.0f ms; mesh %llu vertices, %llu triangles, %d levels from %.2f m cells to %.0f m\n",
-      a.out.c_str(), a.width, a.height, sea->name, tod->name, a.time_s, static_cast<double>(s.sun_elevation_deg),
+      a.out.c_str(), a.width, a.height, a.scenario.empty() ? "" : ", scenario ", a.scenario.c_str(),
+      a.spectrum ? "(scenario's spectrum)" : (a.waves != nullptr && path == gl::OceanSimPath::flat ? "(still sea)" : sea->name),
+      tod->name, a.time_s, static_cast<double>(s.sun_elevation_deg),
       static_cast<double>(s.sun_azimuth_deg), gl::to_string(s.fresnel), gl::to_string(sim.path()),
       sim.path_reason().c_str(), ms, static_cast<unsigned long long>(st.vertices),
       static_cast<unsigned long long>(st.triangles), st.levels, st.finest_cell_m, st.outer_extent_m);

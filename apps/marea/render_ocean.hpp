@@ -8,6 +8,8 @@
 #include <glm/vec3.hpp>
 
 #include "marea/output_file.hpp"
+#include "marea/spectrum.hpp"
+#include "marea/waves.hpp"
 
 #include <optional>
 #include <string>
@@ -39,6 +41,12 @@ struct OceanRenderArgs {
   bool verbose = false;
   bool strict = false;           // exit 4 when the library warned or fell back
   OutputOptions output = {};     // how `out` is written (marea/output_file.hpp)
+  // --scenario: the dynamic waves drawn on the sea (null: none), the
+  // scenario's own spectrum instead of the preset's (foam as the preset's),
+  // and the scenario's name for the summary line.
+  const WaveField* waves = nullptr;
+  std::optional<SpectrumDesc> spectrum = {};
+  std::string scenario = {};
 };
 
 // Renders and writes the PNG; returns the process exit code (0 ok, 1 no GL

@@ -6,7 +6,7 @@
 uniform int u_layer_count = 0;
 // One sampler per slot, not sampler arrays (Mesa 22's llvmpipe crashes
 // compiling a sampler array indexed in a loop).
-uniform sampler2D u_layer_displacement0, u_layer_displacement1;  // rgb = (dx, dy, dz), m
+uniform sampler2D u_layer_displacement0, u_layer_displacement1;  // rgb = (dx, dy, dz), m; a = foam coverage
 uniform sampler2D u_layer_slopes0, u_layer_slopes1;              // rg = (d eta/dx, d eta/dz)
 uniform vec4 u_layer_rect[MAX_SURFACE_LAYERS];               // x0, z0, 1/size_x, 1/size_z
 uniform vec2 u_layer_fade[MAX_SURFACE_LAYERS];               // fade width in (u, v)
@@ -37,6 +37,20 @@ vec3 layers_displacement(vec2 xz) {
   if (u_layer_count > 0) d += layer_displacement(0, u_layer_displacement0, xz);
   if (u_layer_count > 1) d += layer_displacement(1, u_layer_displacement1, xz);
   return d;
+}
+
+float layer_foam(int i, sampler2D tex, vec2 xz) {
+  vec2 uv = layer_uv(i, xz);
+  float w = layer_weight(i, uv);
+  return w > 0.0 ? w * textureLod(tex, uv, 0.0).a : 0.0;
+}
+
+// Sum of the layers' foam coverage at xz (wake and splash foam), >= 0.
+float layers_foam(vec2 xz) {
+  float f = 0.0;
+  if (u_layer_count > 0) f += layer_foam(0, u_layer_displacement0, xz);
+  if (u_layer_count > 1) f += layer_foam(1, u_layer_displacement1, xz);
+  return max(f, 0.0);
 }
 
 vec2 layer_slope(int i, sampler2D tex, vec2 xz, vec2 dx, vec2 dy) {

@@ -5,6 +5,7 @@
 // seen through the water.
 // The eye and the sun (u_sun_dir, u_sun_irradiance, klux) come from the
 // ScenePass block, the water's constants from LakeWater (lake_water.glsl).
+#include "common/noise.glsl"
 #include "common/optics.glsl"
 #include "common/scene.glsl"
 #include "common/tonemap.glsl"
@@ -97,5 +98,23 @@ void main() {
   }
 
   vec3 l = mix(l_refract, l_reflect, fresnel) + glint;
+
+  // Foam the layers bring (wake, splash): Lambertian whitewater (albedo
+  // 0.8, as the ocean's default) lit by the sun and the sky the reflection
+  // technique sees straight up, broken into patches near the eye as the
+  // ocean's foam is (shaders/ocean/ocean.frag).
+  if (layered && above) {
+    float coverage = clamp(layers_foam(v_rest), 0.0, 1.0);
+    if (coverage > 0.0) {
+      float footprint = max(length(rest_dx), length(rest_dy));
+      float detail = clamp(footprint / 0.5, 0.0, 1.0);
+      float pattern = mix(fbm3(v_rest * 1.3), 0.5, detail);
+      float f = max(smoothstep(0.3, 0.7, coverage * (0.4 + 1.2 * pattern)), coverage * detail);
+      vec3 n_foam = normalize(n + vec3(0.0, 1.0, 0.0));
+      vec3 e_sun = u_sun_visible > 0.0 ? u_sun_irradiance * max(dot(n_foam, u_sun_dir), 0.0) : vec3(0.0);
+      vec3 l_foam = 0.8 / 3.14159265 * e_sun + 0.8 * reflection_radiance(v_world, vec3(0.0, 1.0, 0.0), 1.0);
+      l = mix(l, l_foam, clamp(f, 0.0, 1.0));
+    }
+  }
   o_colour = encode_output(l);
 }

@@ -67,6 +67,8 @@ void main() {
     var_lost += u_cascade[c].slope_var * clamp(lod * 0.693147 / max(u_cascade[c].log_band, 1e-3), 0.0, 1.0);
     mss_resolved += u_cascade[c].slope_var;
   }
+  // Extra layers' foam (wake, splash) joins the simulation's.
+  if (u_layer_count > 0) foam += layers_foam(v_rest);
   // Extra layers' slopes (dynamic waves, deformers), filtered by the pixel's footprint.
   vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);
   if (u_layer_count > 0) slope += layers_slope(v_rest, rest_dx, rest_dy);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <string>
 #include <utility>
 
 #include "unpack_state.hpp"
@@ -50,7 +51,7 @@ void WaveLayer::allocate(int n, bool slopes) {
   has_slopes_ = slopes;
 }
 
-void WaveLayer::upload(const WaveField& field) {
+void WaveLayer::upload(const WaveField& field, std::span<const float> foam) {
   const WaveFields& f = field.fields();
   const WaveWindow w = field.window();
   const int n = w.resolution;
@@ -59,13 +60,25 @@ void WaveLayer::upload(const WaveField& field) {
   const bool slopes = f.slope_x.size() == count && f.slope_z.size() == count;
   const bool chop = f.displacement_x.size() == count && f.displacement_z.size() == count;
   if (n != allocated_n_ || slopes != has_slopes_) allocate(n, slopes);
+  bool with_foam = !foam.empty();
+  if (with_foam && foam.size() != count) {
+    if (!foam_size_logged_) {
+      desc_.log.warning("surface.bad_foam", "WaveLayer::upload: " + std::to_string(foam.size()) +
+                                                " foam values for a " + std::to_string(n) + "x" + std::to_string(n) +
+                                                " field; drawn without foam");
+      foam_size_logged_ = true;
+    }
+    with_foam = false;
+  }
 
-  // Interleave: texel k = (dx, eta, dz, 0) and (d eta/dx, d eta/dz).
+  // Interleave: texel k = (dx, eta, dz, foam) and (d eta/dx, d eta/dz);
+  // foam clamped to [0, 1] (NaN reads 0).
   float* rgba = rgba_.data();
   for (size_t k = 0; k < count; ++k) {
     rgba[4 * k + 0] = chop ? f.displacement_x[k] : 0.0f;
     rgba[4 * k + 1] = f.height[k];
     rgba[4 * k + 2] = chop ? f.displacement_z[k] : 0.0f;
+    rgba[4 * k + 3] = with_foam ? (foam[k] > 0.0f ? std::min(foam[k], 1.0f) : 0.0f) : 0.0f;
   }
   if (slopes) {
     float* rg = rg_.data();

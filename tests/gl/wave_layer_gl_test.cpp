@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gl/engine_frame_support.hpp"
@@ -442,6 +444,114 @@ TEST_F(WaveLayerGLTest, AMovingDisturbanceLeavesAVShapedWake) {
   EXPECT_LE(edge_deg, 26.0);
   EXPECT_GT(inside / behind_all, 0.6) << "the wake is a wedge";
   EXPECT_LT((ahead / std::max(1, n_ahead)) / (behind_all / std::max(1, n_behind)), 0.1) << "no waves ahead";
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+}  // namespace
+}  // namespace marea::test
+
+namespace marea::test {
+namespace {
+
+// Foam the caller passes with the field (WaveLayer::upload's coverage): a
+// square of full coverage on a still field brightens the flat ocean and the
+// lake inside it only -- nothing changes outside the square's reach (its
+// bilinear texel border) -- and a span of the wrong size draws no foam and
+// says so once.
+TEST_F(WaveLayerGLTest, FoamCoverageWhitensTheOceanAndTheLakeWhereItIs) {
+  gl::ShaderLibrary shaders(logger());
+  WaveField still = make_field();
+  const WaveWindow w = still.window();
+  std::vector<float> foam(static_cast<size_t>(kTexels) * kTexels, 0.0f);
+  constexpr double kFoamHalf = 4.0;  // m: the square [-4, 4]^2
+  for (int j = 0; j < kTexels; ++j)
+    for (int i = 0; i < kTexels; ++i) {
+      const double x = w.origin_x_m + i * w.texel_m, z = w.origin_z_m + j * w.texel_m;
+      if (std::abs(x) <= kFoamHalf && std::abs(z) <= kFoamHalf) foam[static_cast<size_t>(j) * kTexels + i] = 1.0f;
+    }
+  gl::WaveLayer plain_layer, foam_layer, bad_layer({.log = logger()});
+  plain_layer.upload(still);
+  foam_layer.upload(still, foam);
+  bad_layer.upload(still, std::span<const float>(foam.data(), 17));
+  bad_layer.upload(still, std::span<const float>(foam.data(), 17));
+  EXPECT_EQ(std::count_if(captured.entries.begin(), captured.entries.end(),
+                          [](const CapturedLog::Entry& e) { return e.id == "surface.bad_foam"; }),
+            1)
+      << captured.dump();
+
+  // Mean luminance inside the square (1 m in from its edge) and the largest
+  // change beyond it (a texel and a lake grid cell out).
+  auto measure = [&](const std::vector<float>& a, const std::vector<float>& b, double beyond_m) {
+    double inside_a = 0, inside_b = 0, outside = 0;
+    int n = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const glm::dvec2 g = ground_under(x, y);
+        const double e = std::max(std::abs(g.x), std::abs(g.y));
+        const size_t p = 4 * (static_cast<size_t>(y) * kW + x);
+        const auto lum = [p](const std::vector<float>& c) {
+          return 0.2126 * static_cast<double>(c[p]) + 0.7152 * static_cast<double>(c[p + 1]) +
+                 0.0722 * static_cast<double>(c[p + 2]);
+        };
+        const double la = lum(a), lb = lum(b);
+        if (e < kFoamHalf - 1.0) {
+          inside_a += la;
+          inside_b += lb;
+          ++n;
+        } else if (e > kFoamHalf + beyond_m) {
+          outside = std::max(outside, std::abs(la - lb));
+        }
+      }
+    return std::tuple(inside_a / n, inside_b / n, outside);
+  };
+
+  {  // The flat ocean: the layer's foam joins the simulation's (none here).
+    gl::OceanRenderer ocean(shaders, logger(), small_ocean_scene());
+    const gl::OceanSimulation flat;
+    gl::OceanRenderSettings s;
+    s.sun_elevation_deg = 35;
+    s.aerial_perspective = false;
+    EngineTarget target(kW, kH, GL_RGBA16F);
+    ASSERT_TRUE(target.complete());
+    auto render = [&](const gl::WaveLayer& l) {
+      target.bind();
+      ocean.render(top_view(), s, gl::LayeredSurface(flat, {l.layer()}), 0.0,
+                   {.clear = gl::ClearMode::all, .output = gl::OutputEncoding::linear_hdr});
+      return target.read_colour();
+    };
+    const std::vector<float> plain = render(plain_layer), bad = render(bad_layer), foamy = render(foam_layer);
+    target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/wave_layer_ocean_foam.png");
+    const auto [water, white, outside] = measure(plain, foamy, 0.5);
+    RecordProperty("ocean_water_luminance", std::to_string(water));
+    RecordProperty("ocean_foam_luminance", std::to_string(white));
+    EXPECT_GT(white, 3.0 * water) << "foam is whitewater: far brighter than the sea it covers";
+    EXPECT_EQ(outside, 0.0) << "nothing changes away from the foam";
+    const std::vector<double> d = abs_diff(plain, bad);
+    EXPECT_EQ(*std::max_element(d.begin(), d.end()), 0.0) << "a foam span of the wrong size draws no foam";
+    EXPECT_TRUE(ocean.shaders_ok()) << captured.dump();
+  }
+  {  // The lake: whitewater lit by the sun and the sky.
+    gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
+    gl::LakeSettings s;
+    s.ripple_strength = 0;
+    s.reflection = gl::ReflectionMode::static_environment;
+    EngineTarget target(kW, kH, GL_RGBA16F);
+    ASSERT_TRUE(target.complete());
+    auto render = [&](const gl::WaveLayer& l) {
+      lake.set_surface_layers({l.layer()});
+      target.bind();
+      lake.render(top_view(), s, 0.0, {.clear = gl::ClearMode::all, .output = gl::OutputEncoding::linear_hdr});
+      return target.read_colour();
+    };
+    const std::vector<float> plain = render(plain_layer), foamy = render(foam_layer);
+    target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/wave_layer_lake_foam.png");
+    const auto [water, white, outside] = measure(plain, foamy, kBeyond);
+    RecordProperty("lake_water_luminance", std::to_string(water));
+    RecordProperty("lake_foam_luminance", std::to_string(white));
+    EXPECT_GT(white, 3.0 * water);
+    EXPECT_EQ(outside, 0.0);
+    EXPECT_TRUE(lake.shaders_ok()) << captured.dump();
+  }
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -8,7 +8,10 @@
 // A layer is two GL_TEXTURE_2D textures over the rectangle [origin, origin
 // + size] of the world (x, z) plane, texel (0, 0) at the origin corner, rows
 // along +z, columns along +x (as the bakes and the wave field's NPY):
-//   displacement  RGB = (dx, dy, dz) m: horizontal displacement and height
+//   displacement  RGB = (dx, dy, dz) m: horizontal displacement and height;
+//                 A = foam coverage in [0, 1] (wake and splash foam; 0: none),
+//                 added to the ocean's own foam and drawn as whitewater on
+//                 the lake
 //   slopes        RG  = (d eta / dx, d eta / dz), the height's gradient
 // sampled with the texture's own filtering at the vertex's rest position
 // (vertex displacement) and per pixel (normals), weighted by `weight`, and
@@ -16,10 +19,11 @@
 // Layers add to the cascades (linear superposition, the small-slope
 // approximation both make).
 //
-// What it does NOT do: no foam from a layer (its Jacobian is not read),
-// no layer in the CPU queries (marea::Ocean answers for the cascades; the
-// wave field answers for itself), at most kMaxSurfaceLayers per draw (more
-// are ignored, logged once as "surface.too_many_layers").
+// What it does NOT do: no foam from a layer's Jacobian (a layer brings its
+// foam in the displacement's alpha), no CPU queries (marea::WaterSurface
+// answers for the ocean plus the dynamic waves as drawn), at most
+// kMaxSurfaceLayers per draw (more are ignored, logged once as
+// "surface.too_many_layers").
 //
 // Usage (dynamic waves over a 64 m window around the camera):
 //   marea::gl::SurfaceLayer waves{.displacement = {disp_tex, GL_TEXTURE_2D}, .slopes = {slope_tex, GL_TEXTURE_2D},
@@ -43,7 +47,7 @@ namespace marea::gl {
 inline constexpr int kMaxSurfaceLayers = 2;
 
 struct SurfaceLayer {
-  TextureRef displacement;  // GL_TEXTURE_2D, RGB = (dx, dy, dz), m
+  TextureRef displacement;  // GL_TEXTURE_2D, RGB = (dx, dy, dz), m; A = foam coverage [0, 1]
   TextureRef slopes;        // GL_TEXTURE_2D, RG = (d eta/dx, d eta/dz); empty: flat normals from this layer
   glm::vec2 origin_m{0.0f};  // world (x, z) of the rectangle's corner
   glm::vec2 size_m{0.0f};    // extent along +x and +z, m (> 0)

@@ -5,16 +5,18 @@
 // the lake over the field's world window.
 //
 // What it does NOT do: it never advances or moves the field (the caller
-// does: advance(dt), follow(x, z), then upload), no foam (the layer
-// interface reads no Jacobian), no mask texture (the field is already zero
+// does: advance(dt), follow(x, z), then upload), no foam of its own (the
+// caller passes a coverage, e.g. the surface flow's advected wake and splash
+// foam, resampled onto the field's texels), no mask texture (the field is already zero
 // on blocked texels). It owns GL objects: construct, upload and destroy it
 // with the context current.
 //
 // Textures (texel (i, j) = the field's element [j * n + i], rows along +z,
 // columns along +x; linear filtering, clamped to the edge):
-//   displacement  RGBA16F (or RGBA32F): (dx, eta, dz, 0) m -- the
+//   displacement  RGBA16F (or RGBA32F): (dx, eta, dz, foam) -- the
 //                 horizontal displacement (0 when the field's choppiness is
-//                 0) and the height
+//                 0) and the height, m; the foam coverage given to upload()
+//                 in [0, 1] (0 without)
 //   slopes        RG16F (or RG32F): (d eta / dx, d eta / dz), with a mip
 //                 chain (desc.slope_mipmaps) so distant ripples filter
 //                 instead of sparkling; none when the field keeps no slopes
@@ -46,10 +48,12 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "marea/gl/gl_object.hpp"
 #include "marea/gl/surface_inputs.hpp"
+#include "marea/log.hpp"
 #include "marea/waves.hpp"
 
 namespace marea::gl {
@@ -57,6 +61,7 @@ namespace marea::gl {
 struct WaveLayerDesc {
   bool full_precision = false;  // RGBA32F/RG32F instead of RGBA16F/RG16F (half floats keep ~3 digits)
   bool slope_mipmaps = true;    // a mip chain on the slopes, rebuilt at each upload
+  Logger log = {};              // "surface.bad_foam" (once) for a foam span of the wrong size
 };
 
 class WaveLayer {
@@ -71,8 +76,10 @@ class WaveLayer {
   // Copies field.fields() into the textures and remembers field.window()
   // and its margin. The first upload (and one after the resolution
   // changed) creates the textures; every other one only writes them.
-  // @thread_safety GL thread, context current.
-  void upload(const WaveField& field);
+  // `foam`: empty (none), or n*n coverages on the field's texels (layout
+  // of WaveFields), clamped to [0, 1]; another size draws no foam and logs
+  // "surface.bad_foam" once. @thread_safety GL thread, context current.
+  void upload(const WaveField& field, std::span<const float> foam = {});
 
   // The layer over the last uploaded window (see the rectangle above),
   // weight 1. fade_m < 0 (the default): the field's absorbing margin,
@@ -98,6 +105,7 @@ class WaveLayer {
   WaveWindow window_{};
   float margin_m_ = 0;
   uint64_t uploads_ = 0;
+  bool foam_size_logged_ = false;
   std::vector<float> rgba_, rg_;  // staging, n*n*4 and n*n*2, kept between uploads
 };
 

@@ -68,7 +68,7 @@ double surface_layer_fade(double origin_x_m, double origin_z_m, double size_m, d
 
 class WaterSurface {
  public:
-  explicit WaterSurface(WaterSurfaceDesc desc);
+  explicit WaterSurface(WaterSurfaceDesc desc = {});  // default: still water at y = 0
   WaterSurface(const WaterSurface&) = delete;
   WaterSurface& operator=(const WaterSurface&) = delete;
 

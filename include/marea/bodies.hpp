@@ -1,0 +1,188 @@
+// marea/bodies.hpp -- rigid bodies floating on the water that is drawn:
+// hydrostatic pressure integrated over each hull triangle's submerged part,
+// cut at the surface that marea::WaterSurface answers for (the FFT ocean
+// plus the dynamic waves, as the renderer composes them), hydrodynamic
+// drag, gravity, a heave added mass, and a fixed-step integrator.
+//
+// What it does NOT do (yet): no two-way coupling (bodies do not make waves
+// here: the scenario layer adds their sources to the WaveField), no wind
+// drag, no slamming, no collisions between bodies or with the terrain
+// (bodies interact only through the water; no collision engine is invented
+// here), no fluid flow around the hull beyond the drag terms below.
+//
+// The model (docs/bodies.md has the equations, sources and measured figures):
+//   * Hydrostatics (Kerner 2015, "Water interaction model for boats in
+//     video games", Game Developer / Gamasutra, part 1; the method of
+//     asv_wave_sim): for each triangle, the depth below the surface
+//     d = eta(x, z) - y at its vertices; the submerged part (the triangle
+//     cut where d = 0, linearly along its edges) carries the pressure
+//     p = rho g d, linear over it, so its force is exactly
+//     -A n (p1 + p2 + p3) / 3 and it acts at the centre of pressure
+//     ((sum p)(sum x) + sum p_i x_i) / (4 sum p).
+//   * Drag on every submerged part, at its centroid, against the water's
+//     velocity at the body (WaterSurface::query: orbital velocity of the
+//     FFT waves plus the dynamic waves' vertical velocity): pressure drag
+//     -1/2 rho C_p A |v_n| v_n n on the normal component (C_p = 0.5 per
+//     face: front and back faces together give a cube's C_D ~ 1.0, Hoerner
+//     1965 "Fluid-Dynamic Drag", ch. 3) plus a linear term -c_lin A v_n n
+//     (Kerner 2015, part 2: C_PD1 = 10 kg m^-2 s^-1 as there), and skin
+//     friction -1/2 rho C_f A |v_t| v_t with the ITTC 1957 line
+//     C_f = 0.075 / (log10 Re - 2)^2, Re = |v| L / nu (L: the body's
+//     length).
+//   * Added mass in heave: the vertical acceleration is F_y / (m + m_a),
+//     m_a = C_a rho V_submerged, C_a = 0.5 (a sphere's added mass in
+//     unbounded fluid, DNV-RP-C205 (2010) Table A-2; documented, a
+//     parameter).
+//   * Integration: semi-implicit (symplectic) Euler at a fixed internal
+//     step (default 1/240 s) with the forces of the start of the step,
+//     quaternion orientation renormalised each step, Euler's equations for
+//     the rotation in the body frame. advance(dt) of any caller step runs
+//     whole internal steps (as WaveField::advance): 30, 60 and 144 Hz
+//     callers run the same steps. The water is what the caller passes for
+//     the whole advance (advance it first, to the same time).
+//
+// Frame: world (x, y, z) metres, y up, still water at y = 0. A body's mesh
+// is in its own frame about its centre of mass; its pose is the position
+// of the centre of mass and the rotation body -> world.
+//
+// Usage:
+//   auto world = marea::BodyWorld::create({.water_density_kgm3 = 1000}, log);
+//   auto box = world->add_body({.name = "box", .shape = {.shape = marea::BodyShape::box, .size_m = {2, 1, 2}},
+//                               .density_kgm3 = 500, .position_m = {0, 0.3, 0}});
+//   marea::WaterSurface water({.waves = &field});    // what is drawn
+//   world->advance(frame_dt, water);
+//   marea::BodyState s = world->state(*box);         // pose and velocities
+//
+// Engines with their own rigid-body solver use water_forces() alone.
+//
+// Errors: Result<> with "body.bad_desc" (a parameter out of range, named),
+// "body.bad_shape", "body.bad_id", "body.bad_time". Warnings: "body.behind"
+// (advance dropped time). Nothing throws or prints.
+// Thread safety: a BodyWorld is not safe to modify from two threads; const
+// calls may run concurrently after a modifying call returns. Results do
+// not depend on the number of threads (there is one).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "marea/body_shapes.hpp"
+#include "marea/log.hpp"
+#include "marea/result.hpp"
+#include "marea/water_surface.hpp"
+
+namespace marea {
+
+using Quatd = std::array<double, 4>;  // (w, x, y, z), unit
+
+// Pose and motion of a body's centre of mass.
+struct BodyState {
+  Vec3d position_m = {0, 0, 0};
+  Quatd orientation = {1, 0, 0, 0};           // body -> world
+  Vec3d velocity_mps = {0, 0, 0};
+  Vec3d angular_velocity_radps = {0, 0, 0};   // world frame
+};
+
+// The drag and added-mass coefficients (see the header comment).
+struct HydroCoefficients {
+  double pressure_drag = 0.5;        // C_p per face, [0, 10]
+  double linear_drag_kgm2s = 10.0;   // c_lin, [0, 1e5] kg m^-2 s^-1
+  bool skin_friction = true;         // ITTC 1957 C_f
+  double added_mass = 0.5;           // C_a in heave, [0, 5]
+  double water_viscosity_m2ps = 1.0e-6;
+};
+
+// What the water does to a body now.
+struct WaterForces {
+  Vec3d force_N = {0, 0, 0};          // hydrostatic + drag (no gravity)
+  Vec3d torque_Nm = {0, 0, 0};        // about the centre of mass, world frame
+  Vec3d buoyancy_N = {0, 0, 0};       // the hydrostatic part alone
+  Vec3d drag_N = {0, 0, 0};           // the drag part alone
+  double submerged_volume_m3 = 0;     // buoyancy_N.y / (rho g): the displaced volume
+  double wetted_area_m2 = 0;          // area of the submerged triangle parts
+  double waterline_height_m = 0;      // mean surface height under the body's vertices
+  double draft_m = 0;                 // surface height at the centre minus the body's lowest point
+};
+
+// The forces on `mesh` (body frame, about its centre of mass) in `state`
+// from `water`; `length_m` is the Reynolds length of the skin friction.
+// Pure: for engines that integrate bodies themselves.
+WaterForces water_forces(const TriangleMesh& mesh, const BodyState& state, const WaterSurface& water,
+                         double water_density_kgm3, double length_m, const HydroCoefficients& coefficients = {});
+
+enum class BodyMotion { free, prescribed };
+
+struct BodyDesc {
+  std::string name = {};
+  BodyShapeDesc shape = {};      // the shape, or BodyShape::mesh with `mesh`
+  TriangleMesh mesh = {};        // used when shape.shape == mesh (body frame; re-centred on its centroid)
+  double density_kgm3 = 0;       // > 0: mass = density x volume; or give mass_kg
+  double mass_kg = 0;            // > 0: overrides density (inertia scaled to it)
+  Vec3d position_m = {0, 0, 0};  // centre of mass, world
+  // Rotation, degrees, about the world x, then y, then z axes (R = Rz Ry Rx).
+  Vec3d rotation_deg = {0, 0, 0};
+  Vec3d velocity_mps = {0, 0, 0};
+  Vec3d angular_velocity_radps = {0, 0, 0};
+  BodyMotion motion = BodyMotion::free;  // prescribed: moves at velocity_mps, forces only measured
+  HydroCoefficients hydro = {};
+};
+using BodyId = uint32_t;
+
+// g = 9.81 m/s^2 everywhere, as in the wave field and the ocean core.
+struct BodyWorldDesc {
+  double water_density_kgm3 = 1000.0;       // (0, 1e5]; 1025 for sea water
+  double time_step_s = 1.0 / 240.0;         // fixed internal step, (0, 0.1]
+  int max_steps_per_advance = 960;          // >= 1; older time is dropped ("body.behind")
+  double floor_y_m = -std::numeric_limits<double>::infinity();  // a body whose centre sinks below rests there (stones)
+};
+
+namespace detail {
+struct BodyWorldState;  // src/sim/bodies.cpp
+}  // namespace detail
+
+class BodyWorld {
+ public:
+  // @errors "body.bad_desc". @thread_safety any thread.
+  static Result<BodyWorld> create(const BodyWorldDesc& desc = {}, const Logger& log = {});
+  BodyWorld(BodyWorld&&) noexcept;
+  BodyWorld& operator=(BodyWorld&&) noexcept;
+  ~BodyWorld();
+
+  const BodyWorldDesc& desc() const;
+  // @errors "body.bad_desc", "body.bad_shape".
+  Result<BodyId> add_body(const BodyDesc& desc);
+  Result<void> remove_body(BodyId id);  // @errors "body.bad_id"
+  std::vector<BodyId> bodies() const;   // in the order they were added
+
+  // Runs every whole internal step that fits in the accumulated caller
+  // time against `water`. @errors "body.bad_time" (nothing changes).
+  Result<void> advance(double dt_s, const WaterSurface& water);
+  double time_s() const;
+  int64_t steps() const;
+
+  // @errors "body.bad_id".
+  Result<BodyState> state(BodyId id) const;
+  Result<WaterForces> forces(BodyId id) const;  // of the last step
+  Result<MassProperties> mass(BodyId id) const; // mass, volume, inertia about the centre of mass
+  Result<std::string> name(BodyId id) const;
+  // The body's mesh in its own frame about its centre of mass (for drawing).
+  Result<const TriangleMesh*> mesh(BodyId id) const;
+  // Sets a body's state (tests, a caller steering a prescribed body).
+  Result<void> set_state(BodyId id, const BodyState& state);
+
+ private:
+  explicit BodyWorld(std::unique_ptr<detail::BodyWorldState> impl);
+  std::unique_ptr<detail::BodyWorldState> impl_;
+};
+
+// Rotation body -> world of R = Rz Ry Rx (degrees) as a unit quaternion.
+Quatd quaternion_from_euler_deg(const Vec3d& rotation_deg);
+// v rotated by the unit quaternion q.
+Vec3d rotate(const Quatd& q, const Vec3d& v);
+
+}  // namespace marea

@@ -1,0 +1,255 @@
+// bodies.cpp -- the body world: descriptions checked, mass properties, and
+// the fixed-step integration against the water (marea/bodies.hpp).
+#include "marea/bodies.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "body_math.hpp"
+#include "logged_error.hpp"
+
+namespace marea {
+
+using detail::add;
+using detail::cross;
+using detail::mul;
+using detail::scale;
+using detail::sub;
+
+namespace {
+
+constexpr double kG = 9.81;
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+struct Body {
+  BodyId id = 0;
+  std::string name;
+  TriangleMesh mesh;  // about the centre of mass
+  MassProperties mass;
+  Mat3d inertia_inv_body{};
+  double length_m = 1;  // longest extent, for the skin friction's Reynolds number
+  BodyMotion motion = BodyMotion::free;
+  HydroCoefficients hydro;
+  BodyState state;
+  WaterForces forces;
+};
+
+}  // namespace
+
+namespace detail {
+struct BodyWorldState {
+  BodyWorldDesc desc;
+  Logger log;
+  std::vector<Body> bodies;
+  BodyId next_id = 1;
+  int64_t steps = 0;
+  double caller_time_s = 0;
+
+  Body* find(BodyId id) {
+    for (Body& b : bodies)
+      if (b.id == id) return &b;
+    return nullptr;
+  }
+  const Body* find(BodyId id) const { return const_cast<BodyWorldState*>(this)->find(id); }
+  Error bad_id(BodyId id) const {
+    return logged_error(log, "body.bad_id", "no body with id " + std::to_string(id));
+  }
+  void step(const WaterSurface& water);
+};
+
+// One internal step: forces at the start, then semi-implicit Euler.
+void BodyWorldState::step(const WaterSurface& water) {
+  const double dt = desc.time_step_s, rho = desc.water_density_kgm3;
+  for (Body& b : bodies) {
+    BodyState& s = b.state;
+    b.forces = water_forces(b.mesh, s, water, rho, b.length_m, b.hydro);
+    if (b.motion == BodyMotion::prescribed) {
+      s.position_m = add(s.position_m, scale(s.velocity_mps, dt));
+      continue;
+    }
+    const double m = b.mass.mass_kg;
+    // Linear: gravity and the water; the heave added mass C_a rho V_sub.
+    Vec3d f = b.forces.force_N;
+    f[1] -= m * kG;
+    const double added = b.hydro.added_mass * rho * std::max(b.forces.submerged_volume_m3, 0.0);
+    const Vec3d a{f[0] / m, f[1] / (m + added), f[2] / m};
+    s.velocity_mps = add(s.velocity_mps, scale(a, dt));
+    s.position_m = add(s.position_m, scale(s.velocity_mps, dt));
+    // Rotation: Euler's equations in the body frame, I w' = tau - w x I w.
+    const Quatd q = s.orientation, qc = conj(q);
+    const Vec3d w_body = rotate(qc, s.angular_velocity_radps);
+    const Vec3d tau_body = rotate(qc, b.forces.torque_Nm);
+    const Vec3d iw = mul(b.mass.inertia_kgm2, w_body);
+    const Vec3d dw = mul(b.inertia_inv_body, sub(tau_body, cross(w_body, iw)));
+    const Vec3d w_new = add(w_body, scale(dw, dt));
+    s.angular_velocity_radps = rotate(q, w_new);
+    // q' = q + dt/2 (0, w_world) q
+    const Vec3d& w = s.angular_velocity_radps;
+    const Quatd dq = qmul(Quatd{0, w[0], w[1], w[2]}, q);
+    s.orientation = normalized({q[0] + 0.5 * dt * dq[0], q[1] + 0.5 * dt * dq[1], q[2] + 0.5 * dt * dq[2],
+                                q[3] + 0.5 * dt * dq[3]});
+    if (s.position_m[1] < desc.floor_y_m) {  // resting on the floor: no further sinking
+      s.position_m[1] = desc.floor_y_m;
+      s.velocity_mps = {0, 0, 0};
+      s.angular_velocity_radps = {0, 0, 0};
+    }
+  }
+  ++steps;
+}
+}  // namespace detail
+
+Result<BodyWorld> BodyWorld::create(const BodyWorldDesc& d, const Logger& log) {
+  auto bad = [&](const std::string& what) { return detail::logged_error(log, "body.bad_desc", what); };
+  if (!(d.water_density_kgm3 > 0 && d.water_density_kgm3 <= 1e5))
+    return bad("water_density_kgm3 = " + num(d.water_density_kgm3) + ": must be in (0, 1e5]");
+  if (!(d.time_step_s > 0 && d.time_step_s <= 0.1))
+    return bad("time_step_s = " + num(d.time_step_s) + ": must be in (0, 0.1] s");
+  if (d.max_steps_per_advance < 1)
+    return bad("max_steps_per_advance = " + std::to_string(d.max_steps_per_advance) + ": must be >= 1");
+  if (std::isnan(d.floor_y_m)) return bad("floor_y_m is NaN");
+  auto s = std::make_unique<detail::BodyWorldState>();
+  s->desc = d;
+  s->log = log;
+  return BodyWorld(std::move(s));
+}
+
+BodyWorld::BodyWorld(std::unique_ptr<detail::BodyWorldState> impl) : impl_(std::move(impl)) {}
+BodyWorld::BodyWorld(BodyWorld&&) noexcept = default;
+BodyWorld& BodyWorld::operator=(BodyWorld&&) noexcept = default;
+BodyWorld::~BodyWorld() = default;
+
+const BodyWorldDesc& BodyWorld::desc() const { return impl_->desc; }
+double BodyWorld::time_s() const { return static_cast<double>(impl_->steps) * impl_->desc.time_step_s; }
+int64_t BodyWorld::steps() const { return impl_->steps; }
+
+Result<BodyId> BodyWorld::add_body(const BodyDesc& d) {
+  const Logger& log = impl_->log;
+  const std::string who = d.name.empty() ? std::string("body") : "body '" + d.name + "'";
+  auto bad = [&](const std::string& what) { return detail::logged_error(log, "body.bad_desc", who + ": " + what); };
+  auto finite3 = [](const Vec3d& v, double limit) {
+    return std::all_of(v.begin(), v.end(), [limit](double c) { return std::isfinite(c) && std::abs(c) <= limit; });
+  };
+  if (!finite3(d.position_m, 1e7)) return bad("position_m must be finite, |.| <= 1e7 m");
+  if (!finite3(d.rotation_deg, 1e4)) return bad("rotation_deg must be finite, |.| <= 1e4");
+  if (!finite3(d.velocity_mps, 1e3)) return bad("velocity_mps must be finite, |.| <= 1000 m/s");
+  if (!finite3(d.angular_velocity_radps, 1e3)) return bad("angular_velocity_radps must be finite, |.| <= 1000 rad/s");
+  const bool by_mass = d.mass_kg > 0;
+  if (!by_mass && !(d.density_kgm3 > 0 && d.density_kgm3 <= 1e5))
+    return bad("give density_kgm3 in (0, 1e5] or mass_kg > 0 (density " + num(d.density_kgm3) + ", mass " +
+               num(d.mass_kg) + ")");
+  if (by_mass && !(std::isfinite(d.mass_kg) && d.mass_kg <= 1e9)) return bad("mass_kg = " + num(d.mass_kg) + ": must be <= 1e9");
+  const HydroCoefficients& k = d.hydro;
+  if (!(k.pressure_drag >= 0 && k.pressure_drag <= 10)) return bad("hydro.pressure_drag must be in [0, 10]");
+  if (!(k.linear_drag_kgm2s >= 0 && k.linear_drag_kgm2s <= 1e5)) return bad("hydro.linear_drag_kgm2s must be in [0, 1e5]");
+  if (!(k.added_mass >= 0 && k.added_mass <= 5)) return bad("hydro.added_mass must be in [0, 5]");
+  if (!(k.water_viscosity_m2ps > 0 && k.water_viscosity_m2ps <= 1)) return bad("hydro.water_viscosity_m2ps must be in (0, 1]");
+
+  Body b;
+  if (d.shape.shape == BodyShape::mesh) {
+    if (Result<void> ok = validate_mesh(d.mesh, who, log); !ok) return ok.error();
+    b.mesh = d.mesh;
+  } else {
+    Result<TriangleMesh> m = make_body_mesh(d.shape, log);
+    if (!m) return m.error();
+    b.mesh = std::move(*m);
+  }
+  b.mass = mass_properties(b.mesh, by_mass ? 1.0 : d.density_kgm3);
+  if (by_mass) {  // the inertia of uniform density, scaled to the given mass
+    const double f = d.mass_kg / b.mass.mass_kg;
+    b.mass.mass_kg = d.mass_kg;
+    for (auto& row : b.mass.inertia_kgm2)
+      for (double& c : row) c *= f;
+  }
+  // Re-centre the mesh on its centre of mass.
+  Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (Vec3d& v : b.mesh.vertices) {
+    v = sub(v, b.mass.centroid_m);
+    for (size_t i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], v[i]);
+      hi[i] = std::max(hi[i], v[i]);
+    }
+  }
+  b.mass.centroid_m = {0, 0, 0};
+  b.length_m = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  b.inertia_inv_body = detail::inverse(b.mass.inertia_kgm2);
+  b.id = impl_->next_id++;
+  b.name = d.name;
+  b.motion = d.motion;
+  b.hydro = d.hydro;
+  b.state = {.position_m = d.position_m,
+             .orientation = quaternion_from_euler_deg(d.rotation_deg),
+             .velocity_mps = d.velocity_mps,
+             .angular_velocity_radps = d.angular_velocity_radps};
+  impl_->bodies.push_back(std::move(b));
+  return impl_->bodies.back().id;
+}
+
+Result<void> BodyWorld::remove_body(BodyId id) {
+  auto& v = impl_->bodies;
+  const auto it = std::find_if(v.begin(), v.end(), [id](const Body& b) { return b.id == id; });
+  if (it == v.end()) return impl_->bad_id(id);
+  v.erase(it);
+  return {};
+}
+
+std::vector<BodyId> BodyWorld::bodies() const {
+  std::vector<BodyId> ids;
+  for (const Body& b : impl_->bodies) ids.push_back(b.id);
+  return ids;
+}
+
+Result<void> BodyWorld::advance(double dt_s, const WaterSurface& water) {
+  detail::BodyWorldState& m = *impl_;
+  if (!std::isfinite(dt_s) || dt_s < 0)
+    return detail::logged_error(m.log, "body.bad_time", "advance(dt_s = " + num(dt_s) + "): must be finite and >= 0 s");
+  const double dt = m.desc.time_step_s;
+  m.caller_time_s += dt_s;
+  // As WaveField::advance: whole steps by the caller's clock, with a 1e-6
+  // step of slack so sums of 1/144 s do not lose a step to rounding.
+  int64_t todo = static_cast<int64_t>(std::floor(m.caller_time_s / dt + 1e-6)) - m.steps;
+  if (todo > m.desc.max_steps_per_advance) {
+    const int64_t dropped = todo - m.desc.max_steps_per_advance;
+    m.log.warning("body.behind", "advance(" + num(dt_s) + " s) would run " + std::to_string(todo) + " steps; dropped " +
+                                     std::to_string(dropped));
+    m.caller_time_s -= static_cast<double>(dropped) * dt;
+    todo = m.desc.max_steps_per_advance;
+  }
+  for (int64_t s = 0; s < todo; ++s) m.step(water);
+  return {};
+}
+
+Result<BodyState> BodyWorld::state(BodyId id) const {
+  if (const Body* b = impl_->find(id)) return b->state;
+  return impl_->bad_id(id);
+}
+Result<WaterForces> BodyWorld::forces(BodyId id) const {
+  if (const Body* b = impl_->find(id)) return b->forces;
+  return impl_->bad_id(id);
+}
+Result<MassProperties> BodyWorld::mass(BodyId id) const {
+  if (const Body* b = impl_->find(id)) return b->mass;
+  return impl_->bad_id(id);
+}
+Result<std::string> BodyWorld::name(BodyId id) const {
+  if (const Body* b = impl_->find(id)) return b->name;
+  return impl_->bad_id(id);
+}
+Result<const TriangleMesh*> BodyWorld::mesh(BodyId id) const {
+  if (const Body* b = impl_->find(id)) return &b->mesh;
+  return impl_->bad_id(id);
+}
+Result<void> BodyWorld::set_state(BodyId id, const BodyState& st) {
+  Body* b = impl_->find(id);
+  if (!b) return impl_->bad_id(id);
+  b->state = st;
+  b->state.orientation = detail::normalized(st.orientation);
+  return {};
+}
+
+}  // namespace marea

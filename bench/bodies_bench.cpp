@@ -1,0 +1,86 @@
+// The water's forces on floating bodies (marea/bodies.hpp), one core:
+//   bodies/forces_still   water_forces() of one hull on still water: the
+//                         clipping and pressure integration alone
+//   bodies/forces_ocean   the same on a 4-cascade FFT ocean (one height
+//                         query per hull vertex, one full query per body)
+//   bodies/world32        a BodyWorld of 32 boat hulls on that ocean, one
+//                         60 Hz tick (4 internal steps at 240 Hz)
+//   waves/step256         one internal step of a 256^2 WaveField with its
+//                         fields, measured in the same loop as world32:
+//                         the counter `ratio` = tick / wave step
+// Items per second count hull triangles (forces_*).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <vector>
+
+#include "marea/bodies.hpp"
+#include "marea/ocean.hpp"
+#include "marea/waves.hpp"
+
+namespace {
+
+const marea::Ocean& ocean() {
+  static const marea::Ocean o = [] {
+    marea::OceanDesc d;
+    d.spectrum = {.type = marea::SpectrumType::jonswap, .wind_speed_mps = 10, .fetch_km = 100};
+    d.resolution = 128;
+    d.cascade_count = 4;
+    d.threads = 1;
+    auto r = marea::Ocean::create(d);
+    r->update(20.0);
+    return std::move(*r);
+  }();
+  return o;
+}
+
+marea::TriangleMesh hull() {
+  auto m = marea::make_body_mesh({.shape = marea::BodyShape::boat, .length_m = 6});
+  return *m;
+}
+
+void run_forces(benchmark::State& state, const marea::WaterSurface& water) {
+  const marea::TriangleMesh mesh = hull();
+  const marea::BodyState s{.position_m = {0, 0.3, 0}, .velocity_mps = {3, 0, 0}};
+  for (auto _ : state) {
+    marea::WaterForces f = marea::water_forces(mesh, s, water, 1025.0, 6.0);
+    benchmark::DoNotOptimize(f);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(mesh.triangles.size()));
+  state.counters["triangles"] = static_cast<double>(mesh.triangles.size());
+}
+
+void BM_forces_still(benchmark::State& state) { run_forces(state, marea::WaterSurface{}); }
+void BM_forces_ocean(benchmark::State& state) { run_forces(state, marea::WaterSurface({.ocean = &ocean()})); }
+
+void BM_world32(benchmark::State& state) {
+  const marea::WaterSurface sea({.ocean = &ocean()});
+  auto world = marea::BodyWorld::create({.water_density_kgm3 = 1025});
+  for (int i = 0; i < 32; ++i)
+    (void)world->add_body({.shape = {.shape = marea::BodyShape::boat, .length_m = 6},
+                           .mass_kg = 900,
+                           .position_m = {8.0 * (i % 8), 0.3, 8.0 * (i / 8)}});
+  auto field = marea::WaveField::create({.size_m = 64, .resolution = 256});
+  (void)field->add_impulse({.x_m = 1, .z_m = 1, .radius_m = 0.5, .strength_m = 0.05});
+  double t_tick = 0, t_wave = 0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = clock::now();
+    (void)world->advance(1.0 / 60.0, sea);
+    const auto t1 = clock::now();
+    field->step();
+    const auto t2 = clock::now();
+    t_tick += std::chrono::duration<double>(t1 - t0).count();
+    t_wave += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.counters["tick_us"] = 1e6 * t_tick / it;
+  state.counters["wave_step_us"] = 1e6 * t_wave / it;
+  state.counters["ratio"] = t_wave > 0 ? t_tick / t_wave : 0;
+}
+
+}  // namespace
+
+BENCHMARK(BM_forces_still)->Name("bodies/forces_still")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_forces_ocean)->Name("bodies/forces_ocean")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_world32)->Name("bodies/world32")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -4,14 +4,16 @@
 //
 // What it is for: the renderers' convenience view of the scene
 // (LakeRenderer::render(Camera), OceanRenderer::render(Camera), which turn
-// it into a marea::FrameView). The viewer drives it (position, yaw, pitch,
-// field of view); render and tests set it directly or with look_at().
+// it into a marea::FrameView with frame_view() and infinite_frame_view()
+// below; their static frame_view()/projection() are thin wrappers of
+// these). The viewer drives it (position, yaw, pitch, field of view);
+// render and tests set it directly or with look_at().
 // An engine with its own camera passes its matrices as a FrameView instead
 // (marea/view.hpp).
 //
 // What it does NOT do: no input handling, no animation, no roll, no
-// orthographic mode, no other depth conventions (marea/view.hpp's
-// perspective() and convert_projection() have them).
+// orthographic mode; projection() is GL's -1..1 only (the FrameView
+// helpers rewrite it for any marea::DepthConvention).
 //
 // Usage:
 //   marea::Camera cam = marea::Camera::look_at({0, 3, 90}, {0, 0, 0});
@@ -23,6 +25,8 @@
 #pragma once
 
 #include <glm/glm.hpp>
+
+#include "marea/view.hpp"
 
 namespace marea {
 
@@ -43,6 +47,21 @@ struct Camera {
   glm::mat4 projection(float aspect) const;
   // A camera at `eye` looking at `target`.
   static Camera look_at(const glm::vec3& eye, const glm::vec3& target, float fov_y_deg = 55.0f);
+
+  // The FrameView of this camera for a viewport of `aspect` (w/h): view(),
+  // projection(aspect) rewritten for `depth` (convert_projection), eye =
+  // position. LakeRenderer::frame_view. Same preconditions as projection().
+  FrameView frame_view(float aspect, const DepthConvention& depth = {}) const;
+  // A perspective with an infinite far plane in `depth`'s convention: the
+  // field of view clamped to 1..170 degrees and the near plane to
+  // 1 mm..100 m (non-finite: 55 degrees, 0.1 m); far_m is not used.
+  // OceanRenderer::projection.
+  glm::mat4 infinite_projection(float aspect, const DepthConvention& depth = {}) const;
+  // The FrameView with infinite_projection(), the eye kept at least
+  // `min_eye_y_m` high (a non-finite position becomes (0, 10, 0), then
+  // kept): a camera that never goes below a surface. With the sea's 0.5 m,
+  // OceanRenderer::frame_view.
+  FrameView infinite_frame_view(float aspect, float min_eye_y_m, const DepthConvention& depth = {}) const;
 };
 
 }  // namespace marea

@@ -184,7 +184,9 @@ class OceanRenderer {
   // view and near plane with an infinite far plane (camera.far_m unused), in
   // `depth`'s convention.
   static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
-  // The projection of frame_view() (infinite far plane).
+  // The projection of frame_view() (infinite far plane). Both are thin
+  // wrappers of the GL-free Camera::infinite_frame_view(aspect, 0.5,
+  // depth) and Camera::infinite_projection (marea/camera.hpp).
   static glm::mat4 projection(const Camera& camera, float aspect, const DepthConvention& depth = {});
 
   // The caller's scene in the sea's reflection: while a hook is set, each

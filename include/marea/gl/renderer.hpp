@@ -136,7 +136,8 @@ class LakeRenderer {
   FrameStats render(const Camera& camera, const LakeSettings& settings, double time_s,
                     const FrameTarget& target = {});
   // The FrameView render(Camera) uses: camera.view(), the camera's
-  // perspective in `depth`'s convention, eye = camera.position.
+  // perspective in `depth`'s convention, eye = camera.position: the GL-free
+  // Camera::frame_view (marea/camera.hpp), wrapped.
   static FrameView frame_view(const Camera& camera, float aspect, const DepthConvention& depth = {});
 
   // The caller's scene in the lake's reflection and refraction captures

@@ -21,6 +21,25 @@ struct TextureRef {
   explicit operator bool() const { return id != 0; }
 };
 
+// Framebuffer, vertex array and program names, not owned: typed handles, so
+// a name of one kind is not passed where another is expected (the kind is
+// the type; these objects have no target). Use `.id` with GL calls:
+//   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer().id);
+struct FramebufferRef {
+  unsigned id = 0;
+  explicit operator bool() const { return id != 0; }
+};
+
+struct VertexArrayRef {
+  unsigned id = 0;
+  explicit operator bool() const { return id != 0; }
+};
+
+struct ProgramRef {
+  unsigned id = 0;
+  explicit operator bool() const { return id != 0; }
+};
+
 enum class GlObjectKind { texture, buffer, framebuffer, renderbuffer, vertex_array, program, shader, query, sampler };
 
 class GlObject {

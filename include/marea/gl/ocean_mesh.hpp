@@ -8,7 +8,7 @@
 //
 // Usage (GL thread):
 //   marea::gl::OceanMeshBuffers mesh(desc);          // desc passed marea::validate
-//   glBindVertexArray(mesh.vertex_array());
+//   glBindVertexArray(mesh.vertex_array().id);
 //   mesh.draw(mesh.geometry().ring[level.parity]);   // glDrawElements of that range
 //
 // Attribute 0: vec3 (i, j, far). Thread safety: GL thread only.
@@ -27,7 +27,7 @@ class OceanMeshBuffers {
 
   const OceanMeshDesc& desc() const { return desc_; }
   const OceanMeshGeometry& geometry() const { return geometry_; }
-  unsigned vertex_array() const { return vao_.id(); }
+  VertexArrayRef vertex_array() const { return {vao_.id()}; }
   // Draws one index range as triangles; the vertex array must be bound.
   void draw(const OceanMeshGeometry::Range& range) const;
 

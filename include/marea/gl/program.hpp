@@ -157,7 +157,10 @@ class Program {
   bool is_compute() const;
   const std::string& name() const;
   const std::optional<Error>& last_error() const;
-  unsigned id() const;  // the GL program name currently in use
+  // The GL program name currently in use (changes on a successful reload
+  // or to the fallback's): for GL queries such as glGetUniformBlockIndex.
+  unsigned id() const;
+  ProgramRef ref() const { return {id()}; }  // the same as a typed, non-owning handle
 
   void use() const;
 

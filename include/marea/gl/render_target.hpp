@@ -35,12 +35,13 @@ class RenderTarget {
   void bind() const;
   int width() const { return width_; }
   int height() const { return height_; }
-  unsigned framebuffer() const { return fbo_.id(); }
-  unsigned colour_texture() const { return colour_.id(); }
+  FramebufferRef framebuffer() const { return {fbo_.id()}; }
+  TextureRef colour_texture() const { return {colour_.id(), kTexture2D}; }  // GL_TEXTURE_2D, SRGB8_ALPHA8
   // The colour buffer's bytes (sRGB-encoded RGBA8), rows top to bottom.
   std::vector<uint8_t> read_rgba8() const;
 
  private:
+  static constexpr unsigned kTexture2D = 0x0DE1;  // GL_TEXTURE_2D (no GL header here)
   GlObject fbo_, colour_, depth_;
   int width_ = 0, height_ = 0;
 };

@@ -107,6 +107,7 @@ class Texture {
   static Texture fallback_2d();
   static Texture fallback_cubemap();
 
+  // The bare name and target, for GL calls; ref() carries both.
   unsigned id() const { return object_.id(); }
   unsigned target() const { return target_; }  // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
   TextureRef ref() const { return {object_.id(), target_}; }  // a typed, non-owning handle

@@ -45,7 +45,7 @@ struct LakeDrawParams {
   float water_level_m = 0.0f;
   float ior = 1.333f;
   bool exact_fresnel = false;
-  float ripple_strength = 1.0f;
+  float ripple_strength = 1.0f;  // 1 = RMS slope 0.1; LakeRenderer passes LakeSettings::ripple_strength (0.6 default)
   glm::vec2 wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel
   double time_s = 0.0;
   const ReflectionTechnique* reflection = nullptr;
@@ -61,7 +61,7 @@ struct LakeDrawParams {
   bool display = true;  // final output as `output` says; false: linear radiance
   OutputEncoding output = OutputEncoding::display_srgb;
   DepthConvention depth{};  // of view_proj and the bound depth buffer
-  float exposure = 0.08f;
+  float exposure = 0.08f;  // display value per kcd/m^2; LakeRenderer passes LakeSettings::exposure x 0.06
 };
 
 namespace detail {

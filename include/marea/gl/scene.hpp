@@ -35,7 +35,7 @@ struct ScenePass {
   bool display = true;                           // final output (as `output` says) vs linear radiance (captures)
   OutputEncoding output = OutputEncoding::display_srgb;
   DepthConvention depth{};                       // of view_proj and the bound depth buffer (LESS or GREATER)
-  float exposure = 0.08f;
+  float exposure = 0.08f;  // display value per kcd/m^2; LakeRenderer passes LakeSettings::exposure x 0.06
   glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
   glm::vec3 sun_irradiance{0.0f};       // klux, linear sRGB
   TextureRef sky_cubemap;               // ambient source (mipmapped GL_TEXTURE_CUBE_MAP)

@@ -35,7 +35,7 @@ struct SkyDrawParams {
   bool sun_disc = true;
   bool display = true;               // true: final output as `output` says; false: linear radiance (captures)
   OutputEncoding output = OutputEncoding::display_srgb;  // with display: sRGB, or linear HDR times exposure
-  float exposure = 0.08f;            // display value per kcd/m^2
+  float exposure = 0.08f;            // display value per kcd/m^2 (the renderers pass their own: lake 0.06, ocean 0.08 x settings)
   DepthConvention depth{};           // of the bound framebuffer's depth and of `projection`
   float sun_disc_radius_deg = 0.6f;  // drawn radius (the real sun is 0.27 deg; larger reads better on screen)
 };

@@ -5,8 +5,13 @@
 // samples (reflection captures); u_display = 2 writes linear radiance times
 // the exposure, before the tone curve (OutputEncoding::linear_hdr: the
 // engine tone-maps). marea/display.hpp is the same curve on the CPU.
-uniform int u_display = 1;
-uniform float u_exposure = 0.08;  // display value per kcd/m^2 before the tone curve
+// One std140 block at binding 11, filled before each draw that encodes its
+// output; its C++ twin is DisplayBlock (src/gl/uniform_blocks.hpp), checked
+// by tests/gl/uniform_blocks_gl_test.cpp.
+layout(std140, binding = 11) uniform Display {
+  int u_display;       // 0 linear, 1 display sRGB, 2 linear HDR times exposure
+  float u_exposure;    // display value per kcd/m^2 before the tone curve
+};
 
 vec3 aces_narkowicz(vec3 x) {
   const float a = 2.51, b = 0.03, c = 2.43, d = 0.59, e = 0.14;

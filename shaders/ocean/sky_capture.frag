@@ -7,10 +7,14 @@
 // draws it, so sky and water always agree.
 in vec3 v_dir;
 uniform samplerCube u_clear;       // Preetham radiance, kcd/m^2
-uniform float u_overcast = 0.0;    // 0..1
-uniform float u_overcast_zenith;   // Lz, kcd/m^2
-uniform vec3 u_overcast_tint;      // linear sRGB, luminance 1
-uniform float u_below = 0.25;      // below-horizon radiance / horizon radiance
+// One std140 block at binding 15; its C++ twin is OceanSkyCaptureBlock
+// (src/gl/uniform_blocks.hpp).
+layout(std140, binding = 15) uniform OceanSkyCapture {
+  vec3 u_overcast_tint;            // linear sRGB, luminance 1
+  float u_overcast;                // 0..1
+  float u_overcast_zenith;         // Lz, kcd/m^2
+  float u_below;                   // below-horizon radiance / horizon radiance
+};
 layout(location = 0) out vec4 o_colour;
 
 vec3 sky(vec3 d) {

@@ -14,6 +14,7 @@
 //   Z4 = lambda dDz/dz + i lambda dDx/dz = lambda (kz uz + i kx uz) h
 // Dispatch: (n/8, n/8, cascades), one bin per invocation.
 #include "common.glsl"
+#include "sim_frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -21,10 +22,7 @@ layout(rgba32f, binding = 0) readonly uniform image2DArray u_spectrum;
 layout(rg32f, binding = 1) readonly uniform image2DArray u_waves;
 layout(rgba32f, binding = 2) writeonly uniform image2DArray u_fft;
 
-uniform int u_n;                      // resolution
-uniform float u_dt_ref_s;             // t - t_ref, seconds, small
-uniform float u_dk[MAX_CASCADES];     // 2 pi / L_c, rad/m
-uniform float u_lambda;               // choppiness
+// u_n, u_dt_ref_s, u_dk, u_lambda: the OceanSim block (sim_frame.glsl).
 
 void main() {
   const ivec3 id = ivec3(gl_GlobalInvocationID);

@@ -15,19 +15,15 @@
 // (src/sim/foam.cpp, summed_jacobian) does the same sums.
 // Dispatch: (n/8, n/8, cascades).
 #include "common.glsl"
+#include "sim_frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(rgba32f, binding = 0) readonly uniform image2DArray u_fft;
 layout(r32f, binding = 1) uniform image2DArray u_foam;
 
-uniform int u_n;
-uniform int u_cascades;
-uniform float u_patch_m[MAX_CASCADES];  // L_c, metres
-uniform float u_decay;      // exp(-dt / tau)
-uniform float u_gain;       // rate * dt
-uniform float u_threshold;  // J_sum below which foam forms
-uniform float u_softness;   // width of the coverage ramp in J
+// u_n, u_cascades, u_patch_m, u_decay, u_gain, u_threshold, u_softness:
+// the OceanSim block (sim_frame.glsl).
 
 float jacobian_texel(ivec2 i, int c) { return jacobian_of(imageLoad(u_fft, ivec3(i, 2 * c + 1))); }
 

@@ -5,6 +5,7 @@
 //   slope_foam   = (dh/dx0, dh/dz0, J, foam)            = (Z2.im, Z3.re, J, foam)
 // Dispatch: (n/8, n/8, cascades).
 #include "common.glsl"
+#include "sim_frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -13,7 +14,7 @@ layout(r32f, binding = 1) readonly uniform image2DArray u_foam;
 layout(DISPLACEMENT_FORMAT, binding = 2) writeonly uniform image2DArray u_displacement;
 layout(SLOPE_FORMAT, binding = 3) writeonly uniform image2DArray u_slope_foam;
 
-uniform int u_n;
+// u_n: the OceanSim block (sim_frame.glsl).
 
 void main() {
   const ivec3 id = ivec3(gl_GlobalInvocationID);

@@ -5,9 +5,13 @@
 // infinite far planes included); the triangle lies on the far plane of the
 // depth convention (u_far_z, u_near_z: NDC z of far and near), so a sky
 // drawn with LEQUAL (GEQUAL reversed) fills only what nothing else covers.
-uniform mat4 u_inv_view_proj;
-uniform float u_far_z = 1.0;
-uniform float u_near_z = -1.0;
+// One std140 block at binding 12, filled for each draw (each cube face);
+// its C++ twin is SkyViewBlock (src/gl/uniform_blocks.hpp).
+layout(std140, binding = 12) uniform SkyView {
+  mat4 u_inv_view_proj;
+  float u_far_z;     // NDC z of the far plane: 1, or 0 reversed
+  float u_near_z;    // NDC z of the near plane
+};
 out vec3 v_dir;
 
 void main() {

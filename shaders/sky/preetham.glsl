@@ -1,12 +1,17 @@
 // Preetham, Shirley & Smits 1999 sky radiance, the GLSL twin of
 // PreethamSky::radiance() in src/sim/sky_model.cpp; the coefficients come
-// from there (channel .x = Y, .y = x, .z = y of CIE xyY).
-uniform vec3 u_perez_a, u_perez_b, u_perez_c, u_perez_d, u_perez_e;
-uniform vec3 u_zenith;       // Y_z (kcd/m^2), x_z, y_z
-uniform vec3 u_inv_norm;     // 1 / F(0, theta_s)
-uniform float u_dim;         // dusk dimming
-uniform vec3 u_sky_sun_dir;  // sun direction held on or above the horizon
-uniform vec3 u_ground;       // ground radiance below the horizon
+// from there (channel .x = Y, .y = x, .z = y of CIE xyY). One std140 block
+// at binding 13 (src/gl/sky_blocks.cpp fills it); its C++ twin is
+// PreethamSkyBlock (src/gl/uniform_blocks.hpp).
+layout(std140, binding = 13) uniform PreethamSky {
+  vec3 u_perez_a;
+  float u_dim;           // dusk dimming
+  vec3 u_perez_b, u_perez_c, u_perez_d, u_perez_e;
+  vec3 u_zenith;         // Y_z (kcd/m^2), x_z, y_z
+  vec3 u_inv_norm;       // 1 / F(0, theta_s)
+  vec3 u_sky_sun_dir;    // sun direction held on or above the horizon
+  vec3 u_ground;         // ground radiance below the horizon
+};
 
 // Perez et al. 1993: F = (1 + A e^(B / cos theta)) (1 + C e^(D gamma) + E cos^2 gamma).
 vec3 perez(float cos_theta, float gamma) {

@@ -3,11 +3,15 @@
 #include "common/tonemap.glsl"
 in vec3 v_dir;
 uniform samplerCube u_environment;
-uniform float u_env_scale = 1.0;      // kcd/m^2 per unit of a user environment
-uniform int u_draw_sun = 1;
-uniform vec3 u_sun_dir;
-uniform vec3 u_sun_radiance;          // disc radiance, kcd/m^2 (irradiance / disc solid angle)
-uniform float u_sun_cos_radius;       // cos of the disc's angular radius
+// One std140 block at binding 14; its C++ twin is SkyboxBlock
+// (src/gl/uniform_blocks.hpp).
+layout(std140, binding = 14) uniform Skybox {
+  vec3 u_sun_dir;                     // unit, toward the sun
+  float u_sun_cos_radius;             // cos of the disc's angular radius
+  vec3 u_sun_radiance;                // disc radiance, kcd/m^2 (irradiance / disc solid angle)
+  float u_env_scale;                  // kcd/m^2 per unit of a user environment
+  int u_draw_sun;
+};
 layout(location = 0) out vec4 o_colour;
 
 void main() {

@@ -25,9 +25,21 @@
 
 namespace marea::gl::detail {
 
-// Display value per kcd/m^2 at exposure 1, per scene. They differ (0.06
-// and 0.08): each scene's look and goldens were set with its own value;
-// the settings' `exposure` multiplies it.
+// The output encoding of a draw, the Display block (common/tonemap.glsl):
+// mode 0 linear radiance (captures), 1 display sRGB, 2 linear radiance
+// times exposure (OutputEncoding::linear_hdr).
+inline DisplayBlock display_block(bool display, OutputEncoding output, float exposure) {
+  return {.u_display = !display ? 0 : output == OutputEncoding::linear_hdr ? 2 : 1, .u_exposure = exposure};
+}
+
+// Display value per kcd/m^2 at exposure 1, per scene; the settings'
+// `exposure` multiplies it. The lake's 0.06 puts a clear sky's ~5-10
+// kcd/m^2 in the middle of the tone curve over its bright sand and grass.
+// The ocean's 0.08 was written "as the lake's" but never was: the darker
+// open sea and its time-of-day presets' exposure multipliers
+// (marea/ocean_presets.hpp) were tuned at 0.08. They stay two constants
+// because each scene's golden images (tests/data/golden) were made with
+// its own; unifying them changes every golden of one scene.
 inline constexpr float kLakeBaseExposure = 0.06f;
 inline constexpr float kOceanBaseExposure = 0.08f;
 

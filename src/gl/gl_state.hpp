@@ -72,10 +72,4 @@ bool valid_view(const FrameView& v, std::string& why);
 // LESS / GREATER (or LEQUAL / GEQUAL) for the convention.
 GLenum depth_less(const DepthConvention& dc);
 GLenum depth_lequal(const DepthConvention& dc);
-// The shaders' u_display (common/tonemap.glsl): 0 linear radiance
-// (captures), 1 display sRGB, 2 linear radiance times exposure.
-inline int display_mode(bool display, OutputEncoding output) {
-  return !display ? 0 : output == OutputEncoding::linear_hdr ? 2 : 1;
-}
-
 }  // namespace marea::gl::detail

@@ -41,6 +41,7 @@ struct detail::LakeSurfaceState {
   }
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
   detail::UniformBuffer<detail::LakeWaterBlock> water_block{detail::kLakeWaterBinding};
+  detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
 };
 
 LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
@@ -89,6 +90,7 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   // and the reflection technique's samplers.
   s.pass_block.upload(detail::lake_surface_pass_block(p));
   s.water_block.upload(detail::lake_water_block(p));
+  s.display_block.upload(detail::display_block(p.display, p.output, p.exposure));
   prog.use();
   prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap.id);
   detail::bind_surface_layers(prog, p.layers, 1);
@@ -96,8 +98,6 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
                                 s.scene_logged);
   if (p.reflection) p.reflection->bind(prog, kSceneUnit + detail::kSceneRefractionUnits);
-  prog.set("u_display", detail::display_mode(p.display, p.output));
-  prog.set("u_exposure", p.exposure);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(detail::depth_less(p.depth));
   glDepthMask(GL_TRUE);

@@ -77,6 +77,7 @@ struct detail::OceanRendererState {
   const ReflectionTechnique* last_technique = nullptr;
   detail::UniformBuffer<detail::OceanFrameBlock> frame_block{detail::kOceanFrameBinding};
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
+  detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
 
   OceanRendererState(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -141,23 +142,13 @@ bool OceanRenderer::shaders_ok() const {
          std::all_of(impl_->programs.begin(), impl_->programs.end(), [](const auto& p) { return p.second.ok(); });
 }
 
+// The maths is marea::Camera's (GL-free, tests/sim/camera_test.cpp).
 glm::mat4 OceanRenderer::projection(const Camera& camera, float aspect, const DepthConvention& depth) {
-  const float near_m = std::isfinite(camera.near_m) ? std::clamp(camera.near_m, 1e-3f, 100.0f) : 0.1f;
-  const float fov = std::isfinite(camera.fov_y_deg) ? std::clamp(camera.fov_y_deg, 1.0f, 170.0f) : 55.0f;
-  return perspective(glm::radians(fov), aspect, near_m, kInfiniteFar, depth);
+  return camera.infinite_projection(aspect, depth);
 }
 
-FrameView OceanRenderer::frame_view(const Camera& camera_in, float aspect, const DepthConvention& depth) {
-  Camera camera = camera_in;
-  if (!std::isfinite(camera.position.x) || !std::isfinite(camera.position.y) || !std::isfinite(camera.position.z))
-    camera.position = glm::vec3(0, 10, 0);
-  camera.position.y = std::max(camera.position.y, kMinEyeHeight);
-  FrameView v;
-  v.view = camera.view();
-  v.projection = projection(camera, aspect, depth);
-  v.eye = camera.position;
-  v.depth = depth;
-  return v;
+FrameView OceanRenderer::frame_view(const Camera& camera, float aspect, const DepthConvention& depth) {
+  return camera.infinite_frame_view(aspect, kMinEyeHeight, depth);
 }
 
 OceanFrameStats OceanRenderer::render(const Camera& camera, const OceanRenderSettings& settings,
@@ -277,6 +268,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   stats.sub_cascade_mss = k.sub_cascade_mss;
   s.frame_block.upload(k.frame);
   s.pass_block.upload(k.pass);
+  s.display_block.upload(detail::display_block(true, target.output, light.exposure));
   const Program& p = s.program_for(technique->fragment_module());
   p.use();
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement.id);
@@ -292,13 +284,11 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
                                 view.depth, kSceneUnit, s.log, s.scene_logged);
   technique->bind(p, kSceneUnit + detail::kSceneRefractionUnits);
-  p.set("u_display", detail::display_mode(true, target.output));
-  p.set("u_exposure", light.exposure);
 
   // Draw every level, finest first (front to back for early depth rejection), then the skirt.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(detail::depth_lequal(view.depth));
-  glBindVertexArray(s.mesh.vertex_array());
+  glBindVertexArray(s.mesh.vertex_array().id);
   const OceanMeshGeometry& g = s.mesh.geometry();
   auto draw_all = [&] {
     for (const OceanMeshLevel& lv : layout.levels) {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "gl_util.hpp"
+#include "sky_blocks.hpp"
 
 namespace marea::gl {
 namespace {
@@ -49,13 +50,15 @@ bool OceanSky::update(const Sky& sky, float overcast, bool force) {
   glDisable(GL_DEPTH_TEST);
   program_.use();
   program_.set_texture("u_clear", 0, sky.cubemap());
-  program_.set("u_overcast", overcast);
-  program_.set("u_overcast_zenith", static_cast<float>(lz));
-  program_.set("u_overcast_tint", kOvercastTint);
+  // Inside the renderer's GlStateScope: the caller's block bindings come back.
+  capture_block_.upload({.u_overcast_tint = kOvercastTint,
+                         .u_overcast = overcast,
+                         .u_overcast_zenith = static_cast<float>(lz),
+                         .u_below = 0.25f});
   glBindVertexArray(vao_.id());
   capture_.render({.cubemap = cubemap(), .face_size = face_size_, .mip_levels = levels_},
                   [&](const CubeFace& face) {
-                    program_.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
+                    view_block_.upload(detail::sky_view_block(face.projection * face.view));
                     glDrawArrays(GL_TRIANGLES, 0, 3);
                   });
   glBindVertexArray(0);

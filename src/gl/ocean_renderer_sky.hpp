@@ -11,6 +11,8 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/log.hpp"
+#include "uniform_blocks.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 
@@ -38,6 +40,8 @@ class OceanSky {
   GlObject cubemap_, vao_;
   CubeCapture capture_;
   Program program_;
+  detail::UniformBuffer<detail::OceanSkyCaptureBlock> capture_block_{detail::kOceanSkyCaptureBinding};
+  detail::UniformBuffer<detail::SkyViewBlock> view_block_{detail::kSkyViewBinding};
   bool valid_ = false;
   float overcast_ = -1;
   glm::dvec3 overcast_irradiance_{0};

@@ -152,11 +152,24 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
 
   // 1. Evolve: h~(k, t) and the derivative spectra, packed in pairs.
   s.timers.begin(stage_evolve);
+  // The frame's constants of every pass, one OceanSim block (sim_frame.glsl).
+  const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
+  detail::OceanSimBlock k;
+  k.u_n = s.n;
+  k.u_cascades = s.cascades;
+  k.u_dt_ref_s = static_cast<float>(time_s - g.t_ref_s);
+  k.u_lambda = static_cast<float>(s.ocean->desc().choppiness);
+  k.u_decay = step.decay;
+  k.u_gain = step.gain;
+  k.u_threshold = static_cast<float>(s.desc.foam.jacobian_threshold);
+  k.u_softness = static_cast<float>(s.desc.foam.softness);
+  for (int c = 0; c < s.cascades && c < detail::kMaxCascades; ++c) {
+    k.u_dk[c].value = g.dk[static_cast<size_t>(c)];
+    k.u_patch_m[c].value = static_cast<float>(s.patch_m[static_cast<size_t>(c)]);
+  }
+  const detail::BlockBindingScope keep_binding(detail::kOceanSimBinding);
+  g.frame_block.upload(k);
   g.evolve.use();
-  g.evolve.set("u_n", s.n);
-  g.evolve.set("u_dt_ref_s", static_cast<float>(time_s - g.t_ref_s));
-  g.evolve.set("u_lambda", static_cast<float>(s.ocean->desc().choppiness));
-  for (int c = 0; c < s.cascades; ++c) g.evolve.set("u_dk[" + std::to_string(c) + "]", g.dk[static_cast<size_t>(c)]);
   glBindImageTexture(0, g.spectrum.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindImageTexture(1, g.waves.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RG32F);
   glBindImageTexture(2, g.fft_a.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
@@ -170,16 +183,7 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   // 3. Foam from the summed Jacobian of all cascades at each texel's world
   //    position (every layer of fft_a is written before this dispatch).
   s.timers.begin(stage_foam);
-  const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
   g.foam.use();
-  g.foam.set("u_n", s.n);
-  g.foam.set("u_cascades", s.cascades);
-  for (int c = 0; c < s.cascades; ++c)
-    g.foam.set("u_patch_m[" + std::to_string(c) + "]", static_cast<float>(s.patch_m[static_cast<size_t>(c)]));
-  g.foam.set("u_decay", step.decay);
-  g.foam.set("u_gain", step.gain);
-  g.foam.set("u_threshold", static_cast<float>(s.desc.foam.jacobian_threshold));
-  g.foam.set("u_softness", static_cast<float>(s.desc.foam.softness));
   glBindImageTexture(0, g.fft_a.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindImageTexture(1, g.foam_state.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32F);
   glDispatchCompute(groups, groups, layers);
@@ -188,7 +192,6 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   // 4. Pack into the sampled textures (level 0).
   s.timers.begin(stage_pack);
   g.pack.use();
-  g.pack.set("u_n", s.n);
   glBindImageTexture(0, g.fft_a.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindImageTexture(1, g.foam_state.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32F);
   glBindImageTexture(2, s.displacement.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, s.displacement_format);

@@ -17,6 +17,8 @@
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/ocean.hpp"
+#include "uniform_blocks.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 
@@ -60,6 +62,7 @@ struct GpuSim {
   double t_ref_s = 0;
   bool have_ref = false;
   double window_s = 16;  // rebase when t leaves [t_ref, t_ref + window)
+  UniformBuffer<OceanSimBlock> frame_block{kOceanSimBinding};  // the passes' per-frame constants
 };
 
 // CPU-path buffers.

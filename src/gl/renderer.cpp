@@ -137,13 +137,9 @@ bool LakeRenderer::reload_shaders_if_changed() {
 
 bool LakeRenderer::shaders_ok() const { return impl_->sky.ok() && impl_->scene.ok() && impl_->lake.ok(); }
 
+// The maths is marea::Camera's (GL-free, tests/sim/camera_test.cpp).
 FrameView LakeRenderer::frame_view(const Camera& camera, float aspect, const DepthConvention& depth) {
-  FrameView v;
-  v.view = camera.view();
-  v.projection = convert_projection(camera.projection(aspect), depth);
-  v.eye = camera.position;
-  v.depth = depth;
-  return v;
+  return camera.frame_view(aspect, depth);
 }
 
 FrameStats LakeRenderer::render(const Camera& camera, const LakeSettings& settings, double time_s,

@@ -19,6 +19,7 @@ struct detail::LakeSceneState {
   GLsizei terrain_indices = 0, object_indices = 0;
   Program terrain_program, objects_program;
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
+  detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
 };
 
 namespace {
@@ -36,11 +37,9 @@ void upload(const detail::MeshData& m, GlObject& vbo, GlObject& ibo, GlObject& v
   detail::vertex_attribute(vao.id(), 2, 3, offsetof(detail::MeshVertex, albedo));
 }
 
-// What stays a uniform: the output mode, the exposure, the sky sampler.
+// What stays a uniform: the sky sampler (opaque types cannot be block members).
 void set_pass(const Program& p, const ScenePass& pass) {
   p.use();
-  p.set("u_display", detail::display_mode(pass.display, pass.output));
-  p.set("u_exposure", pass.exposure);
   p.set_texture("u_sky", 0, GL_TEXTURE_CUBE_MAP, pass.sky_cubemap.id);
 }
 
@@ -86,6 +85,7 @@ void LakeScene::draw(const ScenePass& pass) const {
   glDepthMask(GL_TRUE);
   glEnable(GL_CLIP_DISTANCE0);
   s.pass_block.upload(detail::scene_pass_block(pass));
+  s.display_block.upload(detail::display_block(pass.display, pass.output, pass.exposure));
   set_pass(s.terrain_program, pass);
   glBindVertexArray(s.terrain_vao.id());
   glDrawElements(GL_TRIANGLES, s.terrain_indices, GL_UNSIGNED_INT, nullptr);

@@ -10,6 +10,8 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "marea/gl/cube_capture.hpp"
+#include "sky_blocks.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl {
 
@@ -22,6 +24,10 @@ struct detail::SkyState {
   Program cube_program, skybox_program;
   PreethamSky model;
   std::optional<SkyModelDesc> rendered;  // what the cube map currently shows
+  detail::UniformBuffer<detail::PreethamSkyBlock> model_block{detail::kPreethamSkyBinding};
+  detail::UniformBuffer<detail::SkyViewBlock> view_block{detail::kSkyViewBinding};
+  detail::UniformBuffer<detail::SkyboxBlock> skybox_block{detail::kSkyboxBinding};
+  detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
 };
 
 namespace {
@@ -29,22 +35,6 @@ namespace {
 bool same(const SkyModelDesc& a, const SkyModelDesc& b) {
   return a.sun_elevation_deg == b.sun_elevation_deg && a.sun_azimuth_deg == b.sun_azimuth_deg &&
          a.turbidity == b.turbidity && a.ground_albedo == b.ground_albedo;
-}
-
-void set_model_uniforms(const Program& p, const PreethamSky& m) {
-  const auto& k = m.coefficients();
-  p.set("u_perez_a", glm::vec3(k.A));
-  p.set("u_perez_b", glm::vec3(k.B));
-  p.set("u_perez_c", glm::vec3(k.C));
-  p.set("u_perez_d", glm::vec3(k.D));
-  p.set("u_perez_e", glm::vec3(k.E));
-  p.set("u_zenith", glm::vec3(k.zenith));
-  p.set("u_inv_norm", glm::vec3(k.inv_norm));
-  p.set("u_dim", static_cast<float>(k.dim));
-  glm::dvec3 s = m.sun_direction();
-  if (s.y < 0) s = glm::normalize(glm::dvec3(s.x, 0.0, s.z));  // held on the horizon, as in the CPU model
-  p.set("u_sky_sun_dir", glm::vec3(s));
-  p.set("u_ground", glm::vec3(m.ground_radiance()));
 }
 
 }  // namespace
@@ -81,12 +71,13 @@ bool Sky::update(const SkyModelDesc& desc) {
   // pixel from the inverse of the face's rotation-only view-projection.
   GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
+  const detail::BlockBindingScope keep_model(detail::kPreethamSkyBinding), keep_view(detail::kSkyViewBinding);
   s.cube_program.use();
-  set_model_uniforms(s.cube_program, s.model);
+  s.model_block.upload(detail::preetham_sky_block(s.model));
   glBindVertexArray(s.vao.id());
   s.capture.render({.cubemap = {s.cubemap.id(), GL_TEXTURE_CUBE_MAP}, .face_size = s.face_size, .mip_levels = s.levels},
                    [&](const CubeFace& face) {
-                     s.cube_program.set("u_inv_view_proj", glm::inverse(face.projection * face.view));
+                     s.view_block.upload(detail::sky_view_block(face.projection * face.view));
                      glDrawArrays(GL_TRIANGLES, 0, 3);
                    });
   glBindVertexArray(0);
@@ -107,23 +98,15 @@ void Sky::draw(const glm::mat4& view, const glm::mat4& projection, const SkyDraw
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(detail::depth_lequal(p.depth));
   glDepthMask(GL_FALSE);
+  // The view, the disc and the output encoding as the SkyView, Skybox and
+  // Display blocks (sky_blocks.hpp); the caller's bindings come back after.
+  const detail::BlockBindingScope keep_view(detail::kSkyViewBinding), keep_skybox(detail::kSkyboxBinding),
+      keep_display(detail::kDisplayBinding);
+  s.view_block.upload(detail::sky_view_block(projection * rot, p.depth));
+  s.skybox_block.upload(detail::skybox_block(s.model, p));
+  s.display_block.upload(detail::display_block(p.display, p.output, p.exposure));
   s.skybox_program.use();
-  s.skybox_program.set("u_inv_view_proj", glm::inverse(projection * rot));
-  s.skybox_program.set("u_far_z", ndc_far_z(p.depth));
-  s.skybox_program.set("u_near_z", ndc_near_z(p.depth));
   s.skybox_program.set_texture("u_environment", 0, GL_TEXTURE_CUBE_MAP, p.environment ? p.environment.id : s.cubemap.id());
-  s.skybox_program.set("u_env_scale", p.environment ? p.environment_scale : 1.0f);
-  s.skybox_program.set("u_draw_sun", p.sun_disc && s.model.sun_direction().y > -0.02 ? 1 : 0);
-  s.skybox_program.set("u_sun_dir", glm::vec3(s.model.sun_direction()));
-  // Disc radiance = irradiance / solid angle of the drawn disc, capped below
-  // the half-float maximum so captures stay finite.
-  const double r = glm::radians(static_cast<double>(std::max(p.sun_disc_radius_deg, 0.05f)));
-  const double omega = 2.0 * 3.14159265358979 * (1.0 - std::cos(r));
-  const glm::dvec3 l_sun = glm::min(s.model.sun_irradiance() / omega, glm::dvec3(6.0e4));
-  s.skybox_program.set("u_sun_radiance", glm::vec3(l_sun));
-  s.skybox_program.set("u_sun_cos_radius", static_cast<float>(std::cos(r)));
-  s.skybox_program.set("u_display", detail::display_mode(p.display, p.output));
-  s.skybox_program.set("u_exposure", p.exposure);
   glBindVertexArray(s.vao.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

@@ -61,6 +61,49 @@ std::vector<Std140Member> std140_members(const LakeWaterBlock*) {
           MAREA_STD140(T, u_sun_visible, float_)};
 }
 
+std::vector<Std140Member> std140_members(const DisplayBlock*) {
+  using T = DisplayBlock;
+  return {MAREA_STD140(T, u_display, int_), MAREA_STD140(T, u_exposure, float_)};
+}
+
+std::vector<Std140Member> std140_members(const SkyViewBlock*) {
+  using T = SkyViewBlock;
+  return {MAREA_STD140(T, u_inv_view_proj, mat4), MAREA_STD140(T, u_far_z, float_),
+          MAREA_STD140(T, u_near_z, float_)};
+}
+
+std::vector<Std140Member> std140_members(const PreethamSkyBlock*) {
+  using T = PreethamSkyBlock;
+  return {MAREA_STD140(T, u_perez_a, vec3),  MAREA_STD140(T, u_dim, float_),    MAREA_STD140(T, u_perez_b, vec3),
+          MAREA_STD140(T, u_perez_c, vec3),  MAREA_STD140(T, u_perez_d, vec3),  MAREA_STD140(T, u_perez_e, vec3),
+          MAREA_STD140(T, u_zenith, vec3),   MAREA_STD140(T, u_inv_norm, vec3), MAREA_STD140(T, u_sky_sun_dir, vec3),
+          MAREA_STD140(T, u_ground, vec3)};
+}
+
+std::vector<Std140Member> std140_members(const SkyboxBlock*) {
+  using T = SkyboxBlock;
+  return {MAREA_STD140(T, u_sun_dir, vec3), MAREA_STD140(T, u_sun_cos_radius, float_),
+          MAREA_STD140(T, u_sun_radiance, vec3), MAREA_STD140(T, u_env_scale, float_),
+          MAREA_STD140(T, u_draw_sun, int_)};
+}
+
+std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*) {
+  using T = OceanSkyCaptureBlock;
+  return {MAREA_STD140(T, u_overcast_tint, vec3), MAREA_STD140(T, u_overcast, float_),
+          MAREA_STD140(T, u_overcast_zenith, float_), MAREA_STD140(T, u_below, float_)};
+}
+
+std::vector<Std140Member> std140_members(const OceanSimBlock*) {
+  using T = OceanSimBlock;
+  std::vector<Std140Member> m = {MAREA_STD140(T, u_n, int_),          MAREA_STD140(T, u_cascades, int_),
+                                 MAREA_STD140(T, u_dt_ref_s, float_), MAREA_STD140(T, u_lambda, float_),
+                                 MAREA_STD140(T, u_decay, float_),    MAREA_STD140(T, u_gain, float_),
+                                 MAREA_STD140(T, u_threshold, float_), MAREA_STD140(T, u_softness, float_)};
+  m.push_back({"u_dk[0]", offsetof(T, u_dk), Std140Type::float_, kMaxCascades});
+  m.push_back({"u_patch_m[0]", offsetof(T, u_patch_m), Std140Type::float_, kMaxCascades});
+  return m;
+}
+
 #undef MAREA_STD140
 
 }  // namespace marea::gl::detail

@@ -11,6 +11,12 @@
 //   ScenePass    8        shaders/common/scene.glsl        every pass of terrain, objects, ocean
 //   OceanFrame   9        shaders/ocean/ocean_frame.glsl   OceanRenderer, once a frame
 //   LakeWater    10       shaders/lake/lake_water.glsl     LakeSurface, each draw
+//   Display      11       shaders/common/tonemap.glsl      every draw that encodes output (scene, lake, ocean, skybox)
+//   SkyView      12       shaders/sky/fullscreen.vert      sky passes, each draw or cube face
+//   PreethamSky  13       shaders/sky/preetham.glsl        Sky::update, once per sky change
+//   Skybox       14       shaders/sky/skybox.frag          Sky::draw
+//   OceanSkyCapture 15    shaders/ocean/sky_capture.frag   OceanSky::update
+//   OceanSim     16       shaders/ocean_sim/sim_frame.glsl OceanSimulation (gpu_compute), once a frame
 //
 // A vec3 member is followed by a scalar that fills its fourth slot, as
 // std140 allows; names are the GLSL names, so a member is found by grep in
@@ -34,16 +40,29 @@ namespace marea::gl::detail {
 inline constexpr unsigned kScenePassBinding = 8;
 inline constexpr unsigned kOceanFrameBinding = 9;
 inline constexpr unsigned kLakeWaterBinding = 10;
-inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 10;
+inline constexpr unsigned kDisplayBinding = 11;
+inline constexpr unsigned kSkyViewBinding = 12;
+inline constexpr unsigned kPreethamSkyBinding = 13;
+inline constexpr unsigned kSkyboxBinding = 14;
+inline constexpr unsigned kOceanSkyCaptureBinding = 15;
+inline constexpr unsigned kOceanSimBinding = 16;
+inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 16;
 
 // What a member is in GLSL (for the layout test's type check).
 enum class Std140Type { float_, int_, vec2, vec3, vec4, mat4 };
 
 struct Std140Member {
-  std::string name;  // as glGetProgramResourceName reports it, e.g. "u_cascade[2].log_band"
+  std::string name;  // as glGetProgramResourceName reports it, e.g. "u_cascade[2].log_band", "u_dk[0]"
   size_t offset;
   Std140Type type;
+  int array_size = 1;  // > 1: an array of scalars, stride 16 (std140 rounds each element up to a vec4)
 };
+
+// One element of a std140 scalar array: 4 bytes of value, 12 of padding.
+struct alignas(16) Std140ArrayFloat {
+  float value = 0.0f;
+};
+static_assert(sizeof(Std140ArrayFloat) == 16);
 
 // Per-pass constants of every scene program: the camera (or capture face)
 // transform, the clip plane of reflection/refraction captures, the eye,
@@ -112,6 +131,80 @@ struct LakeWaterBlock {
   float pad0 = 0.0f, pad1 = 0.0f;
 };
 
+// How a draw encodes its output (common/tonemap.glsl, encode_output).
+struct DisplayBlock {
+  int u_display = 1;         // 0 linear radiance, 1 display sRGB, 2 linear HDR times exposure
+  float u_exposure = 1.0f;   // display value per kcd/m^2 before the tone curve (set by every draw)
+  float pad0 = 0.0f, pad1 = 0.0f;
+};
+
+// The direction through each pixel of a full-screen sky pass
+// (sky/fullscreen.vert): the inverse of a rotation-only view-projection,
+// and the NDC z of the far and near planes of the depth convention.
+struct SkyViewBlock {
+  glm::mat4 u_inv_view_proj{1.0f};
+  float u_far_z = 1.0f;
+  float u_near_z = -1.0f;
+  float pad0 = 0.0f, pad1 = 0.0f;
+};
+
+// The Preetham model's coefficients (sky/preetham.glsl): channel .x = Y,
+// .y = x, .z = y of CIE xyY, from PreethamSky::coefficients().
+struct PreethamSkyBlock {
+  glm::vec3 u_perez_a{0.0f};
+  float u_dim = 1.0f;  // dusk dimming
+  glm::vec3 u_perez_b{0.0f};
+  float pad0 = 0.0f;
+  glm::vec3 u_perez_c{0.0f};
+  float pad1 = 0.0f;
+  glm::vec3 u_perez_d{0.0f};
+  float pad2 = 0.0f;
+  glm::vec3 u_perez_e{0.0f};
+  float pad3 = 0.0f;
+  glm::vec3 u_zenith{0.0f};  // Y_z (kcd/m^2), x_z, y_z
+  float pad4 = 0.0f;
+  glm::vec3 u_inv_norm{0.0f};  // 1 / F(0, theta_s)
+  float pad5 = 0.0f;
+  glm::vec3 u_sky_sun_dir{0.0f, 1.0f, 0.0f};  // the sun held on or above the horizon
+  float pad6 = 0.0f;
+  glm::vec3 u_ground{0.0f};  // ground radiance below the horizon, kcd/m^2
+  float pad7 = 0.0f;
+};
+
+// The skybox's environment scale and sun disc (sky/skybox.frag).
+struct SkyboxBlock {
+  glm::vec3 u_sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
+  float u_sun_cos_radius = 1.0f;          // cos of the disc's angular radius
+  glm::vec3 u_sun_radiance{0.0f};         // disc radiance, kcd/m^2
+  float u_env_scale = 1.0f;               // kcd/m^2 per unit of a user environment
+  int u_draw_sun = 1;
+  float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;
+};
+
+// The ocean's sky capture: Preetham toward CIE overcast (ocean/sky_capture.frag).
+struct OceanSkyCaptureBlock {
+  glm::vec3 u_overcast_tint{1.0f};  // linear sRGB, luminance 1
+  float u_overcast = 0.0f;          // cloud cover 0..1
+  float u_overcast_zenith = 0.0f;   // Lz, kcd/m^2
+  float u_below = 0.25f;            // below-horizon radiance / horizon radiance
+  float pad0 = 0.0f, pad1 = 0.0f;
+};
+
+// The GPU simulation's per-frame constants (ocean_sim/sim_frame.glsl),
+// read by the evolve, foam and pack passes.
+struct OceanSimBlock {
+  int u_n = 0;                // resolution
+  int u_cascades = 0;         // layers in use
+  float u_dt_ref_s = 0.0f;    // t - t_ref, seconds, small
+  float u_lambda = 0.0f;      // choppiness
+  float u_decay = 1.0f;       // foam: exp(-dt / tau)
+  float u_gain = 0.0f;        // foam: rate * dt
+  float u_threshold = 0.0f;   // J_sum below which foam forms
+  float u_softness = 0.0f;    // width of the coverage ramp in J
+  Std140ArrayFloat u_dk[kMaxCascades] = {};       // 2 pi / L_c, rad/m
+  Std140ArrayFloat u_patch_m[kMaxCascades] = {};  // L_c, m
+};
+
 // The std140 offsets, by hand (the GL test checks them against the driver).
 static_assert(std::is_standard_layout_v<ScenePassBlock> && std::is_standard_layout_v<OceanFrameBlock>);
 static_assert(offsetof(ScenePassBlock, u_clip_plane) == 64 && offsetof(ScenePassBlock, u_eye) == 80 &&
@@ -135,10 +228,31 @@ static_assert(offsetof(LakeWaterBlock, u_extinction) == 16 && offsetof(LakeWater
               offsetof(LakeWaterBlock, u_time) == 60 && offsetof(LakeWaterBlock, u_fresnel_exact) == 64 &&
               offsetof(LakeWaterBlock, u_sun_visible) == 68 && sizeof(LakeWaterBlock) == 80);
 
+static_assert(sizeof(DisplayBlock) == 16 && offsetof(DisplayBlock, u_exposure) == 4);
+static_assert(offsetof(SkyViewBlock, u_far_z) == 64 && offsetof(SkyViewBlock, u_near_z) == 68 &&
+              sizeof(SkyViewBlock) == 80);
+static_assert(std::is_standard_layout_v<PreethamSkyBlock> && offsetof(PreethamSkyBlock, u_dim) == 12 &&
+              offsetof(PreethamSkyBlock, u_perez_b) == 16 && offsetof(PreethamSkyBlock, u_zenith) == 80 &&
+              offsetof(PreethamSkyBlock, u_ground) == 128 && sizeof(PreethamSkyBlock) == 144);
+static_assert(offsetof(SkyboxBlock, u_sun_cos_radius) == 12 && offsetof(SkyboxBlock, u_sun_radiance) == 16 &&
+              offsetof(SkyboxBlock, u_env_scale) == 28 && offsetof(SkyboxBlock, u_draw_sun) == 32 &&
+              sizeof(SkyboxBlock) == 48);
+static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(OceanSkyCaptureBlock, u_below) == 20 &&
+              sizeof(OceanSkyCaptureBlock) == 32);
+static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock, u_softness) == 28 &&
+              offsetof(OceanSimBlock, u_dk) == 32 && offsetof(OceanSimBlock, u_patch_m) == 32 + 16 * kMaxCascades &&
+              sizeof(OceanSimBlock) == 32 + 32 * kMaxCascades);
+
 // Every member of a block with its offset and type, in declaration order
 // (padding left out): what the layout test compares with the driver's view.
 std::vector<Std140Member> std140_members(const ScenePassBlock*);
 std::vector<Std140Member> std140_members(const OceanFrameBlock*);
 std::vector<Std140Member> std140_members(const LakeWaterBlock*);
+std::vector<Std140Member> std140_members(const DisplayBlock*);
+std::vector<Std140Member> std140_members(const SkyViewBlock*);
+std::vector<Std140Member> std140_members(const PreethamSkyBlock*);
+std::vector<Std140Member> std140_members(const SkyboxBlock*);
+std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*);
+std::vector<Std140Member> std140_members(const OceanSimBlock*);
 
 }  // namespace marea::gl::detail

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "gl/gl_test_support.hpp"
+#include "gl/sky_blocks.hpp"
+#include "gl/uniform_buffer.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/optics.hpp"
 #include "marea/sky_model.hpp"
@@ -135,23 +137,6 @@ void main() {
 }
 )";
 
-// The uniforms src/gl/sky.cpp sets from the model (its set_model_uniforms).
-void set_sky_uniforms(const gl::Program& p, const PreethamSky& m) {
-  const auto& k = m.coefficients();
-  p.set("u_perez_a", glm::vec3(k.A));
-  p.set("u_perez_b", glm::vec3(k.B));
-  p.set("u_perez_c", glm::vec3(k.C));
-  p.set("u_perez_d", glm::vec3(k.D));
-  p.set("u_perez_e", glm::vec3(k.E));
-  p.set("u_zenith", glm::vec3(k.zenith));
-  p.set("u_inv_norm", glm::vec3(k.inv_norm));
-  p.set("u_dim", static_cast<float>(k.dim));
-  glm::dvec3 s = m.sun_direction();
-  if (s.y < 0) s = glm::normalize(glm::dvec3(s.x, 0.0, s.z));
-  p.set("u_sky_sun_dir", glm::vec3(s));
-  p.set("u_ground", glm::vec3(m.ground_radiance()));
-}
-
 TEST_F(GlslTwinsGLTest, PreethamGlslMatchesTheCppSkyOverTheSphere) {
   const gl::Program p = compute("sky", kSkyShader);
   ASSERT_TRUE(p.ok());
@@ -169,7 +154,9 @@ TEST_F(GlslTwinsGLTest, PreethamGlslMatchesTheCppSkyOverTheSphere) {
                                 SkyModelDesc{.sun_elevation_deg = -4, .sun_azimuth_deg = 270, .turbidity = 4}}) {
     const PreethamSky sky(d);
     p.use();
-    set_sky_uniforms(p, sky);
+    // The PreethamSky block exactly as src/gl/sky.cpp fills it.
+    const gl::detail::UniformBuffer<gl::detail::PreethamSkyBlock> block(gl::detail::kPreethamSkyBinding);
+    block.upload(gl::detail::preetham_sky_block(sky));
     const std::vector<glm::vec4> out = run(p, in, 1);
     double worst = 0;
     for (size_t i = 0; i < in.size(); ++i) {

@@ -52,6 +52,11 @@ struct BlockSpec {
   const char* file;  // the one shader file that declares it
 };
 
+template <class Block>
+BlockSpec spec(const char* name, unsigned binding, const char* file) {
+  return {name, binding, sizeof(Block), gl::detail::std140_members(static_cast<const Block*>(nullptr)), file};
+}
+
 std::vector<BlockSpec> blocks() {
   return {
       {"ScenePass", gl::detail::kScenePassBinding, sizeof(gl::detail::ScenePassBlock),
@@ -59,7 +64,14 @@ std::vector<BlockSpec> blocks() {
       {"OceanFrame", gl::detail::kOceanFrameBinding, sizeof(gl::detail::OceanFrameBlock),
        gl::detail::std140_members(static_cast<const gl::detail::OceanFrameBlock*>(nullptr)), "ocean/ocean_frame.glsl"},
       {"LakeWater", gl::detail::kLakeWaterBinding, sizeof(gl::detail::LakeWaterBlock),
-       gl::detail::std140_members(static_cast<const gl::detail::LakeWaterBlock*>(nullptr)), "lake/lake_water.glsl"}};
+       gl::detail::std140_members(static_cast<const gl::detail::LakeWaterBlock*>(nullptr)), "lake/lake_water.glsl"},
+      spec<gl::detail::DisplayBlock>("Display", gl::detail::kDisplayBinding, "common/tonemap.glsl"),
+      spec<gl::detail::SkyViewBlock>("SkyView", gl::detail::kSkyViewBinding, "sky/fullscreen.vert"),
+      spec<gl::detail::PreethamSkyBlock>("PreethamSky", gl::detail::kPreethamSkyBinding, "sky/preetham.glsl"),
+      spec<gl::detail::SkyboxBlock>("Skybox", gl::detail::kSkyboxBinding, "sky/skybox.frag"),
+      spec<gl::detail::OceanSkyCaptureBlock>("OceanSkyCapture", gl::detail::kOceanSkyCaptureBinding,
+                                             "ocean/sky_capture.frag"),
+      spec<gl::detail::OceanSimBlock>("OceanSim", gl::detail::kOceanSimBinding, "ocean_sim/sim_frame.glsl")};
 }
 
 struct Active {
@@ -100,29 +112,42 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
     std::vector<std::string> stages;
     std::vector<std::string> modules;  // the water's reflection technique, linked beside its fragment stage
     std::vector<const char*> uses;
+    std::vector<std::string> defines = {};
   };
+  // The GPU simulation's passes, built with the defines src/gl/ocean_simulation_gpu.cpp gives them.
+  const std::vector<std::string> sim_defines = {"MAX_CASCADES " + std::to_string(gl::detail::kMaxCascades),
+                                                "DISPLACEMENT_FORMAT rgba16f", "SLOPE_FORMAT rgba16f"};
   const std::vector<Case> cases = {
       {"ocean",
        {"ocean/ocean.vert", "ocean/ocean.frag"},
        {gl::StaticEnvironment::module_path()},
-       {"ScenePass", "OceanFrame"}},
+       {"ScenePass", "OceanFrame", "Display"}},
       {"ocean",
        {"ocean/ocean.vert", "ocean/ocean.frag"},
        {gl::DynamicCubemap::module_path()},
-       {"ScenePass", "OceanFrame"}},
-      {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass"}},
-      {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass"}},
-      {"lake", {"lake/lake.vert", "lake/lake.frag"}, {gl::DynamicCubemap::module_path()}, {"ScenePass", "LakeWater"}},
+       {"ScenePass", "OceanFrame", "Display"}},
+      {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass", "Display"}},
+      {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass", "Display"}},
+      {"lake",
+       {"lake/lake.vert", "lake/lake.frag"},
+       {gl::DynamicCubemap::module_path()},
+       {"ScenePass", "LakeWater", "Display"}},
       {"lake",
        {"lake/lake.vert", "lake/lake.frag"},
        {gl::StaticEnvironment::module_path()},
-       {"ScenePass", "LakeWater"}},
+       {"ScenePass", "LakeWater", "Display"}},
+      {"sky_cube", {"sky/fullscreen.vert", "sky/sky_cube.frag"}, {}, {"SkyView", "PreethamSky"}},
+      {"skybox", {"sky/fullscreen.vert", "sky/skybox.frag"}, {}, {"SkyView", "Skybox", "Display"}},
+      {"ocean_sky", {"sky/fullscreen.vert", "ocean/sky_capture.frag"}, {}, {"SkyView", "OceanSkyCapture"}},
+      {"evolve", {"ocean_sim/evolve.comp"}, {}, {"OceanSim"}, sim_defines},
+      {"foam", {"ocean_sim/foam.comp"}, {}, {"OceanSim"}, sim_defines},
+      {"pack", {"ocean_sim/pack.comp"}, {}, {"OceanSim"}, sim_defines},
   };
   size_t checked = 0, expected = 0;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.program);
     const gl::Program p =
-        gl::Program::build({.name = c.program, .stages = c.stages, .defines = {}}, c.modules, shaders, logger());
+        gl::Program::build({.name = c.program, .stages = c.stages, .defines = c.defines}, c.modules, shaders, logger());
     ASSERT_TRUE(p.ok()) << captured.dump();
     for (const BlockSpec& b : blocks()) {
       const bool used = std::find(c.uses.begin(), c.uses.end(), std::string(b.name)) != c.uses.end();
@@ -149,12 +174,13 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
         const Active& a = it->second;
         EXPECT_EQ(static_cast<size_t>(a.offset), m.offset) << m.name << ": GL_UNIFORM_OFFSET vs offsetof";
         EXPECT_EQ(static_cast<GLenum>(a.type), gl_type(m.type)) << m.name << ": GL_UNIFORM_TYPE";
-        EXPECT_EQ(a.size, 1) << m.name;
+        EXPECT_EQ(a.size, m.array_size) << m.name;
         EXPECT_EQ(a.row_major, 0) << m.name;
         if (m.type == Std140Type::mat4) {
           EXPECT_EQ(a.matrix_stride, 16) << m.name;
         }
-        EXPECT_EQ(a.array_stride, 0) << m.name;
+        // A scalar array: std140 rounds each element up to a vec4 (Std140ArrayFloat).
+        EXPECT_EQ(a.array_stride, m.array_size > 1 ? 16 : 0) << m.name;
         gl_members.erase(it);
         ++checked;
       }
@@ -162,7 +188,7 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
     }
   }
   EXPECT_EQ(checked, expected) << "every C++ member was found in its program";
-  EXPECT_GT(checked, 80u);
+  EXPECT_GT(checked, 150u);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -149,9 +149,10 @@ class OceanSimulation final : public SurfaceInputs {
   // Synthesises every cascade at time t (s) into the textures, mipmaps
   // included, and advances the foam by t - t_prev (first call: no foam
   // step). Non-finite t is ignored with a "ocean.bad_time" warning.
-  // GL state: restores the current program and the pixel-unpack state
-  // (buffer binding, alignment, row length, image height) it changes;
-  // leaves image units 0-3 unbound.
+  // GL state: restores the current program, the pixel-unpack state
+  // (buffer binding, alignment, row length, image height) and the uniform
+  // buffer bindings (generic and point 16) it changes; leaves image units
+  // 0-3 unbound.
   // @thread_safety GL thread only.
   void update(double time_s);
   double time_s() const;

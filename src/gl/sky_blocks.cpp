@@ -1,0 +1,43 @@
+// The sky passes' std140 blocks (sky_blocks.hpp). GL-free.
+#include "sky_blocks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace marea::gl::detail {
+
+PreethamSkyBlock preetham_sky_block(const PreethamSky& m) {
+  const auto& k = m.coefficients();
+  PreethamSkyBlock b;
+  b.u_perez_a = glm::vec3(k.A);
+  b.u_perez_b = glm::vec3(k.B);
+  b.u_perez_c = glm::vec3(k.C);
+  b.u_perez_d = glm::vec3(k.D);
+  b.u_perez_e = glm::vec3(k.E);
+  b.u_zenith = glm::vec3(k.zenith);
+  b.u_inv_norm = glm::vec3(k.inv_norm);
+  b.u_dim = static_cast<float>(k.dim);
+  glm::dvec3 s = m.sun_direction();
+  if (s.y < 0) s = glm::normalize(glm::dvec3(s.x, 0.0, s.z));  // held on the horizon, as in the CPU model
+  b.u_sky_sun_dir = glm::vec3(s);
+  b.u_ground = glm::vec3(m.ground_radiance());
+  return b;
+}
+
+SkyViewBlock sky_view_block(const glm::mat4& view_proj_rotation, const DepthConvention& depth) {
+  return {.u_inv_view_proj = glm::inverse(view_proj_rotation), .u_far_z = ndc_far_z(depth),
+          .u_near_z = ndc_near_z(depth)};
+}
+
+SkyboxBlock skybox_block(const PreethamSky& m, const SkyDrawParams& p) {
+  const double r = glm::radians(static_cast<double>(std::max(p.sun_disc_radius_deg, 0.05f)));
+  const double omega = 2.0 * 3.14159265358979 * (1.0 - std::cos(r));  // the literal the goldens were made with
+  const glm::dvec3 l_sun = glm::min(m.sun_irradiance() / omega, glm::dvec3(6.0e4));
+  return {.u_sun_dir = glm::vec3(m.sun_direction()),
+          .u_sun_cos_radius = static_cast<float>(std::cos(r)),
+          .u_sun_radiance = glm::vec3(l_sun),
+          .u_env_scale = p.environment ? p.environment_scale : 1.0f,
+          .u_draw_sun = p.sun_disc && m.sun_direction().y > -0.02 ? 1 : 0};
+}
+
+}  // namespace marea::gl::detail

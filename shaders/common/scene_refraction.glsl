@@ -8,14 +8,19 @@
 // something in front of the surface, the unbent pixel is used.
 // Positions are relative to the eye (camera-relative, as the ocean draws).
 // Needs common/tonemap.glsl (u_display, u_exposure) for the decoding.
-uniform int u_scene_refraction = 0;      // 1: the textures below are bound
 uniform sampler2D u_scene_colour;        // in the frame's output encoding
 uniform sampler2D u_scene_depth;         // window depth, the frame's convention
-uniform mat4 u_scene_view_proj_rel;      // projection * view * translate(eye)
-uniform mat4 u_scene_inv_view_proj_rel;  // its inverse
-uniform int u_scene_depth_zero_to_one = 0;
-uniform float u_scene_far_depth = 1.0;   // the window depth of "nothing there" (0 with reversed Z)
-uniform vec2 u_scene_inv_size;           // 1 / texture size, px
+// One std140 block at binding 17, filled for each water draw
+// (src/gl/scene_refraction.cpp); its C++ twin is SceneRefractionBlock
+// (src/gl/uniform_blocks.hpp), checked by tests/gl/uniform_blocks_gl_test.cpp.
+layout(std140, binding = 17) uniform SceneRefraction {
+  mat4 u_scene_view_proj_rel;      // projection * view * translate(eye)
+  mat4 u_scene_inv_view_proj_rel;  // its inverse
+  vec2 u_scene_inv_size;           // 1 / texture size, px
+  int u_scene_refraction;          // 1: the textures above are bound
+  int u_scene_depth_zero_to_one;
+  float u_scene_far_depth;         // the window depth of "nothing there" (0 with reversed Z)
+};
 
 vec3 srgb_to_linear(vec3 c) {
   bvec3 lo = lessThanEqual(c, vec3(0.04045));

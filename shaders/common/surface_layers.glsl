@@ -3,15 +3,20 @@
 // (u, v) = ((x, z) - origin) / size; each layer fades to zero over its
 // fade band inside the edges, so no seam shows where it ends.
 #define MAX_SURFACE_LAYERS 2
-uniform int u_layer_count = 0;
 // One sampler per slot, not sampler arrays (Mesa 22's llvmpipe crashes
 // compiling a sampler array indexed in a loop).
 uniform sampler2D u_layer_displacement0, u_layer_displacement1;  // rgb = (dx, dy, dz), m; a = foam coverage
 uniform sampler2D u_layer_slopes0, u_layer_slopes1;              // rg = (d eta/dx, d eta/dz)
-uniform vec4 u_layer_rect[MAX_SURFACE_LAYERS];               // x0, z0, 1/size_x, 1/size_z
-uniform vec2 u_layer_fade[MAX_SURFACE_LAYERS];               // fade width in (u, v)
-uniform float u_layer_weight[MAX_SURFACE_LAYERS];
-uniform int u_layer_has_slopes[MAX_SURFACE_LAYERS];
+// One std140 block at binding 18, filled for each water draw
+// (src/gl/surface_layers.cpp); its C++ twin is SurfaceLayersBlock
+// (src/gl/uniform_blocks.hpp), checked by tests/gl/uniform_blocks_gl_test.cpp.
+layout(std140, binding = 18) uniform SurfaceLayers {
+  int u_layer_count;
+  vec4 u_layer_rect[MAX_SURFACE_LAYERS];         // x0, z0, 1/size_x, 1/size_z
+  vec2 u_layer_fade[MAX_SURFACE_LAYERS];         // fade width in (u, v)
+  float u_layer_weight[MAX_SURFACE_LAYERS];
+  int u_layer_has_slopes[MAX_SURFACE_LAYERS];
+};
 
 // 0 outside the rectangle, 1 inside the fade band, smooth in between.
 float layer_weight(int i, vec2 uv) {

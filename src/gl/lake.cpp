@@ -28,7 +28,7 @@ struct detail::LakeSurfaceState {
   std::string current;
   ShaderLibrary shaders;
   Logger log;
-  std::set<std::string> scene_logged;  // scene-texture problems said once
+  detail::SceneRefractionState scene_logged;  // scene-texture problems said once, the SceneRefraction block
 
   const Program& program_for(const std::string& module) {
     auto it = programs.find(module);
@@ -42,6 +42,7 @@ struct detail::LakeSurfaceState {
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
   detail::UniformBuffer<detail::LakeWaterBlock> water_block{detail::kLakeWaterBinding};
   detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
+  detail::UniformBuffer<detail::SurfaceLayersBlock> layers_block{detail::kSurfaceLayersBinding};
 };
 
 LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const LakeSurfaceDesc& desc)
@@ -93,7 +94,7 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   s.display_block.upload(detail::display_block(p.display, p.output, p.exposure));
   prog.use();
   prog.set_texture("u_heightmap", 0, GL_TEXTURE_2D, p.heightmap.id);
-  detail::bind_surface_layers(prog, p.layers, 1);
+  detail::bind_surface_layers(prog, p.layers, 1, s.layers_block);
   constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
                                 s.scene_logged);

@@ -68,7 +68,7 @@ struct detail::OceanRendererState {
   detail::ClampLogged clamp_logged;
   SceneHook hook;
   bool layers_logged = false;          // "surface.bad_layer" said once
-  std::set<std::string> scene_logged;  // scene-texture problems said once
+  detail::SceneRefractionState scene_logged;  // scene-texture problems said once, the SceneRefraction block
   // Reflection techniques: the ocean's sky as it is; with a scene hook, a
   // mipmapped mirrored-eye capture of sky and scene; or the caller's.
   StaticEnvironment sky_reflection;
@@ -78,6 +78,7 @@ struct detail::OceanRendererState {
   detail::UniformBuffer<detail::OceanFrameBlock> frame_block{detail::kOceanFrameBinding};
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
   detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
+  detail::UniformBuffer<detail::SurfaceLayersBlock> layers_block{detail::kSurfaceLayersBinding};
 
   OceanRendererState(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -278,7 +279,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // reflection technique's.
   p.set_texture("u_sky", 2, s.ocean_sky.cubemap());
   const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
-  detail::bind_surface_layers(p, layers, 3);
+  detail::bind_surface_layers(p, layers, 3, s.layers_block);
   stats.surface_layers = static_cast<int>(layers.size());
   constexpr int kSceneUnit = 3 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,

@@ -30,9 +30,9 @@ bool attached_to_draw_framebuffer(unsigned texture) {
 
 bool bind_scene_refraction(const Program& p, TextureRef colour, TextureRef depth, const glm::mat4& view_proj,
                            const glm::vec3& eye, const DepthConvention& dc, int first_unit, const Logger& log,
-                           std::set<std::string>& logged) {
+                           SceneRefractionState& state) {
   auto refuse = [&](const char* id, const std::string& why) {
-    if (logged.insert(std::string(id) + why).second) log.warning(id, why + "; no refraction of the scene (said once)");
+    if (state.logged.insert(std::string(id) + why).second) log.warning(id, why + "; no refraction of the scene (said once)");
     return false;
   };
   bool on = false;
@@ -53,17 +53,20 @@ bool bind_scene_refraction(const Program& p, TextureRef colour, TextureRef depth
     glGetTextureLevelParameteriv(colour.id, 0, GL_TEXTURE_HEIGHT, &h);
     if (w < 1 || h < 1) on = refuse("frame.bad_scene_texture", "FrameTarget: scene_colour has no storage");
   }
-  p.set("u_scene_refraction", on ? 1 : 0);
   p.set_texture("u_scene_colour", first_unit, GL_TEXTURE_2D, on ? colour.id : 0);
   p.set_texture("u_scene_depth", first_unit + 1, GL_TEXTURE_2D, on ? depth.id : 0);
-  if (!on) return false;
-  const glm::mat4 vp = view_proj * glm::translate(glm::mat4(1.0f), eye);
-  p.set("u_scene_view_proj_rel", vp);
-  p.set("u_scene_inv_view_proj_rel", glm::inverse(vp));
-  p.set("u_scene_depth_zero_to_one", dc.range == DepthRange::zero_to_one ? 1 : 0);
-  p.set("u_scene_far_depth", far_window_depth(dc));
-  p.set("u_scene_inv_size", glm::vec2(1.0f / static_cast<float>(w), 1.0f / static_cast<float>(h)));
-  return true;
+  SceneRefractionBlock b;  // off: the shader reads u_scene_refraction only
+  if (on) {
+    const glm::mat4 vp = view_proj * glm::translate(glm::mat4(1.0f), eye);
+    b.u_scene_view_proj_rel = vp;
+    b.u_scene_inv_view_proj_rel = glm::inverse(vp);
+    b.u_scene_inv_size = glm::vec2(1.0f / static_cast<float>(w), 1.0f / static_cast<float>(h));
+    b.u_scene_refraction = 1;
+    b.u_scene_depth_zero_to_one = dc.range == DepthRange::zero_to_one ? 1 : 0;
+    b.u_scene_far_depth = far_window_depth(dc);
+  }
+  state.block.upload(b);
+  return on;
 }
 
 }  // namespace marea::gl::detail

@@ -10,20 +10,29 @@
 #include "marea/gl/program.hpp"
 #include "marea/log.hpp"
 #include "marea/view.hpp"
+#include "uniform_blocks.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl::detail {
 
 inline constexpr int kSceneRefractionUnits = 2;
 
+// A water program's scene-refraction state: the problems already logged
+// and the buffer of its SceneRefraction block (binding 17).
+struct SceneRefractionState {
+  std::set<std::string> logged;  // scene-texture problems said once
+  UniformBuffer<SceneRefractionBlock> block{kSceneRefractionBinding};
+};
+
 // Checks the textures (both or neither, GL_TEXTURE_2D, not attached to the
 // bound draw framebuffer), logging each problem once ("frame.bad_scene_texture",
 // "frame.scene_texture_bound") and turning the refraction off for it; binds
 // them to units first_unit, first_unit + 1 (unbound units when off: every
-// sampler keeps a unit of its own) and sets the uniforms. Returns whether
-// the scene refraction is on.
+// sampler keeps a unit of its own) and uploads the SceneRefraction block.
+// Returns whether the scene refraction is on.
 // view_proj, eye, depth: the main pass's (absolute projection * view).
 bool bind_scene_refraction(const Program& program, TextureRef scene_colour, TextureRef scene_depth,
                            const glm::mat4& view_proj, const glm::vec3& eye, const DepthConvention& depth,
-                           int first_unit, const Logger& log, std::set<std::string>& logged);
+                           int first_unit, const Logger& log, SceneRefractionState& state);
 
 }  // namespace marea::gl::detail

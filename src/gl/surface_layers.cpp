@@ -40,11 +40,12 @@ std::vector<SurfaceLayer> usable_layers(std::span<const SurfaceLayer> layers, co
   return out;
 }
 
-void bind_surface_layers(const Program& p, std::span<const SurfaceLayer> layers, int first_unit) {
+void bind_surface_layers(const Program& p, std::span<const SurfaceLayer> layers, int first_unit,
+                         const UniformBuffer<SurfaceLayersBlock>& block) {
   const int count = static_cast<int>(std::min(layers.size(), static_cast<size_t>(kMaxSurfaceLayers)));
-  if (p.has_uniform("u_layer_count")) p.set("u_layer_count", count);
+  SurfaceLayersBlock b;
+  b.u_layer_count = count;
   for (int i = 0; i < kMaxSurfaceLayers; ++i) {
-    const std::string idx = "[" + std::to_string(i) + "]";
     const bool used = i < count;
     const SurfaceLayer l = used ? layers[static_cast<size_t>(i)] : SurfaceLayer{};
     const std::string slot = std::to_string(i);
@@ -54,13 +55,13 @@ void bind_surface_layers(const Program& p, std::span<const SurfaceLayer> layers,
       p.set_texture("u_layer_slopes" + slot, first_unit + 2 * i + 1, GL_TEXTURE_2D, l.slopes.id);
     if (!used) continue;
     const glm::vec2 inv(1.0f / l.size_m.x, 1.0f / l.size_m.y);
-    if (p.has_uniform("u_layer_rect" + idx)) p.set("u_layer_rect" + idx, glm::vec4(l.origin_m, inv));
+    b.u_layer_rect[i] = glm::vec4(l.origin_m, inv);
     // Fade width in texture coordinates per axis (at most half the layer).
-    const glm::vec2 fade = glm::min(glm::vec2(std::max(l.fade_m, 0.0f)) * inv, glm::vec2(0.5f));
-    if (p.has_uniform("u_layer_fade" + idx)) p.set("u_layer_fade" + idx, fade);
-    if (p.has_uniform("u_layer_weight" + idx)) p.set("u_layer_weight" + idx, l.weight);
-    if (p.has_uniform("u_layer_has_slopes" + idx)) p.set("u_layer_has_slopes" + idx, l.slopes ? 1 : 0);
+    b.u_layer_fade[i].value = glm::min(glm::vec2(std::max(l.fade_m, 0.0f)) * inv, glm::vec2(0.5f));
+    b.u_layer_weight[i].value = l.weight;
+    b.u_layer_has_slopes[i].value = l.slopes ? 1 : 0;
   }
+  block.upload(b);
 }
 
 }  // namespace marea::gl::detail

@@ -8,6 +8,8 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/surface_inputs.hpp"
 #include "marea/log.hpp"
+#include "uniform_blocks.hpp"
+#include "uniform_buffer.hpp"
 
 namespace marea::gl::detail {
 
@@ -15,6 +17,7 @@ namespace marea::gl::detail {
 // needs a unit of its own: samplers of different types on one unit are a
 // draw-time GL error).
 inline constexpr int kSurfaceLayerUnits = 2 * kMaxSurfaceLayers;
+static_assert(kMaxLayers == kMaxSurfaceLayers, "SurfaceLayersBlock's arrays hold every layer slot");
 
 // The layers that can be drawn: a layer without a displacement texture, of
 // the wrong target, or with a non-finite or empty rectangle is skipped, as
@@ -24,7 +27,9 @@ inline constexpr int kSurfaceLayerUnits = 2 * kMaxSurfaceLayers;
 std::vector<SurfaceLayer> usable_layers(std::span<const SurfaceLayer> layers, const Logger& log, bool& logged);
 
 // Binds `layers` (usable ones, at most kMaxSurfaceLayers) to units
-// first_unit .. first_unit + kSurfaceLayerUnits - 1 and sets the uniforms.
-void bind_surface_layers(const Program& program, std::span<const SurfaceLayer> layers, int first_unit);
+// first_unit .. first_unit + kSurfaceLayerUnits - 1 and uploads their
+// rectangles, fades and weights to `block` (the SurfaceLayers block).
+void bind_surface_layers(const Program& program, std::span<const SurfaceLayer> layers, int first_unit,
+                         const UniformBuffer<SurfaceLayersBlock>& block);
 
 }  // namespace marea::gl::detail

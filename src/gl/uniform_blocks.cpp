@@ -104,6 +104,22 @@ std::vector<Std140Member> std140_members(const OceanSimBlock*) {
   return m;
 }
 
+std::vector<Std140Member> std140_members(const SceneRefractionBlock*) {
+  using T = SceneRefractionBlock;
+  return {MAREA_STD140(T, u_scene_view_proj_rel, mat4),     MAREA_STD140(T, u_scene_inv_view_proj_rel, mat4),
+          MAREA_STD140(T, u_scene_inv_size, vec2),          MAREA_STD140(T, u_scene_refraction, int_),
+          MAREA_STD140(T, u_scene_depth_zero_to_one, int_), MAREA_STD140(T, u_scene_far_depth, float_)};
+}
+
+std::vector<Std140Member> std140_members(const SurfaceLayersBlock*) {
+  using T = SurfaceLayersBlock;
+  return {MAREA_STD140(T, u_layer_count, int_),
+          {"u_layer_rect[0]", offsetof(T, u_layer_rect), Std140Type::vec4, kMaxLayers},
+          {"u_layer_fade[0]", offsetof(T, u_layer_fade), Std140Type::vec2, kMaxLayers},
+          {"u_layer_weight[0]", offsetof(T, u_layer_weight), Std140Type::float_, kMaxLayers},
+          {"u_layer_has_slopes[0]", offsetof(T, u_layer_has_slopes), Std140Type::int_, kMaxLayers}};
+}
+
 #undef MAREA_STD140
 
 }  // namespace marea::gl::detail

@@ -17,6 +17,8 @@
 //   Skybox       14       shaders/sky/skybox.frag          Sky::draw
 //   OceanSkyCapture 15    shaders/ocean/sky_capture.frag   OceanSky::update
 //   OceanSim     16       shaders/ocean_sim/sim_frame.glsl OceanSimulation (gpu_compute), once a frame
+//   SceneRefraction 17    shaders/common/scene_refraction.glsl  LakeSurface and OceanRenderer, each water draw
+//   SurfaceLayers 18      shaders/common/surface_layers.glsl    LakeSurface and OceanRenderer, each water draw
 //
 // A vec3 member is followed by a scalar that fills its fourth slot, as
 // std140 allows; names are the GLSL names, so a member is found by grep in
@@ -46,7 +48,9 @@ inline constexpr unsigned kPreethamSkyBinding = 13;
 inline constexpr unsigned kSkyboxBinding = 14;
 inline constexpr unsigned kOceanSkyCaptureBinding = 15;
 inline constexpr unsigned kOceanSimBinding = 16;
-inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 16;
+inline constexpr unsigned kSceneRefractionBinding = 17;
+inline constexpr unsigned kSurfaceLayersBinding = 18;
+inline constexpr unsigned kFirstBlockBinding = 8, kLastBlockBinding = 18;
 
 // What a member is in GLSL (for the layout test's type check).
 enum class Std140Type { float_, int_, vec2, vec3, vec4, mat4 };
@@ -55,14 +59,20 @@ struct Std140Member {
   std::string name;  // as glGetProgramResourceName reports it, e.g. "u_cascade[2].log_band", "u_dk[0]"
   size_t offset;
   Std140Type type;
-  int array_size = 1;  // > 1: an array of scalars, stride 16 (std140 rounds each element up to a vec4)
+  int array_size = 1;  // > 1: an array of scalars or vectors, stride 16 (std140 rounds each element up to a vec4)
 };
 
-// One element of a std140 scalar array: 4 bytes of value, 12 of padding.
+// One element of a std140 scalar or vec2 array: the value, padded to 16 bytes.
 struct alignas(16) Std140ArrayFloat {
   float value = 0.0f;
 };
-static_assert(sizeof(Std140ArrayFloat) == 16);
+struct alignas(16) Std140ArrayInt {
+  int value = 0;
+};
+struct alignas(16) Std140ArrayVec2 {
+  glm::vec2 value{0.0f};
+};
+static_assert(sizeof(Std140ArrayFloat) == 16 && sizeof(Std140ArrayInt) == 16 && sizeof(Std140ArrayVec2) == 16);
 
 // Per-pass constants of every scene program: the camera (or capture face)
 // transform, the clip plane of reflection/refraction captures, the eye,
@@ -205,6 +215,31 @@ struct OceanSimBlock {
   Std140ArrayFloat u_patch_m[kMaxCascades] = {};  // L_c, m
 };
 
+// The caller's scene seen through the water (common/scene_refraction.glsl);
+// the matrices are read only while u_scene_refraction is 1.
+struct SceneRefractionBlock {
+  glm::mat4 u_scene_view_proj_rel{1.0f};      // projection * view * translate(eye)
+  glm::mat4 u_scene_inv_view_proj_rel{1.0f};  // its inverse
+  glm::vec2 u_scene_inv_size{0.0f};           // 1 / texture size, px
+  int u_scene_refraction = 0;                 // 1: the scene textures are bound
+  int u_scene_depth_zero_to_one = 0;          // the frame's depth range is 0..1
+  float u_scene_far_depth = 1.0f;             // the window depth of "nothing there" (0 with reversed Z)
+  float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;
+};
+
+inline constexpr int kMaxLayers = 2;  // MAX_SURFACE_LAYERS in shaders/common/surface_layers.glsl, = kMaxSurfaceLayers
+
+// The extra displacement layers of a water draw (common/surface_layers.glsl);
+// slots at and past u_layer_count are zero.
+struct SurfaceLayersBlock {
+  int u_layer_count = 0;
+  float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;
+  glm::vec4 u_layer_rect[kMaxLayers] = {};            // x0, z0, 1/size_x, 1/size_z
+  Std140ArrayVec2 u_layer_fade[kMaxLayers] = {};      // fade width in (u, v)
+  Std140ArrayFloat u_layer_weight[kMaxLayers] = {};
+  Std140ArrayInt u_layer_has_slopes[kMaxLayers] = {};
+};
+
 // The std140 offsets, by hand (the GL test checks them against the driver).
 static_assert(std::is_standard_layout_v<ScenePassBlock> && std::is_standard_layout_v<OceanFrameBlock>);
 static_assert(offsetof(ScenePassBlock, u_clip_plane) == 64 && offsetof(ScenePassBlock, u_eye) == 80 &&
@@ -243,6 +278,17 @@ static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock
               offsetof(OceanSimBlock, u_dk) == 32 && offsetof(OceanSimBlock, u_patch_m) == 32 + 16 * kMaxCascades &&
               sizeof(OceanSimBlock) == 32 + 32 * kMaxCascades);
 
+static_assert(offsetof(SceneRefractionBlock, u_scene_inv_view_proj_rel) == 64 &&
+              offsetof(SceneRefractionBlock, u_scene_inv_size) == 128 &&
+              offsetof(SceneRefractionBlock, u_scene_refraction) == 136 &&
+              offsetof(SceneRefractionBlock, u_scene_far_depth) == 144 && sizeof(SceneRefractionBlock) == 160);
+
+static_assert(std::is_standard_layout_v<SurfaceLayersBlock> && offsetof(SurfaceLayersBlock, u_layer_rect) == 16 &&
+              offsetof(SurfaceLayersBlock, u_layer_fade) == 16 + 16 * kMaxLayers &&
+              offsetof(SurfaceLayersBlock, u_layer_weight) == 16 + 32 * kMaxLayers &&
+              offsetof(SurfaceLayersBlock, u_layer_has_slopes) == 16 + 48 * kMaxLayers &&
+              sizeof(SurfaceLayersBlock) == 16 + 64 * kMaxLayers);
+
 // Every member of a block with its offset and type, in declaration order
 // (padding left out): what the layout test compares with the driver's view.
 std::vector<Std140Member> std140_members(const ScenePassBlock*);
@@ -254,5 +300,7 @@ std::vector<Std140Member> std140_members(const PreethamSkyBlock*);
 std::vector<Std140Member> std140_members(const SkyboxBlock*);
 std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*);
 std::vector<Std140Member> std140_members(const OceanSimBlock*);
+std::vector<Std140Member> std140_members(const SceneRefractionBlock*);
+std::vector<Std140Member> std140_members(const SurfaceLayersBlock*);
 
 }  // namespace marea::gl::detail

@@ -193,7 +193,7 @@ GlStateSnapshot snapshot_gl_state() {
   enabled("polygon offset line", GL_POLYGON_OFFSET_LINE);
   enabled("depth clamp", GL_DEPTH_CLAMP);
   enabled("multisample", GL_MULTISAMPLE);
-  // Indexed uniform buffer bindings (marea's blocks use 8 to 16): buffer, start, size.
+  // Indexed uniform buffer bindings (marea's blocks use 8 to 18): buffer, start, size.
   for (GLuint b = 0; b < 24; ++b) {
     GLint buffer = 0;
     GLint64 start = 0, size = 0;

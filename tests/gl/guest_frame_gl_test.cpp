@@ -131,7 +131,7 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
   glTextureStorage2D(cube, 1, GL_RGBA8, 4, 4);
   glCreateSamplers(1, &sampler);
   // The engine's own uniform buffers, on marea's binding points (8, 10 and
-  // 12 to 16: ranges, 9 and 11: the whole buffer) and on the generic binding.
+  // 12 to 18: ranges, 9 and 11: the whole buffer) and on the generic binding.
   GLuint ubo[3] = {};
   glCreateBuffers(3, ubo);
   for (GLuint b : ubo) glNamedBufferStorage(b, 1024, nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -172,7 +172,7 @@ TEST_F(GuestFrameGLTest, EveryPieceOfGlStateIsLeftAsFound) {
       glBindBufferBase(GL_UNIFORM_BUFFER, 9, ubo[1]);
       glBindBufferRange(GL_UNIFORM_BUFFER, 10, ubo[2], 0, 256);
       glBindBufferBase(GL_UNIFORM_BUFFER, 11, ubo[0]);
-      for (GLuint point = 12; point <= 16; ++point)
+      for (GLuint point = 12; point <= 18; ++point)
         glBindBufferRange(GL_UNIFORM_BUFFER, point, ubo[point % 3], ((point - 12) % 2) * ubo_align, 256);
       glBindBufferBase(GL_UNIFORM_BUFFER, 3, ubo[1]);
       glBindBuffer(GL_UNIFORM_BUFFER, ubo[2]);

@@ -370,10 +370,11 @@ TEST_F(OceanSimulationGLTest, ComputeShadersHotReloadAndKeepTheLastGoodProgram) 
     for (size_t i = 3; i < t.size(); i += 4) a.push_back(t[i]);
     return a;
   };
-  // A foam pass that paints 0.5 everywhere: visible after the reload.
+  // A foam pass that paints 0.5 everywhere: visible after the reload (u_n
+  // from the OceanSim block, sim_frame.glsl).
   rewrite(
-      "#include \"common.glsl\"\nlayout(local_size_x = 8, local_size_y = 8) in;\n"
-      "layout(r32f, binding = 1) uniform image2DArray u_foam;\nuniform int u_n;\n"
+      "#include \"common.glsl\"\n#include \"sim_frame.glsl\"\nlayout(local_size_x = 8, local_size_y = 8) in;\n"
+      "layout(r32f, binding = 1) uniform image2DArray u_foam;\n"
       "void main() { ivec3 id = ivec3(gl_GlobalInvocationID); if (id.x >= u_n || id.y >= u_n) return;\n"
       "  imageStore(u_foam, id, vec4(0.5)); }\n");
   EXPECT_TRUE(sim.reload_shaders_if_changed()) << captured.dump();

@@ -71,7 +71,11 @@ std::vector<BlockSpec> blocks() {
       spec<gl::detail::SkyboxBlock>("Skybox", gl::detail::kSkyboxBinding, "sky/skybox.frag"),
       spec<gl::detail::OceanSkyCaptureBlock>("OceanSkyCapture", gl::detail::kOceanSkyCaptureBinding,
                                              "ocean/sky_capture.frag"),
-      spec<gl::detail::OceanSimBlock>("OceanSim", gl::detail::kOceanSimBinding, "ocean_sim/sim_frame.glsl")};
+      spec<gl::detail::OceanSimBlock>("OceanSim", gl::detail::kOceanSimBinding, "ocean_sim/sim_frame.glsl"),
+      spec<gl::detail::SceneRefractionBlock>("SceneRefraction", gl::detail::kSceneRefractionBinding,
+                                             "common/scene_refraction.glsl"),
+      spec<gl::detail::SurfaceLayersBlock>("SurfaceLayers", gl::detail::kSurfaceLayersBinding,
+                                           "common/surface_layers.glsl")};
 }
 
 struct Active {
@@ -121,21 +125,21 @@ TEST_F(UniformBlocksGLTest, EveryProgramsBlocksHaveTheCppLayout) {
       {"ocean",
        {"ocean/ocean.vert", "ocean/ocean.frag"},
        {gl::StaticEnvironment::module_path()},
-       {"ScenePass", "OceanFrame", "Display"}},
+       {"ScenePass", "OceanFrame", "Display", "SceneRefraction", "SurfaceLayers"}},
       {"ocean",
        {"ocean/ocean.vert", "ocean/ocean.frag"},
        {gl::DynamicCubemap::module_path()},
-       {"ScenePass", "OceanFrame", "Display"}},
+       {"ScenePass", "OceanFrame", "Display", "SceneRefraction", "SurfaceLayers"}},
       {"terrain", {"terrain/terrain.vert", "terrain/terrain.frag"}, {}, {"ScenePass", "Display"}},
       {"objects", {"objects/objects.vert", "objects/objects.frag"}, {}, {"ScenePass", "Display"}},
       {"lake",
        {"lake/lake.vert", "lake/lake.frag"},
        {gl::DynamicCubemap::module_path()},
-       {"ScenePass", "LakeWater", "Display"}},
+       {"ScenePass", "LakeWater", "Display", "SceneRefraction", "SurfaceLayers"}},
       {"lake",
        {"lake/lake.vert", "lake/lake.frag"},
        {gl::StaticEnvironment::module_path()},
-       {"ScenePass", "LakeWater", "Display"}},
+       {"ScenePass", "LakeWater", "Display", "SceneRefraction", "SurfaceLayers"}},
       {"sky_cube", {"sky/fullscreen.vert", "sky/sky_cube.frag"}, {}, {"SkyView", "PreethamSky"}},
       {"skybox", {"sky/fullscreen.vert", "sky/skybox.frag"}, {}, {"SkyView", "Skybox", "Display"}},
       {"ocean_sky", {"sky/fullscreen.vert", "ocean/sky_capture.frag"}, {}, {"SkyView", "OceanSkyCapture"}},

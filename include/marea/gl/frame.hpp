@@ -39,8 +39,9 @@
 //          the GL_UNIFORM_BUFFER bindings marea's std140 blocks use --
 //          indexed binding points 8 (ScenePass), 9 (OceanFrame), 10
 //          (LakeWater), 11 (Display), 12 (SkyView), 13 (PreethamSky), 14
-//          (Skybox), 15 (OceanSkyCapture) and 16 (OceanSim), buffer, offset
-//          and size as found -- and the generic GL_UNIFORM_BUFFER binding.
+//          (Skybox), 15 (OceanSkyCapture), 16 (OceanSim), 17
+//          (SceneRefraction) and 18 (SurfaceLayers), buffer, offset and
+//          size as found -- and the generic GL_UNIFORM_BUFFER binding.
 //   left changed: the caller's colour and depth inside the viewport (what
 //          was drawn; cleared first only as FrameTarget::clear asks);
 //          other buffer bindings (GL_ARRAY_BUFFER etc.) are never touched (DSA).

@@ -1,9 +1,9 @@
 # marea::gl -- the OpenGL 4.5 renderer. GL entry points come from libepoxy,
 # kept PRIVATE so an engine with its own loader is not disturbed: public
 # headers under include/marea/gl/ include no GL header. What needs no GL
-# (image decoding, the GLSL preprocessor, camera maths, foam) is marea::sim's;
-# the private include of src/ lets these sources reach sim's internal
-# headers as "sim/...".
+# (image decoding, the GLSL preprocessor, shader file reading, camera maths,
+# foam) is marea::sim's; the private include of src/ lets these sources
+# reach sim's internal headers as "sim/...".
 file(GLOB MAREA_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 include(EmbedShaders)
 marea_embed_shaders(${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)

@@ -1,22 +1,20 @@
 // ShaderLibrary: shader files from the embedded table, overridden per file
-// from a directory on disk. GL-free.
+// from a directory on disk. GL-free; what needs no embedded table (the
+// override directory's resolution, reading and checking a disk file) is
+// marea::sim's src/sim/shader_file.cpp. It stays in marea::gl because the
+// embedded table is generated into this target with the shaders, and
+// ShaderLibrary is part of the public marea/gl/program.hpp.
 #include <algorithm>
-#include <fstream>
 #include <system_error>
 
 #include "embedded_shaders.hpp"
 #include "marea/gl/program.hpp"
 #include "program_impl.hpp"
 #include "sim/glsl_preprocess.hpp"
+#include "sim/shader_file.hpp"
 
 namespace marea::gl {
 namespace {
-
-// Shader sources are small; anything bigger is almost surely the wrong file.
-constexpr std::uintmax_t kMaxShaderBytes = 4u << 20;
-// The first bytes read and checked for text before the rest of a file is:
-// an image or archive saved under a shader name is told from these.
-constexpr size_t kShaderProbeBytes = 4096;
 
 const detail::EmbeddedShader* find_embedded(std::string_view path) {
   const auto table = detail::embedded_shaders();
@@ -64,16 +62,13 @@ void ShaderLibrary::set_override_dir(const std::filesystem::path& dir) {
     override_dir_.reset();
     return;
   }
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
+  override_dir_ = marea::detail::resolve_override_dir(dir);
+  if (!override_dir_) {
     log_.warning("shader.override_dir_missing", "shader override directory '" + dir.string() +
                                                     "' does not exist or is not a directory; using the embedded "
                                                     "shaders only");
-    override_dir_.reset();
     return;
   }
-  std::filesystem::path absolute = std::filesystem::absolute(dir, ec);
-  override_dir_ = (ec ? dir : absolute).lexically_normal();
   log_.info("shader.override_dir", "shader files in '" + override_dir_->string() + "' override the embedded ones");
 }
 
@@ -116,57 +111,11 @@ Result<ShaderLibrary::File> read_shader_file(const ShaderLibrary& library, std::
   const std::string& rel = *normalized;
 
   // The override directory first: a file there wins even when it is broken.
-  if (auto disk = override_file(library, rel)) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(*disk, ec);
-    if (std::filesystem::exists(status)) {
-      const std::string where = "'" + rel + "' (" + disk->string() + ")";
-      if (!std::filesystem::is_regular_file(status))
-        return Error{"shader.file_unreadable", "shader file " + where + " is not a regular file"};
-      // The mtime is taken before the read, so a write during the read is seen by the next reload.
-      const auto mtime = std::filesystem::last_write_time(*disk, ec);
-      const auto size = std::filesystem::file_size(*disk, ec);
-      if (!ec && size > kMaxShaderBytes)
-        return Error{"shader.file_too_large", "shader file " + where + " is " + std::to_string(size) +
-                                                  " bytes; shader sources are limited to " +
-                                                  std::to_string(kMaxShaderBytes) + " bytes"};
-      std::ifstream in(*disk, std::ios::binary);
-      if (!in) return Error{"shader.file_unreadable", "shader file " + where + " cannot be opened for reading"};
-      // Read what file_size promised, then whatever follows (a file growing under us).
-      std::string text(ec ? 0 : static_cast<size_t>(size), '\0');
-      // The first kShaderProbeBytes first: if their complete lines are not
-      // text, that is the error, and the rest is never read.
-      const size_t head = std::min(text.size(), kShaderProbeBytes);
-      in.read(text.data(), static_cast<std::streamsize>(head));
-      size_t got = static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0));
-      if (got == head && head < text.size()) {
-        const size_t lines = std::string_view(text.data(), got).rfind('\n');
-        if (lines != std::string_view::npos)
-          if (auto valid = marea::detail::validate_shader_text(std::string_view(text.data(), lines + 1), rel);
-              !valid && valid.error().id == "shader.file_not_text") {
-            Error e = valid.error();
-            e.message += " (" + disk->string() + ", found in its first " + std::to_string(got) + " bytes)";
-            return e;
-          }
-        in.read(text.data() + got, static_cast<std::streamsize>(text.size() - got));
-        got += static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0));
-      }
-      text.resize(got);
-      char chunk[4096];
-      while (in && text.size() <= kMaxShaderBytes) {
-        in.read(chunk, sizeof chunk);
-        text.append(chunk, static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-      }
-      if (in.bad()) return Error{"shader.file_unreadable", "shader file " + where + ": read error"};
-      if (auto valid = marea::detail::validate_shader_text(text, rel); !valid) {
-        Error e = valid.error();
-        e.message += " (" + disk->string() + ")";
-        return e;
-      }
-      return ShaderLibrary::File{rel, disk->string(), std::move(text),
-                                 ec ? std::nullopt : std::optional<std::filesystem::file_time_type>(mtime)};
+  if (auto disk = override_file(library, rel))
+    if (auto r = marea::detail::read_shader_file_from_disk(*disk, rel)) {
+      if (!*r) return r->error();
+      return ShaderLibrary::File{rel, disk->string(), std::move((*r)->text), (*r)->mtime};
     }
-  }
 
   if (const EmbeddedShader* e = find_embedded(rel)) {
     if (auto valid = marea::detail::validate_shader_text(e->text, rel); !valid) {

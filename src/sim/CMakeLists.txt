@@ -1,7 +1,8 @@
 # marea::sim -- the GL-free core. It must never see a GL header: no GL
 # include path is given to this target, and nothing here links GL. Besides
 # the simulation it holds the renderer's GL-free parts (image decoding, the
-# panorama to cube faces, the GLSL preprocessor, the camera maths, foam), so
+# panorama to cube faces, the GLSL preprocessor and shader file reading, the
+# camera maths, foam), so
 # they are tested and fuzzed without a context. Private dependencies, none
 # of them GL: tinyexr (bakes), nlohmann_json (header-only) and stb_image,
 # whose implementation is compiled in with internal linkage (image_stb.cpp,

@@ -1,7 +1,9 @@
 // ShaderLibrary reading override files too large or not text: a sparse
 // multi-GiB .frag is refused from its size, a 3 MiB image saved as .frag
 // from its first bytes; both name the file and the reason and read under
-// 1 MiB. Plain TESTs: GL-free, here because the code is in marea::gl.
+// 1 MiB. Plain TESTs: GL-free, here because they go through
+// marea::gl::ShaderLibrary; the reading itself (src/sim/shader_file.cpp) is
+// tested without marea::gl in tests/sim/shader_file_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>

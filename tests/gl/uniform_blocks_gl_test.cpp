@@ -18,7 +18,10 @@
 #include "gl/gl_test_support.hpp"
 #include "gl/uniform_blocks.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/reflection.hpp"
+#include "marea/gl/render_target.hpp"
+#include "marea/gl/sky.hpp"
 
 namespace marea::test {
 namespace {
@@ -211,6 +214,61 @@ TEST_F(UniformBlocksGLTest, EachBlockIsDeclaredInOneEmbeddedFile) {
         EXPECT_NE(e.text.find(binding), std::string_view::npos) << "expected: " << binding;
       }
   }
+}
+
+// The public calls that upload blocks outside a renderer's render()
+// (Sky::update, Sky::draw, OceanSimulation::update on the compute path)
+// leave every binding point of marea's range and the generic binding as
+// the caller had them: an engine's buffers there survive.
+TEST_F(UniformBlocksGLTest, PublicCallsOutsideRenderKeepTheCallersBindings) {
+  GLuint engine = 0;
+  glCreateBuffers(1, &engine);
+  glNamedBufferStorage(engine, 4096, nullptr, GL_DYNAMIC_STORAGE_BIT);
+  GLint align = 256;
+  glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
+  auto bind_engine = [&] {
+    for (GLuint point = gl::detail::kFirstBlockBinding; point <= gl::detail::kLastBlockBinding; ++point)
+      glBindBufferRange(GL_UNIFORM_BUFFER, point, engine, (point % 4) * align, 64);
+    glBindBuffer(GL_UNIFORM_BUFFER, engine);
+  };
+  auto expect_engine = [&](const char* after) {
+    for (GLuint point = gl::detail::kFirstBlockBinding; point <= gl::detail::kLastBlockBinding; ++point) {
+      GLint buffer = 0;
+      GLint64 start = -1, size = -1;
+      glGetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, point, &buffer);
+      glGetInteger64i_v(GL_UNIFORM_BUFFER_START, point, &start);
+      glGetInteger64i_v(GL_UNIFORM_BUFFER_SIZE, point, &size);
+      EXPECT_EQ(static_cast<GLuint>(buffer), engine) << after << ": point " << point;
+      EXPECT_EQ(start, (point % 4) * align) << after << ": point " << point;
+      EXPECT_EQ(size, 64) << after << ": point " << point;
+    }
+    GLint generic = 0;
+    glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &generic);
+    EXPECT_EQ(static_cast<GLuint>(generic), engine) << after << ": generic binding";
+  };
+  gl::ShaderLibrary shaders(logger());
+  gl::Sky sky(shaders, logger(), 16);
+  ASSERT_TRUE(sky.ok()) << captured.dump();
+  bind_engine();
+  ASSERT_TRUE(sky.update({.sun_elevation_deg = 30, .sun_azimuth_deg = 120, .turbidity = 3}));
+  expect_engine("Sky::update");
+  auto target = gl::RenderTarget::create(16, 16, logger());
+  ASSERT_TRUE(target) << target.error().message;
+  target->bind();
+  sky.draw(glm::mat4(1.0f), glm::mat4(1.0f), {});
+  expect_engine("Sky::draw");
+  gl::OceanSimDesc desc;
+  desc.ocean.resolution = 16;
+  desc.ocean.cascade_count = 1;
+  desc.path = gl::OceanSimPath::gpu_compute;
+  gl::OceanSimulation sim = gl::OceanSimulation::create(desc, shaders, logger());
+  ASSERT_EQ(sim.path(), gl::OceanSimPath::gpu_compute) << captured.dump();
+  bind_engine();
+  sim.update(0.5);
+  sim.update(1.0);
+  expect_engine("OceanSimulation::update");
+  glDeleteBuffers(1, &engine);
+  MAREA_VERIFY_NO_GL_ERROR();
 }
 
 // Hot reload through a block's include: an edit of the block file in an

@@ -52,7 +52,9 @@ class Sky {
   Sky& operator=(Sky&&) noexcept;
 
   // Re-renders the cube map when the model's description changed (or on the
-  // first call); returns true when it did. Leaves framebuffer state as found.
+  // first call); returns true when it did. Leaves framebuffer state and the
+  // uniform buffer bindings it uses (points 12 and 13, the generic one) as
+  // found.
   bool update(const SkyModelDesc& desc);
   const PreethamSky& model() const;
   TextureRef cubemap() const;  // GL_TEXTURE_CUBE_MAP, RGBA16F, mipmapped
@@ -63,7 +65,9 @@ class Sky {
   // view's rotation only: a full-screen triangle on the far plane of
   // params.depth, depth-tested LEQUAL (GEQUAL reversed) without depth write,
   // so it fills only pixels nothing nearer covers. Leaves depth test, func
-  // and mask as found; sets the program and vertex array (unbound after).
+  // and mask and the uniform buffer bindings it uses (points 11, 12 and 14,
+  // the generic one) as found; sets the program and vertex array (unbound
+  // after).
   void draw(const glm::mat4& view, const glm::mat4& projection, const SkyDrawParams& params) const;
 
   bool reload_if_changed();

@@ -5,7 +5,9 @@
 
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/azimuth.hpp"
 #include "marea/terrain.hpp"
+#include "view_gusts.hpp"
 #include "view_scene.hpp"
 #include "view_widgets.hpp"
 
@@ -22,7 +24,11 @@ class LakeView final : public ViewScene {
                [this](double x, double z) {
                  return -static_cast<double>(basin_.height_at(static_cast<float>(x), static_cast<float>(z)));
                },
-               {0.5, 2.0, static_cast<double>(desc_.lake_depth_m)}) {
+               {0.5, 2.0, static_cast<double>(desc_.lake_depth_m)}),
+        gusts_(log, 256.0, 128, true) {
+    // The ripples travel along LakeDrawParams' default wind_dir (0.6, -0.8):
+    // the gusts drift that way, at a light breeze the panel sets.
+    gusts_.set_wind(3.0, azimuth_deg(0.6, -0.8));
     if (!env_.empty() && !lake_.set_environment(gl::Texture::load_environment(env_, log)))
       log.warning("view.env_fallback", "environment '" + env_ + "' not usable; using the procedural sky");
   }
@@ -37,6 +43,8 @@ class LakeView final : public ViewScene {
 
   void render(const Camera& camera, double time_s, int width, int height) override {
     waves_.update(camera, time_s);
+    gusts_.update(camera, time_s);
+    lake_.set_gusts(gusts_.gusts());
     const auto layer = waves_.layer();
     lake_.set_surface_layers(layer ? std::vector<gl::SurfaceLayer>{*layer} : std::vector<gl::SurfaceLayer>{});
     stats_ = lake_.render(camera, settings_, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
@@ -61,6 +69,7 @@ class LakeView final : public ViewScene {
                          ImGuiSliderFlags_Logarithmic);
     }
     if (ImGui::CollapsingHeader("Dynamic waves", ImGuiTreeNodeFlags_DefaultOpen)) waves_.panel();
+    if (ImGui::CollapsingHeader("Gusts", ImGuiTreeNodeFlags_DefaultOpen)) gusts_.panel(true);
     if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
       enum_combo("technique", settings_.reflection,
                  {{gl::ReflectionMode::dynamic_cubemap, "dynamic cube map (scene)"},
@@ -91,6 +100,7 @@ class LakeView final : public ViewScene {
   std::string env_;
   Heightfield basin_;
   ViewWaves waves_;
+  ViewGusts gusts_;  // over 256 m around the camera (the lake is 150 m across)
 };
 
 }  // namespace

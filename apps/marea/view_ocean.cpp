@@ -11,6 +11,7 @@
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/ocean_presets.hpp"
+#include "view_gusts.hpp"
 #include "view_scene.hpp"
 #include "view_widgets.hpp"
 
@@ -20,7 +21,7 @@ namespace {
 class OceanView final : public ViewScene {
  public:
   OceanView(const gl::ShaderLibrary& shaders, const Logger& log, const ViewSceneArgs& args)
-      : shaders_(shaders), log_(log), renderer_(shaders, log), waves_(log, 1000.0) {
+      : shaders_(shaders), log_(log), renderer_(shaders, log), waves_(log, 1000.0), gusts_(log, 2048.0, 256, true) {
     const auto sea = find_sea_preset(args.preset.empty() ? "beaufort4" : args.preset);
     if (!sea) log.warning("view.unknown_preset", "unknown sea preset '" + args.preset + "'; using beaufort4");
     apply_sea_preset(sea.value_or(sea_preset(SeaPresetId::beaufort4)));
@@ -48,6 +49,9 @@ class OceanView final : public ViewScene {
     if (dirty_) rebuild();
     sim_.update(time_s);
     waves_.update(camera, time_s);
+    gusts_.set_wind(desc_.ocean.spectrum.wind_speed_mps, desc_.ocean.spectrum.wind_direction_deg);
+    gusts_.update(camera, time_s);
+    renderer_.set_gusts(gusts_.gusts());
     const auto layer = waves_.layer();
     const gl::LayeredSurface surface(sim_, layer ? std::vector<gl::SurfaceLayer>{*layer} : std::vector<gl::SurfaceLayer>{});
     stats_ = renderer_.render(camera, settings_, surface, time_s, {.viewport = {0, 0, width, height}, .clear = gl::ClearMode::all});
@@ -75,6 +79,7 @@ class OceanView final : public ViewScene {
     if (ImGui::CollapsingHeader("Sea state", ImGuiTreeNodeFlags_DefaultOpen)) sea_controls();
     if (ImGui::CollapsingHeader("Foam")) foam_controls();
     if (ImGui::CollapsingHeader("Dynamic waves", ImGuiTreeNodeFlags_DefaultOpen)) waves_.panel();
+    if (ImGui::CollapsingHeader("Gusts", ImGuiTreeNodeFlags_DefaultOpen)) gusts_.panel(false);
     if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
       sun_and_sky_controls(settings_.sun_elevation_deg, settings_.sun_azimuth_deg, settings_.turbidity,
                            settings_.exposure);
@@ -240,6 +245,7 @@ class OceanView final : public ViewScene {
   gl::OceanFrameStats stats_;
   bool dirty_ = false;
   ViewWaves waves_;  // deep water: the ocean's waves it makes are much shorter than any sea-floor depth here
+  ViewGusts gusts_;  // over 2 km around the camera, at the spectrum's wind
 };
 
 }  // namespace

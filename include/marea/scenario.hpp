@@ -7,14 +7,16 @@
 // What it does NOT do: no rendering (a renderer runs the scenario to its
 // time with run_scenario() and draws the field), no FFT ocean (the "sea" is
 // parsed, validated and echoed for the renderer; the snapshots hold the
-// dynamic waves only), no surface flow or gusts (the "wind" block is parsed
-// and echoed; "gusts": true warns "scenario.not_simulated").
+// dynamic waves only), no surface flow; gusts ("wind": {"gusts": true})
+// are a GustField the runner exposes (gusts()) for a renderer's roughness:
+// they do not change the dynamic waves or the snapshots.
 //
 // The format (docs/interaction.md, "Scenarios", has every key, its default
 // and its range):
 //   {"water": {"scene": "ocean", "sea": "still", "depth_m": 1000, "density_kgm3": 1025},
 //    "waves": {"window_m": 256, "resolution": 512, "center_m": [0, 0]},
-//    "wind": {"speed_mps": 0, "direction_deg": 0, "gusts": false},
+//    "wind": {"speed_mps": 0, "direction_deg": 0, "gusts": false,
+//             "gust_strength": 0.3, "gust_size_m": 40, "gust_seed": 1},
 //    "disturbances": [
 //      {"type": "impulse", "t_s": 0, "position_m": [0, 0], "radius_m": 0.5, "strength_m": 0.2},
 //      {"type": "moving", "t_s": 0, "duration_s": 25, "position_m": [-60, 0],
@@ -48,9 +50,11 @@
 #include <array>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "marea/gusts.hpp"
 #include "marea/log.hpp"
 #include "marea/result.hpp"
 #include "marea/spectrum.hpp"
@@ -88,7 +92,10 @@ struct ScenarioWaves {
 struct ScenarioWind {
   double speed_mps = 0.0;      // U10, [0, 75] m/s (recorded; no flow layer yet)
   double direction_deg = 0.0;  // compass azimuth it blows toward, finite
-  bool gusts = false;          // not simulated yet: warns "scenario.not_simulated"
+  bool gusts = false;          // a GustField (marea/gusts.hpp) at this wind: ScenarioRunner::gusts()
+  double gust_strength = 0.3;  // "gust_strength": F - 1 at a patch's peak, [0, 3]
+  double gust_size_m = 40.0;   // "gust_size_m": a patch's diameter, [0.1, 1e5] m
+  uint64_t gust_seed = 1;      // "gust_seed": whole number in [0, 2^53]
 };
 
 enum class DisturbanceType { impulse, moving };
@@ -153,6 +160,10 @@ class ScenarioRunner {
   const WaveField& field() const { return field_; }
   WaveField& field() { return field_; }
   const Scenario& scenario() const { return scenario_; }
+  // The wind's gusts (marea/gusts.hpp) when "wind.gusts" is true, at the
+  // scenario's wind speed and direction; nullptr otherwise. The field is a
+  // function of (x, z, t): sample it at field().time_s().
+  const GustField* gusts() const { return gusts_ ? &*gusts_ : nullptr; }
 
  private:
   ScenarioRunner(Scenario s, WaveField f, Logger log)
@@ -160,6 +171,7 @@ class ScenarioRunner {
   Scenario scenario_;
   WaveField field_;
   Logger log_;
+  std::optional<GustField> gusts_ = {};
 };
 
 // The WaveField of `scenario` at t_s (run from 0 with the fixed step): what

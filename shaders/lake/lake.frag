@@ -13,6 +13,7 @@
 #include "reflection/technique.glsl"
 #include "common/surface_layers.glsl"
 #include "common/scene_refraction.glsl"
+#include "common/gusts.glsl"
 #include "ripples.glsl"
 in vec3 v_world;
 in vec2 v_rest;
@@ -44,6 +45,13 @@ void main() {
       // Per-pixel footprint of the surface, m, for the ripples' filtering.
       float footprint = max(length(dFdx(v_world.xz)), length(dFdy(v_world.xz)));
       rn = ripple_normal(v_world.xz, footprint, rough_var);
+      if (u_gust_on != 0) {
+        // Wind gusts: the ripples' slope variance, drawn and unresolved,
+        // grows by Cox & Munk's mss(U F) / mss(U) (marea/gusts.hpp).
+        float m = max(gust_at(v_world.xz).g, 0.0);
+        rn = normalize(vec3(rn.x * sqrt(m), rn.y, rn.z * sqrt(m)));
+        rough_var *= m;
+      }
     }
     // Slopes add (both small-slope fields): n ~ (-sx, 1, -sz).
     if (layered) rn = normalize(vec3(rn.x / rn.y - layer_slope.x, 1.0, rn.z / rn.y - layer_slope.y));

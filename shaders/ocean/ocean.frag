@@ -12,6 +12,7 @@
 #include "../reflection/technique.glsl"
 #include "../common/surface_layers.glsl"
 #include "../common/scene_refraction.glsl"
+#include "../common/gusts.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -77,6 +78,10 @@ void main() {
     slope = v_geo_slope;
   }
   float var_unresolved = on(128) ? var_lost + u_sub_mss : 0.0;
+  // Wind gusts: the short waves answer the local wind within seconds, so
+  // inside a patch the unresolved slope variance gains Cox & Munk's
+  // mss(U F) - mss(U) (marea/gusts.hpp); the resolved cascades keep the mean wind.
+  if (on(128) && u_gust_on != 0) var_unresolved += gust_at(v_rest).b;
   // Beckmann alpha^2 = mean-square slope (both axes); the floor keeps the
   // sun's own 0.27 deg disc and avoids a singular lobe.
   float alpha2 = max(var_unresolved, 2e-4);

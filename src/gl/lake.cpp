@@ -13,6 +13,7 @@
 #include "frame_constants.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "gust_binding.hpp"
 #include "scene_refraction.hpp"
 #include "surface_layers.hpp"
 #include "uniform_buffer.hpp"
@@ -95,7 +96,10 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
                                 s.scene_logged);
-  if (p.reflection) p.reflection->bind(prog, kSceneUnit + detail::kSceneRefractionUnits);
+  // Gusts (gust_binding.hpp has the unit table), then the technique.
+  constexpr int kGustUnit = kSceneUnit + detail::kSceneRefractionUnits;
+  detail::bind_gusts(prog, p.gusts, kGustUnit);
+  if (p.reflection) p.reflection->bind(prog, kGustUnit + detail::kGustUnits);
   prog.set("u_display", detail::display_mode(p.display, p.output));
   prog.set("u_exposure", p.exposure);
   glEnable(GL_DEPTH_TEST);

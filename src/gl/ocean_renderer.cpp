@@ -15,6 +15,7 @@
 #include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "gust_binding.hpp"
 #include "marea/gl/ocean_mesh.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
@@ -68,6 +69,8 @@ struct detail::OceanRendererState {
   detail::ClampLogged clamp_logged;
   SceneHook hook;
   bool layers_logged = false;          // "surface.bad_layer" said once
+  SurfaceGusts gusts;                  // set_gusts(); none by default
+  bool gusts_logged = false;           // "surface.bad_gusts" said once
   std::set<std::string> scene_logged;  // scene-texture problems said once
   // Reflection techniques: the ocean's sky as it is; with a scene hook, a
   // mipmapped mirrored-eye capture of sky and scene; or the caller's.
@@ -128,6 +131,9 @@ bool OceanRenderer::reload_shaders_if_changed() {
 }
 
 void OceanRenderer::set_scene_hook(SceneHook hook) { impl_->hook = std::move(hook); }
+void OceanRenderer::set_gusts(const SurfaceGusts& gusts) {
+  impl_->gusts = detail::usable_gusts(gusts, impl_->log, impl_->gusts_logged);
+}
 
 void OceanRenderer::set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique) {
   impl_->injected = std::move(technique);
@@ -291,7 +297,11 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   constexpr int kSceneUnit = 3 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
                                 view.depth, kSceneUnit, s.log, s.scene_logged);
-  technique->bind(p, kSceneUnit + detail::kSceneRefractionUnits);
+  // Gusts (gust_binding.hpp has the unit table), then the technique.
+  constexpr int kGustUnit = kSceneUnit + detail::kSceneRefractionUnits;
+  static_assert(kGustUnit + detail::kGustUnits + 2 <= detail::kSavedUnits, "the built-in techniques' 2 units are saved");
+  detail::bind_gusts(p, s.gusts, kGustUnit);
+  technique->bind(p, kGustUnit + detail::kGustUnits);
   p.set("u_display", detail::display_mode(true, target.output));
   p.set("u_exposure", light.exposure);
 

@@ -14,6 +14,7 @@
 #include "frame_setup.hpp"
 #include "gl_state.hpp"
 #include "gl_util.hpp"
+#include "gust_binding.hpp"
 #include "surface_layers.hpp"
 #include "marea/gl/lake.hpp"
 #include "marea/gl/reflection.hpp"
@@ -46,6 +47,8 @@ struct detail::LakeRendererState {
   const ReflectionTechnique* last_technique = nullptr;
   std::vector<SurfaceLayer> layers;
   bool layers_logged = false;
+  SurfaceGusts gusts;         // set_gusts(); none by default
+  bool gusts_logged = false;  // "surface.bad_gusts" said once
   std::optional<Texture> user_env;
   uint64_t frame = 0;
   detail::ClampLogged clamp_logged;
@@ -116,6 +119,10 @@ const ReflectionTechnique* LakeRenderer::reflection_technique() const { return i
 
 void LakeRenderer::set_surface_layers(std::vector<SurfaceLayer> layers) {
   impl_->layers = detail::usable_layers(layers, impl_->log, impl_->layers_logged);
+}
+
+void LakeRenderer::set_gusts(const SurfaceGusts& gusts) {
+  impl_->gusts = detail::usable_gusts(gusts, impl_->log, impl_->gusts_logged);
 }
 
 void LakeRenderer::set_scene_hook(SceneHook hook) {
@@ -299,6 +306,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   lp.time_s = time_s;
   lp.reflection = technique;
   lp.layers = s.layers;
+  lp.gusts = s.gusts;
   lp.scene_colour = target.scene_colour;
   lp.scene_depth = target.scene_depth;
   stats.surface_layers = static_cast<int>(s.layers.size());

@@ -99,8 +99,21 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
     const auto obstacles = scenario_lake_obstacles();
     if (auto ok = field->set_obstacles(obstacles); !ok) return ok.error();
   }
-  if (s.wind.gusts)
-    log.warning("scenario.not_simulated", s.source + ": wind.gusts: gusts are not simulated yet (ignored)");
+  // Gusts: a GustField at the scenario's wind (marea/gusts.hpp); with no
+  // wind there are none to ride on (the field is then F = 1 everywhere).
+  std::optional<GustField> gusts;
+  if (s.wind.gusts) {
+    auto g = GustField::create({.wind_speed_mps = s.wind.speed_mps,
+                                .wind_direction_deg = s.wind.direction_deg,
+                                .strength = s.wind.gust_strength,
+                                .size_m = s.wind.gust_size_m,
+                                .seed = s.wind.gust_seed},
+                               log);
+    if (!g) return detail::logged_error(log, "scenario.invalid", s.source + ": wind: " + g.error().message);
+    if (s.wind.speed_mps == 0)
+      log.warning("scenario.gusts_without_wind", s.source + ": wind.gusts: wind.speed_mps is 0, so there are none");
+    gusts = std::move(*g);
+  }
   if (s.wind.speed_mps > 0)
     log.info("scenario.not_simulated",
              s.source + ": wind.speed_mps: recorded; the dynamic waves have no wind or surface flow yet");
@@ -129,7 +142,9 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
       return detail::logged_error(log, "scenario.invalid",
                                   s.source + ": disturbances[" + std::to_string(i) + "]: " + ok.error().message);
   }
-  return ScenarioRunner(s, std::move(*field), log);
+  ScenarioRunner runner(s, std::move(*field), log);
+  runner.gusts_ = std::move(gusts);
+  return runner;
 }
 
 Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress) {

@@ -264,11 +264,22 @@ void parse_waves(const json& j, Scenario& s) {
 
 void parse_wind(const json& j, Scenario& s) {
   const std::string path = "wind";
-  expect_object(j, path, {"speed_mps", "direction_deg", "gusts"});
+  expect_object(j, path, {"speed_mps", "direction_deg", "gusts", "gust_strength", "gust_size_m", "gust_seed"});
   s.wind.speed_mps = number_or(j, path, "speed_mps", s.wind.speed_mps);
   within(s.wind.speed_mps, 0, 75, "wind.speed_mps");
   s.wind.direction_deg = number_or(j, path, "direction_deg", s.wind.direction_deg);
   s.wind.gusts = boolean_or(j, path, "gusts", s.wind.gusts);
+  // The gust field's own ranges (marea/gusts.hpp).
+  s.wind.gust_strength = number_or(j, path, "gust_strength", s.wind.gust_strength);
+  within(s.wind.gust_strength, 0, 3, "wind.gust_strength");
+  s.wind.gust_size_m = number_or(j, path, "gust_size_m", s.wind.gust_size_m);
+  within(s.wind.gust_size_m, 0.1, 1e5, "wind.gust_size_m");
+  if (const json* g = member(j, "gust_seed")) {
+    const double v = number(*g, "wind.gust_seed");
+    if (v != std::floor(v) || v < 0 || v > 9007199254740992.0)
+      fail("wind.gust_seed", "must be a whole number in [0, 2^53], got " + fmt(v));
+    s.wind.gust_seed = static_cast<uint64_t>(v);
+  }
 }
 
 void parse_disturbances(const json& j, Scenario& s) {
@@ -433,7 +444,13 @@ std::string scenario_json(const Scenario& s) {
         {"resolution", s.waves.resolution},
         {"center_m", {s.waves.center_m[0], s.waves.center_m[1]}},
         {"time_step_s", s.waves.time_step_s}}},
-      {"wind", {{"speed_mps", s.wind.speed_mps}, {"direction_deg", s.wind.direction_deg}, {"gusts", s.wind.gusts}}},
+      {"wind",
+       {{"speed_mps", s.wind.speed_mps},
+        {"direction_deg", s.wind.direction_deg},
+        {"gusts", s.wind.gusts},
+        {"gust_strength", s.wind.gust_strength},
+        {"gust_size_m", s.wind.gust_size_m},
+        {"gust_seed", s.wind.gust_seed}}},
       {"disturbances", disturbances},
       {"output", {{"snapshots_s", s.output.snapshots_s}, {"sample_hz", s.output.sample_hz}}}};
   return j.dump(2);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "marea/gl/frame.hpp"
+#include "marea/gl/gust_layer.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/surface_inputs.hpp"
@@ -50,6 +51,7 @@ struct LakeDrawParams {
   double time_s = 0.0;
   const ReflectionTechnique* reflection = nullptr;
   std::vector<SurfaceLayer> layers;  // extra displacement layers (marea/gl/surface_inputs.hpp), usable ones
+  SurfaceGusts gusts;                // wind gusts (marea/gl/gust_layer.hpp), a usable one, or none
   TextureRef scene_colour, scene_depth;  // the caller's scene for refraction (FrameTarget), or none
   TextureRef heightmap;            // GL_TEXTURE_2D, R32F terrain heights, m
   glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
@@ -83,8 +85,8 @@ class LakeSurface {
   // LakeRenderer::render() restores all.
   // Links the program with params.reflection's fragment module (built the
   // first time a module is seen, then kept) and binds the technique to
-  // texture units 7.. (the terrain height map is unit 0, the layers 1..4,
-  // the scene textures 5..6).
+  // texture units 8.. (the terrain height map is unit 0, the layers 1..4,
+  // the scene textures 5..6, the gusts 7: src/gl/gust_binding.hpp).
   void draw(const LakeDrawParams& params);
   // Builds (or picks) the program for a reflection module ahead of a draw.
   void use_reflection_module(const std::string& module);

@@ -68,6 +68,7 @@
 
 #include "marea/camera.hpp"
 #include "marea/gl/frame.hpp"
+#include "marea/gl/gust_layer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
@@ -196,12 +197,20 @@ class OceanRenderer {
   // @thread_safety GL thread.
   void set_scene_hook(SceneHook hook);
 
+  // Wind gusts (marea/gl/gust_layer.hpp) for the next renders: inside the
+  // patches the unresolved slope variance gains Cox & Munk's excess
+  // mss(U F) - mss(U), widening the glitter and blurring the sky's
+  // reflection. Default and an empty texture: none (renders unchanged).
+  // Invalid ones are dropped and logged once ("surface.bad_gusts").
+  // @thread_safety GL thread.
+  void set_gusts(const SurfaceGusts& gusts);
+
   // An injected reflection technique (marea/gl/reflection.hpp) replaces the
   // built-in ones (the sky; the mirrored capture while a hook is set) until
   // reset with nullptr. Its update() is called every frame; draw_scene
   // draws the ocean's sky (no sun disc: the sun is the water's lobe) and
   // the scene hook. Its module is linked into the ocean's program the first
-  // time it is seen; its textures take units 3.. .
+  // time it is seen; its textures take units 10.. (src/gl/gust_binding.hpp has the table).
   // @thread_safety GL thread.
   void set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique);
   // The technique the last render() used (nullptr before the first).

@@ -42,6 +42,7 @@
 
 #include "marea/camera.hpp"
 #include "marea/gl/frame.hpp"
+#include "marea/gl/gust_layer.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/scene_hook.hpp"
@@ -165,6 +166,13 @@ class LakeRenderer {
   // replaced; {} removes them. Textures are not owned: keep them alive.
   // Invalid layers are skipped and logged once ("surface.bad_layer").
   void set_surface_layers(std::vector<SurfaceLayer> layers);
+  // Wind gusts on the water (marea/gl/gust_layer.hpp) from the next
+  // render() on: inside the patches the ripples' slope variance (drawn and
+  // unresolved) grows by Cox & Munk's mss(U F) / mss(U); a mirror lake
+  // (ripple_strength 0) stays one. Default and an empty texture: none
+  // (renders unchanged). The texture is not owned: keep it alive. Invalid
+  // ones are dropped and logged once ("surface.bad_gusts").
+  void set_gusts(const SurfaceGusts& gusts);
   // Hot reload of every program; true when at least one was rebuilt.
   bool reload_shaders_if_changed();
   // True when every program built without falling back.

@@ -1,0 +1,270 @@
+// Wind gusts on screen (marea/gl/gust_layer.hpp): a GustField uploaded
+// over a world rectangle and handed to the ocean and the lake. Measured on
+// the images, against the renders without gusts:
+//   * where the gust texture is strong (Cox & Munk's excess at least half
+//     its peak) the water's radiance changes by a measured amount;
+//   * where the texture is exactly zero around the ground point, and in
+//     the sky and on the land, nothing changes, bit for bit;
+//   * turning the gusts off again draws what was drawn before them;
+// and the texture holds fill_texture's values at its rectangle.
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gl/engine_frame_support.hpp"
+#include "gl/gl_test_support.hpp"
+#include "gl/image_compare.hpp"
+#include "gl/lake_render_support.hpp"
+#include "gl/ocean_render_support.hpp"
+#include "marea/gl/gust_layer.hpp"
+#include "marea/gl/ocean_renderer.hpp"
+#include "marea/gl/renderer.hpp"
+#include "marea/gusts.hpp"
+
+namespace marea::test {
+namespace {
+
+constexpr int kW = 320, kH = 180;
+
+// Where pixel (px, py) (GL rows from the bottom) looks at the plane y = 0,
+// or nothing (the sky).
+std::optional<glm::dvec2> ground_under(const FrameView& v, int px, int py) {
+  const glm::dmat4 inv = glm::inverse(glm::dmat4(v.projection) * glm::dmat4(v.view));
+  const double nx = 2.0 * (px + 0.5) / kW - 1.0, ny = 2.0 * (py + 0.5) / kH - 1.0;
+  const glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 0.0, 1.0);
+  const glm::dvec3 p = glm::dvec3(a) / a.w, q = glm::dvec3(b) / b.w;
+  const glm::dvec3 d = q - p;
+  if (d.y >= -1e-9) return std::nullopt;
+  const double s = -p.y / d.y;
+  return glm::dvec2(p.x + s * d.x, p.z + s * d.z);
+}
+
+// Linear radiance (mean of RGB) of each pixel.
+std::vector<double> radiance(const std::vector<float>& c) {
+  std::vector<double> r(c.size() / 4);
+  for (size_t p = 0; p < r.size(); ++p) r[p] = (c[4 * p] + c[4 * p + 1] + c[4 * p + 2]) / 3.0;
+  return r;
+}
+
+struct GustMeasure {
+  double strong_rel = 0;  // mean |with - without| / mean without, over strong pixels
+  int strong_pixels = 0;
+  double calm_max = 0;  // largest |with - without| over pixels with no gust anywhere near
+  int calm_pixels = 0;
+  double other_max = 0;  // over pixels that do not see the water (sky, land)
+  int other_pixels = 0;
+};
+
+// Classifies each pixel by the gust field's excess around its ground point
+// (the centre and 8 points `reach_m` away: filtering, the waves' displacement
+// and the fade carry the texture that far) and compares the renders.
+GustMeasure measure(const FrameView& v, const GustField& g, double t, const std::vector<float>& without,
+                    const std::vector<float>& with, const std::function<bool(glm::dvec2)>& on_water, double reach_m) {
+  const std::vector<double> a = radiance(without), b = radiance(with);
+  double peak = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (auto p = ground_under(v, x, y); p && on_water(*p)) peak = std::max(peak, g.sample(p->x, p->y, t).mss_excess);
+  GustMeasure m;
+  double strong_diff = 0, strong_base = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const size_t i = static_cast<size_t>(y) * kW + x;
+      const double d = std::abs(a[i] - b[i]);
+      const std::optional<glm::dvec2> p = ground_under(v, x, y);
+      if (!p || !on_water(*p)) {
+        m.other_max = std::max(m.other_max, d);
+        ++m.other_pixels;
+        continue;
+      }
+      const double e = g.sample(p->x, p->y, t).mss_excess;
+      double near = e;
+      for (int k = 0; k < 8; ++k) {
+        const double ang = k * 0.7853981633974483;
+        near = std::max(near, g.sample(p->x + reach_m * std::cos(ang), p->y + reach_m * std::sin(ang), t).mss_excess);
+      }
+      if (near == 0.0) {
+        m.calm_max = std::max(m.calm_max, d);
+        ++m.calm_pixels;
+      } else if (e >= 0.5 * peak) {
+        strong_diff += d;
+        strong_base += a[i];
+        ++m.strong_pixels;
+      }
+    }
+  m.strong_rel = strong_base > 0 ? strong_diff / strong_base : 0.0;
+  std::printf("gusts: peak excess %.4f; %d strong pixels change by %.1f %% on average; %d calm pixels, max |diff| %.3g; "
+              "%d others, max |diff| %.3g\n",
+              peak, m.strong_pixels, 100 * m.strong_rel, m.calm_pixels, m.calm_max, m.other_pixels, m.other_max);
+  return m;
+}
+
+// |with - without| as a grey PNG (top row first), `full` white.
+void save_diff_png(const std::string& name, const std::vector<float>& a, const std::vector<float>& b, double full) {
+  const std::vector<double> ra = radiance(a), rb = radiance(b);
+  Rgba8Image img{kW, kH, std::vector<uint8_t>(static_cast<size_t>(kW) * kH * 4, 255)};
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const size_t i = static_cast<size_t>(y) * kW + x;
+      const double v = std::clamp(std::abs(ra[i] - rb[i]) / full, 0.0, 1.0);
+      uint8_t* p = &img.pixels[(static_cast<size_t>(kH - 1 - y) * kW + x) * 4];
+      p[0] = p[1] = p[2] = static_cast<uint8_t>(std::lround(255 * v));
+    }
+  write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/" + name, img);
+}
+
+GustField make_gusts(const GustDesc& d) {
+  auto g = GustField::create(d);
+  EXPECT_TRUE(g.ok());
+  return std::move(*g);
+}
+
+class GustLayerGLTest : public GLTest {};
+
+TEST_F(GustLayerGLTest, TheTextureHoldsTheFieldOverItsRectangle) {
+  const GustField g = make_gusts({.wind_speed_mps = 6, .wind_direction_deg = 45, .size_m = 20, .seed = 2});
+  const GustGrid grid{.origin_m = {-40, 10}, .size_m = {80, 80}, .resolution = 32};
+  gl::GustLayer layer({.full_precision = true});
+  EXPECT_FALSE(layer.uploaded());
+  EXPECT_FALSE(layer.gusts().texture) << "no texture before the first upload";
+  ASSERT_TRUE(layer.upload(g, grid, 3.0).ok());
+  std::vector<float> want;
+  ASSERT_TRUE(g.fill_texture(grid, 3.0, want).ok());
+  std::vector<float> got(want.size());
+  glGetTextureImage(layer.texture().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(got.size() * 4), got.data());
+  EXPECT_EQ(got, want);
+  const gl::SurfaceGusts sg = layer.gusts();
+  EXPECT_EQ(sg.origin_m, glm::vec2(-40, 10));
+  EXPECT_EQ(sg.size_m, glm::vec2(80, 80));
+  EXPECT_FLOAT_EQ(sg.fade_m, 20.0f) << "default fade: one patch, at most a quarter of the rectangle";
+  EXPECT_FLOAT_EQ(layer.gusts(3.0f).fade_m, 3.0f);
+  // Same resolution: same texture; bad grid: an error, the texture kept.
+  const unsigned id = layer.texture().id;
+  ASSERT_TRUE(layer.upload(g, grid, 4.0).ok());
+  EXPECT_EQ(layer.texture().id, id);
+  auto bad = layer.upload(g, {.resolution = 0}, 4.0);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().id, "gusts.bad_grid");
+  EXPECT_EQ(layer.grid().resolution, 32);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+TEST_F(GustLayerGLTest, GustPatchesRoughenTheOceanWhereTheyBlowAndNowhereElse) {
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer ocean(shaders, logger(), small_ocean_scene());
+  const SeaPreset sea = sea_preset(SeaPresetId::beaufort4);
+  const gl::OceanSimulation sim = preset_simulation(sea, shaders, logger());
+  const double t = 20.0;
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = 25;
+  s.sun_azimuth_deg = 180;
+  s.aerial_perspective = false;
+  Camera cam;
+  cam.position = {0.0f, 12.0f, 0.0f};
+  cam.yaw_deg = 180.0f;  // toward the sun: the glitter
+  cam.pitch_deg = -14.0f;
+  const FrameView view = gl::OceanRenderer::frame_view(cam, static_cast<float>(kW) / kH);
+  EngineTarget target(kW, kH, GL_RGBA16F);
+  ASSERT_TRUE(target.complete());
+  auto render = [&] {
+    target.bind();
+    ocean.render(view, s, sim, t, {.clear = gl::ClearMode::all, .output = gl::OutputEncoding::linear_hdr});
+    return target.read_colour();
+  };
+  const std::vector<float> before = render();
+  target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_ocean_without.png");
+
+  // Gusts at the sea's own wind, over 400 m ahead of the camera.
+  const GustField g = make_gusts({.wind_speed_mps = sea.ocean_desc(64, 4, 7).spectrum.wind_speed_mps,
+                                  .wind_direction_deg = 180,
+                                  .strength = 0.4,
+                                  .size_m = 30,
+                                  .coverage = 0.3,
+                                  .seed = 6});
+  gl::GustLayer layer;
+  ASSERT_TRUE(layer.upload(g, {.origin_m = {-200, 0}, .size_m = {400, 400}, .resolution = 128}, t).ok());
+  ocean.set_gusts(layer.gusts(0.0f));
+  const std::vector<float> with = render();
+  target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_ocean_with.png");
+  save_diff_png("gust_ocean_diff.png", before, with, 0.05 * *std::max_element(before.begin(), before.end()));
+
+  // The rectangle starts at z = 0: the camera's near water has none, the
+  // texture's texel (6 m) and the waves' displacement carry ~10 m.
+  const GustMeasure m = measure(view, g, t, before, with, [](glm::dvec2 p) { return p.y > 0 && p.y < 400 && std::abs(p.x) < 200; }, 10.0);
+  EXPECT_GT(m.strong_pixels, 200);
+  EXPECT_GT(m.calm_pixels, 200);
+  EXPECT_GT(m.strong_rel, 0.03) << "inside the patches the sea must change";
+  EXPECT_EQ(m.calm_max, 0.0) << "where no gust blows nothing may change";
+  ocean.set_gusts({});
+  const std::vector<float> after = render();
+  EXPECT_EQ(after, before) << "no gusts again: the render before them";
+  EXPECT_TRUE(ocean.shaders_ok()) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhereElse) {
+  gl::ShaderLibrary shaders(logger());
+  gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
+  gl::LakeSettings s;
+  s.sun_elevation_deg = 20;
+  s.sun_azimuth_deg = 0;  // ahead of a camera looking north (-z)
+  s.reflection = gl::ReflectionMode::static_environment;
+  Camera cam = Camera::look_at({0.0f, 14.0f, 70.0f}, {0.0f, 0.0f, 0.0f});
+  const FrameView view = gl::LakeRenderer::frame_view(cam, static_cast<float>(kW) / kH);
+  EngineTarget target(kW, kH, GL_RGBA16F);
+  ASSERT_TRUE(target.complete());
+  const double t = 5.0;
+  auto render = [&] {
+    target.bind();
+    lake.render(view, s, t, {.clear = gl::ClearMode::all, .output = gl::OutputEncoding::linear_hdr});
+    return target.read_colour();
+  };
+  const std::vector<float> before = render();
+  target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_lake_without.png");
+  const GustField g =
+      make_gusts({.wind_speed_mps = 3, .wind_direction_deg = 37, .strength = 0.6, .size_m = 16, .coverage = 0.3, .seed = 2});
+  gl::GustLayer layer;
+  ASSERT_TRUE(layer.upload(g, {.origin_m = {-80, -80}, .size_m = {160, 160}, .resolution = 128}, t).ok());
+  lake.set_gusts(layer.gusts(0.0f));
+  const std::vector<float> with = render();
+  target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_lake_with.png");
+  save_diff_png("gust_lake_diff.png", before, with, 0.05 * *std::max_element(before.begin(), before.end()));
+  // The water: well inside the 75 m shore (the land, the jetty and the
+  // rock are not the lake's surface).
+  const GustMeasure m = measure(view, g, t, before, with, [](glm::dvec2 p) { return std::hypot(p.x, p.y) < 60; }, 3.0);
+  EXPECT_GT(m.strong_pixels, 200);
+  EXPECT_GT(m.calm_pixels, 200);
+  EXPECT_GT(m.strong_rel, 0.03) << "inside the patches the ripples must change";
+  EXPECT_EQ(m.calm_max, 0.0) << "where no gust blows nothing may change";
+  lake.set_gusts({});
+  EXPECT_EQ(render(), before) << "no gusts again: the render before them";
+  EXPECT_TRUE(lake.shaders_ok()) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+TEST_F(GustLayerGLTest, BadGustsAreDroppedAndLoggedOnce) {
+  gl::ShaderLibrary shaders(logger());
+  gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
+  const GustField g = make_gusts({});
+  gl::GustLayer layer;
+  ASSERT_TRUE(layer.upload(g, {.resolution = 8}, 0.0).ok());
+  gl::SurfaceGusts bad = layer.gusts();
+  bad.size_m = {0.0f, 10.0f};
+  lake.set_gusts(bad);
+  bad.texture.target = GL_TEXTURE_CUBE_MAP;
+  lake.set_gusts(bad);
+  EXPECT_EQ(std::count_if(captured.entries.begin(), captured.entries.end(),
+                          [](const auto& e) { return e.id == "surface.bad_gusts"; }),
+            1);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+}  // namespace
+}  // namespace marea::test

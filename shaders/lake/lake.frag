@@ -35,6 +35,7 @@ void main() {
   vec3 r = v_reflect;
   vec3 t = v_refract;
   float rough_var = 0.0;
+  float gust_var_calm = -1.0;  // the ripples' unresolved variance without the gust (< 0: no gust here)
   // Extra layers' slopes (dynamic waves), filtered by the pixel's footprint.
   vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);
   vec2 layer_slope = u_layer_count > 0 ? layers_slope(v_rest, rest_dx, rest_dy) : vec2(0.0);
@@ -50,6 +51,7 @@ void main() {
         // grows by Cox & Munk's mss(U F) / mss(U) (marea/gusts.hpp).
         float m = max(gust_at(v_world.xz).g, 0.0);
         rn = normalize(vec3(rn.x * sqrt(m), rn.y, rn.z * sqrt(m)));
+        gust_var_calm = rough_var;
         rough_var *= m;
       }
     }
@@ -105,6 +107,10 @@ void main() {
     glint = u_sun_irradiance * f_sun * (s + 8.0) / (8.0 * 3.14159265) * pow(ndh, s) * max(dot(n, u_sun_dir), 0.0);
   }
 
+  // Inside a gust its rougher facets hide more of the reflection at grazing
+  // views (common/gusts.glsl; 0.0006 is the glint's floor above): the patch darkens.
+  if (gust_var_calm >= 0.0 && rough_var > gust_var_calm)
+    l_reflect *= gust_masking_change(dot(-i, n), 0.0006 + gust_var_calm, 0.0006 + rough_var);
   vec3 l = mix(l_refract, l_reflect, fresnel) + glint;
 
   // Foam the layers bring (wake, splash): Lambertian whitewater (albedo

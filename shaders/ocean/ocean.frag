@@ -81,6 +81,7 @@ void main() {
   // Wind gusts: the short waves answer the local wind within seconds, so
   // inside a patch the unresolved slope variance gains Cox & Munk's
   // mss(U F) - mss(U) (marea/gusts.hpp); the resolved cascades keep the mean wind.
+  float var_calm = var_unresolved;  // without the gust, for the masking's change below
   if (on(128) && u_gust_on != 0) var_unresolved += gust_at(v_rest).b;
   // Beckmann alpha^2 = mean-square slope (both axes); the floor keeps the
   // sun's own 0.27 deg disc and avoids a singular lobe.
@@ -158,6 +159,9 @@ void main() {
     l_sss = u_subsurface * 0.012 * w * transmit * e_in;
   }
 
+  // Inside a gust its rougher facets hide more of the sky's reflection at
+  // grazing views (common/gusts.glsl): the patch darkens.
+  if (var_unresolved > var_calm) l_sky *= gust_masking_change(ndv, max(var_calm, 2e-4), alpha2);
   vec3 l = fresnel * l_sky + l_body + l_sss + l_sun;
 
   // Foam: the simulation's accumulated coverage, broken into patches by

@@ -49,7 +49,7 @@ std::optional<glm::dvec2> ground_under(const FrameView& v, int px, int py) {
 // Linear radiance (mean of RGB) of each pixel.
 std::vector<double> radiance(const std::vector<float>& c) {
   std::vector<double> r(c.size() / 4);
-  for (size_t p = 0; p < r.size(); ++p) r[p] = (c[4 * p] + c[4 * p + 1] + c[4 * p + 2]) / 3.0;
+  for (size_t p = 0; p < r.size(); ++p) r[p] = static_cast<double>(c[4 * p] + c[4 * p + 1] + c[4 * p + 2]) / 3.0;
   return r;
 }
 
@@ -106,14 +106,15 @@ GustMeasure measure(const FrameView& v, const GustField& g, double t, const std:
   return m;
 }
 
-// |with - without| as a grey PNG (top row first), `full` white.
+// |with - without| / without as a grey PNG (top row first), `full` white:
+// relative, so the patches show in the dim sea as well as in the glitter.
 void save_diff_png(const std::string& name, const std::vector<float>& a, const std::vector<float>& b, double full) {
   const std::vector<double> ra = radiance(a), rb = radiance(b);
   Rgba8Image img{kW, kH, std::vector<uint8_t>(static_cast<size_t>(kW) * kH * 4, 255)};
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       const size_t i = static_cast<size_t>(y) * kW + x;
-      const double v = std::clamp(std::abs(ra[i] - rb[i]) / full, 0.0, 1.0);
+      const double v = std::clamp(std::abs(ra[i] - rb[i]) / std::max(ra[i], 1e-6) / full, 0.0, 1.0);
       uint8_t* p = &img.pixels[(static_cast<size_t>(kH - 1 - y) * kW + x) * 4];
       p[0] = p[1] = p[2] = static_cast<uint8_t>(std::lround(255 * v));
     }
@@ -186,14 +187,14 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheOceanWhereTheyBlowAndNowhereElse) {
                                   .wind_direction_deg = 180,
                                   .strength = 0.4,
                                   .size_m = 30,
-                                  .coverage = 0.3,
+                                  .coverage = 0.1,
                                   .seed = 6});
   gl::GustLayer layer;
   ASSERT_TRUE(layer.upload(g, {.origin_m = {-200, 0}, .size_m = {400, 400}, .resolution = 128}, t).ok());
   ocean.set_gusts(layer.gusts(0.0f));
   const std::vector<float> with = render();
   target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_ocean_with.png");
-  save_diff_png("gust_ocean_diff.png", before, with, 0.05 * *std::max_element(before.begin(), before.end()));
+  save_diff_png("gust_ocean_diff.png", before, with, 0.2);
 
   // The rectangle starts at z = 0: the camera's near water has none, the
   // texture's texel (6 m) and the waves' displacement carry ~10 m.
@@ -216,7 +217,8 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhere
   s.sun_elevation_deg = 20;
   s.sun_azimuth_deg = 0;  // ahead of a camera looking north (-z)
   s.reflection = gl::ReflectionMode::static_environment;
-  Camera cam = Camera::look_at({0.0f, 14.0f, 70.0f}, {0.0f, 0.0f, 0.0f});
+  // Low over the water (the ripples resolved near the eye), toward the sun.
+  Camera cam = Camera::look_at({0.0f, 3.0f, 40.0f}, {0.0f, 0.0f, 22.0f});
   const FrameView view = gl::LakeRenderer::frame_view(cam, static_cast<float>(kW) / kH);
   EngineTarget target(kW, kH, GL_RGBA16F);
   ASSERT_TRUE(target.complete());
@@ -229,13 +231,13 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhere
   const std::vector<float> before = render();
   target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_lake_without.png");
   const GustField g =
-      make_gusts({.wind_speed_mps = 3, .wind_direction_deg = 37, .strength = 0.6, .size_m = 16, .coverage = 0.3, .seed = 2});
+      make_gusts({.wind_speed_mps = 3, .wind_direction_deg = 37, .strength = 0.6, .size_m = 6, .coverage = 0.15, .seed = 2});
   gl::GustLayer layer;
   ASSERT_TRUE(layer.upload(g, {.origin_m = {-80, -80}, .size_m = {160, 160}, .resolution = 128}, t).ok());
   lake.set_gusts(layer.gusts(0.0f));
   const std::vector<float> with = render();
   target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_lake_with.png");
-  save_diff_png("gust_lake_diff.png", before, with, 0.05 * *std::max_element(before.begin(), before.end()));
+  save_diff_png("gust_lake_diff.png", before, with, 0.2);
   // The water: well inside the 75 m shore (the land, the jetty and the
   // rock are not the lake's surface).
   const GustMeasure m = measure(view, g, t, before, with, [](glm::dvec2 p) { return std::hypot(p.x, p.y) < 60; }, 3.0);

@@ -26,7 +26,9 @@
 //   <P> = lambda I1 / 2,  Var P = lambda I2 * 3/8,
 // lambda the blob centres per m^2 alive at once (on average), I1 = integral
 // of g, I2 = integral of g^2 over the plane, 1/2 and 3/8 the time means of
-// sin^2 and sin^4 over a life. mean_factor() = 1 + strength <P>.
+// sin^2 and sin^4 over a life. mean_factor() = 1 + strength <P>. At one
+// instant P's spatial autocorrelation is the blobs' own, exp(-r^2 / (2 R^2)).
+// The gusts sit on top of the background wind: no lulls below it.
 //
 // Why these numbers (defaults):
 //   * drift: Taylor's (1938) frozen-turbulence hypothesis -- eddies are
@@ -64,7 +66,7 @@
 //   if (!gusts) return;
 //   double f = gusts->factor(x, z, t);             // local wind = 6 * f m/s
 //   std::vector<float> rgba;
-//   gusts->fill_texture({.origin_m = {-128, -128}, .size_m = {256, 256}, .resolution = 128}, t, rgba);
+//   if (!gusts->fill_texture({.origin_m = {-128, -128}, .size_m = {256, 256}, .resolution = 128}, t, rgba)) return;
 //
 // Errors: create() and fill_texture() return Result<> with the stable ids
 // "gusts.bad_desc" and "gusts.bad_grid" (the message names the field and

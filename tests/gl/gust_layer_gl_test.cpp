@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string>
@@ -35,9 +36,9 @@ constexpr int kW = 320, kH = 180;
 
 // Where pixel (px, py) (GL rows from the bottom) looks at the plane y = 0,
 // or nothing (the sky).
-std::optional<glm::dvec2> ground_under(const FrameView& v, int px, int py) {
+std::optional<glm::dvec2> ground_under(const FrameView& v, int px, int py, int w = kW, int h = kH) {
   const glm::dmat4 inv = glm::inverse(glm::dmat4(v.projection) * glm::dmat4(v.view));
-  const double nx = 2.0 * (px + 0.5) / kW - 1.0, ny = 2.0 * (py + 0.5) / kH - 1.0;
+  const double nx = 2.0 * (px + 0.5) / w - 1.0, ny = 2.0 * (py + 0.5) / h - 1.0;
   const glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 0.0, 1.0);
   const glm::dvec3 p = glm::dvec3(a) / a.w, q = glm::dvec3(b) / b.w;
   const glm::dvec3 d = q - p;
@@ -265,6 +266,89 @@ TEST_F(GustLayerGLTest, BadGustsAreDroppedAndLoggedOnce) {
   EXPECT_EQ(std::count_if(captured.entries.begin(), captured.entries.end(),
                           [](const auto& e) { return e.id == "surface.bad_gusts"; }),
             1);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+}  // namespace
+}  // namespace marea::test
+
+namespace marea::test {
+namespace {
+
+// The picture in docs/interaction.md ("Gusts"): the same sea without and
+// with gusts, side by side (build/tests/output/gust_ocean_pair.png), seen
+// from 40 m with the sun behind the eye, where the sea is the sky's
+// reflection. Measured: inside strong patches the sea is darker (the
+// rougher facets hide more of the sky at grazing views), elsewhere the same.
+TEST_F(GustLayerGLTest, PatchesReadDarkerAgainstTheSkysReflection) {
+  constexpr int w = 480, h = 270;
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer ocean(shaders, logger(), small_ocean_scene());
+  const SeaPreset sea = sea_preset(SeaPresetId::beaufort4);
+  const gl::OceanSimulation sim = preset_simulation(sea, shaders, logger());
+  const double t = 20.0;
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = 10;
+  s.sun_azimuth_deg = 180;
+  Camera cam;
+  cam.position = {0.0f, 40.0f, 0.0f};
+  cam.yaw_deg = 0.0f;  // north, the sun behind
+  cam.pitch_deg = -12.0f;
+  // F = 1.5 at a lone patch's peak: a strong gust, as in gusty light airs.
+  const GustField g = make_gusts({.wind_speed_mps = sea.ocean_desc(64, 4, 7).spectrum.wind_speed_mps,
+                                  .wind_direction_deg = 0,
+                                  .strength = 0.5,
+                                  .size_m = 40,
+                                  .coverage = 0.3,
+                                  .seed = 3});
+  gl::GustLayer layer;
+  ASSERT_TRUE(layer.upload(g, {.origin_m = {-1024, -1024}, .size_m = {2048, 2048}, .resolution = 512}, t).ok());
+  Rgba8Image pair{2 * w, h, std::vector<uint8_t>(static_cast<size_t>(2 * w) * h * 4, 255)};
+  Rgba8Image img[2];
+  for (int k = 0; k < 2; ++k) {
+    ocean.set_gusts(k ? layer.gusts() : gl::SurfaceGusts{});
+    img[k] = render_ocean_image(ocean, cam, s, sim, t, w, h, logger());
+    ASSERT_EQ(img[k].width, w);
+    for (int y = 0; y < h; ++y)
+      std::copy_n(&img[k].pixels[static_cast<size_t>(y) * w * 4], w * 4,
+                  &pair.pixels[(static_cast<size_t>(y) * 2 * w + static_cast<size_t>(k) * w) * 4]);
+  }
+  write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_ocean_pair.png", pair);
+  // Pixels by the gust under them (read_render_target's rows are top first).
+  const FrameView view = gl::OceanRenderer::frame_view(cam, static_cast<float>(w) / h);
+  double peak = 0;
+  std::vector<double> excess(static_cast<size_t>(w) * h, -1.0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      // Grazing views (beyond 150 m: over 75 deg from the normal), inside the rectangle.
+      if (auto p = ground_under(view, x, h - 1 - y, w, h); p && std::hypot(p->x, p->y) > 150 && std::hypot(p->x, p->y) < 1000) {
+        const double e = g.sample(p->x, p->y, t).mss_excess;
+        excess[static_cast<size_t>(y) * w + x] = e;
+        peak = std::max(peak, e);
+      }
+  double strong[2] = {0, 0}, calm[2] = {0, 0};
+  int n_strong = 0, n_calm = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double e = excess[static_cast<size_t>(y) * w + x];
+      if (e == 0.0) {
+        for (int k = 0; k < 2; ++k) calm[k] += luma(img[k], x, y);
+        ++n_calm;
+      }
+      if (e < 0.5 * peak) continue;
+      for (int k = 0; k < 2; ++k) strong[k] += luma(img[k], x, y);
+      ++n_strong;
+    }
+  ASSERT_GT(n_strong, 500);
+  const double ratio = strong[1] / strong[0];
+  std::printf("strong patches (%d pixels): mean luma %.1f with gusts, %.1f without (x%.3f)\n", n_strong,
+              strong[1] / n_strong, strong[0] / n_strong, ratio);
+  EXPECT_LT(ratio, 0.97) << "gust patches must read darker against the sky's reflection";
+  // Between the patches (no gust at the ground point; its neighbours may
+  // still reach it through the texture's filtering): the same, on average.
+  ASSERT_GT(n_calm, 500);
+  std::printf("between the patches (%d pixels): x%.4f\n", n_calm, calm[1] / calm[0]);
+  EXPECT_NEAR(calm[1] / calm[0], 1.0, 0.005);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -158,6 +158,8 @@ TEST(Gusts, MeanAndVarianceFollowCampbellsTheorem) {
     }
   }
   const double m = s1 / count, var = s2 / count - m * m;
+  std::printf("P: mean %.4f (Campbell %.4f), variance %.4f (Campbell %.4f), mean factor %.4f (%.4f)\n", m,
+              g.mean_patch(), var, g.patch_variance(), sf / count, g.mean_factor());
   EXPECT_NEAR(m, g.mean_patch(), 0.04 * g.mean_patch());
   EXPECT_NEAR(var, g.patch_variance(), 0.08 * g.patch_variance());
   EXPECT_NEAR(sf / count, g.mean_factor(), 0.005);
@@ -188,6 +190,7 @@ TEST(Gusts, SpatialAutocorrelationIsTheBlobsOwn) {
         }
     }
     const double r = lag * texel;
+    std::printf("autocorrelation at %.0f m: %.3f (blobs: %.3f)\n", r, num / den, std::exp(-r * r / (2 * r_blob * r_blob)));
     EXPECT_NEAR(num / den, std::exp(-r * r / (2 * r_blob * r_blob)), 0.05) << "lag " << r << " m";
   }
 }

@@ -15,6 +15,7 @@
 #include "marea/camera.hpp"
 #include "marea/equirect.hpp"
 #include "marea/foam.hpp"
+#include "marea/gusts.hpp"
 #include "marea/image.hpp"
 #include "marea/log.hpp"
 #include "marea/ocean.hpp"
@@ -81,6 +82,19 @@ TEST(HeaderExamples, ImageEquirectCameraAndFoamUsageCompileAndRun) {
     marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
   }
   EXPECT_EQ(fd.decay_s, 3.0);
+}
+
+TEST(HeaderExamples, GustsUsageCompilesAndRuns) {
+  // marea/gusts.hpp
+  marea::Logger log;
+  const double x = 10, z = -20, t = 3;
+  auto gusts = marea::GustField::create({.wind_speed_mps = 6, .wind_direction_deg = 90, .seed = 3}, log);
+  if (!gusts) FAIL() << gusts.error().message;
+  double f = gusts->factor(x, z, t);  // local wind = 6 * f m/s
+  std::vector<float> rgba;
+  if (!gusts->fill_texture({.origin_m = {-128, -128}, .size_m = {256, 256}, .resolution = 128}, t, rgba)) FAIL();
+  EXPECT_GE(f, 1.0);
+  EXPECT_EQ(rgba.size(), 4u * 128u * 128u);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@
 //
 // Usage (each frame, a rectangle that follows the camera):
 //   marea::gl::GustLayer gust_tex;                      // GL thread, context current
-//   gust_tex.upload(gusts, {.origin_m = {cx - 256, cz - 256}, .size_m = {512, 512}, .resolution = 128}, t);
+//   if (!gust_tex.upload(gusts, {.origin_m = {cx - 256, cz - 256}, .size_m = {512, 512}, .resolution = 128}, t))
+//     return;                                           // "gusts.bad_grid"
 //   ocean.set_gusts(gust_tex.gusts());
 //   lake.set_gusts(gust_tex.gusts());
 //

@@ -125,8 +125,10 @@ class GustField {
   GustSample sample(double x_m, double z_m, double t_s) const;
 
   // Fills `rgba` (resized to 4 n^2) with the channels documented above over
-  // `grid` at time t. "gusts.bad_grid": non-finite or empty rectangle,
-  // resolution out of range, non-finite time.
+  // `grid` at time t. Cost: one hash per cell (1.5 size_m square) the
+  // rectangle spans plus one exp per texel a live patch reaches.
+  // "gusts.bad_grid": non-finite or empty rectangle, resolution out of
+  // range, non-finite time, or a rectangle of more than 2^24 cells.
   Result<void> fill_texture(const GustGrid& grid, double t_s, std::vector<float>& rgba) const;
 
   const GustDesc& desc() const { return desc_; }

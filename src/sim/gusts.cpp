@@ -22,6 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 // continuous at the cut: no edge shows in the roughness).
 constexpr double kReach = 3.0;
 const double kE9 = std::exp(-9.0);
+// fill_texture's limit on the cells (1.5 patch diameters square) a rectangle spans.
+constexpr double kMaxCells = 16777216.0;
 
 // The blob's profile g(r^2 / R^2), 1 at the centre, 0 from 3 R on.
 double blob(double r2_over_R2) {
@@ -203,6 +205,14 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
     const auto cz0 = static_cast<int64_t>(std::floor(oz / cell_m_)) - 1;
     const auto cx1 = static_cast<int64_t>(std::floor((ox + grid.size_m[0]) / cell_m_)) + 1;
     const auto cz1 = static_cast<int64_t>(std::floor((oz + grid.size_m[1]) / cell_m_)) + 1;
+    // Every cell is hashed once: a rectangle of far more cells than texels
+    // (tiny patches over a huge area) would take minutes, so it is refused.
+    const double cells = static_cast<double>(cx1 - cx0 + 1) * static_cast<double>(cz1 - cz0 + 1);
+    if (cells > kMaxCells)
+      return detail::logged_error(log_, "gusts.bad_grid",
+                                  "GustGrid: " + std::to_string(grid.size_m[0]) + " x " + std::to_string(grid.size_m[1]) +
+                                      " m holds " + std::to_string(cells) + " cells of patches of " +
+                                      std::to_string(desc_.size_m) + " m (at most " + std::to_string(kMaxCells) + ")");
     const auto ct = static_cast<int64_t>(std::floor(t_s / life_s_));
     const uint64_t base = detail::stream_key(desc_.seed, 0x67757374ull);
     const double inv_r2 = 1.0 / (radius_m_ * radius_m_);

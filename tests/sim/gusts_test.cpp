@@ -265,6 +265,11 @@ TEST(Gusts, BadInputIsAClearError) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().id, "gusts.bad_grid");
   }
+  // Tiny patches over a continent: refused, not minutes of hashing.
+  const GustField tiny = make({.size_m = 0.1});
+  auto huge = tiny.fill_texture({.size_m = {1e5, 1e5}, .resolution = 16}, 0.0, rgba);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find("cells"), std::string::npos) << huge.error().message;
   auto r = g.fill_texture({}, nan, rgba);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("t_s"), std::string::npos);

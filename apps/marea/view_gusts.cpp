@@ -47,7 +47,8 @@ void ViewGusts::update(const Camera& camera, double time_s) {
   const double h = extent_m_ / n;
   const double x0 = std::floor((static_cast<double>(camera.position.x) - 0.5 * extent_m_) / h) * h;
   const double z0 = std::floor((static_cast<double>(camera.position.z) - 0.5 * extent_m_) / h) * h;
-  if (auto ok = layer_.upload(*field_, {.origin_m = {x0, z0}, .size_m = {extent_m_, extent_m_}, .resolution = n}, time_s);
+  if (auto ok =
+          layer_.upload(*field_, {.origin_m = {x0, z0}, .size_m = {extent_m_, extent_m_}, .resolution = n}, time_s);
       !ok)
     last_error_ = ok.error().message;
 }
@@ -77,7 +78,8 @@ void ViewGusts::panel(bool show_wind) {
                 field_->lifetime_s(), wind_mps_ * field_->desc().drift_ratio, wind_deg_);
     // Cox & Munk's roughness at a lone patch's peak against the background.
     ImGui::Text("short-wave mss at a peak: x%.2f",
-                cox_munk_mean_square_slope(wind_mps_ * (1.0 + static_cast<double>(strength_))) / cox_munk_mean_square_slope(wind_mps_));
+                cox_munk_mean_square_slope(wind_mps_ * (1.0 + static_cast<double>(strength_))) /
+                    cox_munk_mean_square_slope(wind_mps_));
   }
   if (!last_error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", last_error_.c_str());
 }

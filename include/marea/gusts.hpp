@@ -100,7 +100,7 @@ struct GustDesc {
 
 // A world rectangle sampled by an n x n texture (texel centres).
 struct GustGrid {
-  std::array<double, 2> origin_m = {0.0, 0.0};   // world (x, z) of the rectangle's corner
+  std::array<double, 2> origin_m = {0.0, 0.0};    // world (x, z) of the rectangle's corner
   std::array<double, 2> size_m = {256.0, 256.0};  // extent along +x and +z, > 0 m
   int resolution = 128;                           // n, [1, 4096]
 };
@@ -146,13 +146,13 @@ class GustField {
   double patch(double x_m, double z_m, double t_s) const;
 
   GustDesc desc_{};
-  Logger log_{};                 // create()'s, for fill_texture()'s errors
-  double radius_m_ = 20.0;       // R
-  double cell_m_ = 60.0;         // spatial cell side (3 R: a blob reaches only the 3x3 cells around it)
-  double life_s_ = 0.0;          // T
-  double per_cell_ = 0.0;        // mean blob births per cell per lifetime
+  Logger log_{};            // create()'s, for fill_texture()'s errors
+  double radius_m_ = 20.0;  // R
+  double cell_m_ = 60.0;    // spatial cell side (3 R: a blob reaches only the 3x3 cells around it)
+  double life_s_ = 0.0;     // T
+  double per_cell_ = 0.0;   // mean blob births per cell per lifetime
   double drift_x_ = 0.0, drift_z_ = 0.0;
-  bool active_ = false;          // strength > 0, coverage > 0 and U > 0
+  bool active_ = false;  // strength > 0, coverage > 0 and U > 0
 };
 
 }  // namespace marea

@@ -185,8 +185,9 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
                        std::isfinite(grid.size_m[0]) && std::isfinite(grid.size_m[1]) && grid.size_m[0] > 0 &&
                        grid.size_m[1] > 0;
   if (!rect_ok)
-    return detail::logged_error(log_, "gusts.bad_grid", "GustGrid: origin_m and size_m must be finite with size_m > 0, got size " +
-                                       std::to_string(grid.size_m[0]) + " x " + std::to_string(grid.size_m[1]) + " m");
+    return detail::logged_error(log_, "gusts.bad_grid",
+                                "GustGrid: origin_m and size_m must be finite with size_m > 0, got size " +
+                                    std::to_string(grid.size_m[0]) + " x " + std::to_string(grid.size_m[1]) + " m");
   if (grid.resolution < 1 || grid.resolution > 4096)
     return detail::logged_error(log_, "gusts.bad_grid",
                                 "GustGrid.resolution: must be in [1, 4096], got " + std::to_string(grid.resolution));
@@ -210,9 +211,10 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
     const double cells = static_cast<double>(cx1 - cx0 + 1) * static_cast<double>(cz1 - cz0 + 1);
     if (cells > kMaxCells)
       return detail::logged_error(log_, "gusts.bad_grid",
-                                  "GustGrid: " + std::to_string(grid.size_m[0]) + " x " + std::to_string(grid.size_m[1]) +
-                                      " m holds " + std::to_string(cells) + " cells of patches of " +
-                                      std::to_string(desc_.size_m) + " m (at most " + std::to_string(kMaxCells) + ")");
+                                  "GustGrid: " + std::to_string(grid.size_m[0]) + " x " +
+                                      std::to_string(grid.size_m[1]) + " m holds " + std::to_string(cells) +
+                                      " cells of patches of " + std::to_string(desc_.size_m) + " m (at most " +
+                                      std::to_string(kMaxCells) + ")");
     const auto ct = static_cast<int64_t>(std::floor(t_s / life_s_));
     const uint64_t base = detail::stream_key(desc_.seed, 0x67757374ull);
     const double inv_r2 = 1.0 / (radius_m_ * radius_m_);

@@ -101,9 +101,10 @@ GustMeasure measure(const FrameView& v, const GustField& g, double t, const std:
       }
     }
   m.strong_rel = strong_base > 0 ? strong_diff / strong_base : 0.0;
-  std::printf("gusts: peak excess %.4f; %d strong pixels change by %.1f %% on average; %d calm pixels, max |diff| %.3g; "
-              "%d others, max |diff| %.3g\n",
-              peak, m.strong_pixels, 100 * m.strong_rel, m.calm_pixels, m.calm_max, m.other_pixels, m.other_max);
+  std::printf(
+      "gusts: peak excess %.4f; %d strong pixels change by %.1f %% on average; %d calm pixels, max |diff| %.3g; "
+      "%d others, max |diff| %.3g\n",
+      peak, m.strong_pixels, 100 * m.strong_rel, m.calm_pixels, m.calm_max, m.other_pixels, m.other_max);
   return m;
 }
 
@@ -199,7 +200,8 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheOceanWhereTheyBlowAndNowhereElse) {
 
   // The rectangle starts at z = 0: the camera's near water has none, the
   // texture's texel (6 m) and the waves' displacement carry ~10 m.
-  const GustMeasure m = measure(view, g, t, before, with, [](glm::dvec2 p) { return p.y > 0 && p.y < 400 && std::abs(p.x) < 200; }, 10.0);
+  const GustMeasure m = measure(
+      view, g, t, before, with, [](glm::dvec2 p) { return p.y > 0 && p.y < 400 && std::abs(p.x) < 200; }, 10.0);
   EXPECT_GT(m.strong_pixels, 200);
   EXPECT_GT(m.calm_pixels, 200);
   EXPECT_GT(m.strong_rel, 0.03) << "inside the patches the sea must change";
@@ -231,8 +233,8 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhere
   };
   const std::vector<float> before = render();
   target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/gust_lake_without.png");
-  const GustField g =
-      make_gusts({.wind_speed_mps = 3, .wind_direction_deg = 37, .strength = 0.6, .size_m = 6, .coverage = 0.15, .seed = 2});
+  const GustField g = make_gusts(
+      {.wind_speed_mps = 3, .wind_direction_deg = 37, .strength = 0.6, .size_m = 6, .coverage = 0.15, .seed = 2});
   gl::GustLayer layer;
   ASSERT_TRUE(layer.upload(g, {.origin_m = {-80, -80}, .size_m = {160, 160}, .resolution = 128}, t).ok());
   lake.set_gusts(layer.gusts(0.0f));
@@ -241,7 +243,8 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhere
   save_diff_png("gust_lake_diff.png", before, with, 0.2);
   // The water: well inside the 75 m shore (the land, the jetty and the
   // rock are not the lake's surface).
-  const GustMeasure m = measure(view, g, t, before, with, [](glm::dvec2 p) { return std::hypot(p.x, p.y) < 60; }, 3.0);
+  const GustMeasure m = measure(
+      view, g, t, before, with, [](glm::dvec2 p) { return std::hypot(p.x, p.y) < 60; }, 3.0);
   EXPECT_GT(m.strong_pixels, 200);
   EXPECT_GT(m.calm_pixels, 200);
   EXPECT_GT(m.strong_rel, 0.03) << "inside the patches the ripples must change";
@@ -321,7 +324,8 @@ TEST_F(GustLayerGLTest, PatchesReadDarkerAgainstTheSkysReflection) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       // Grazing views (beyond 150 m: over 75 deg from the normal), inside the rectangle.
-      if (auto p = ground_under(view, x, h - 1 - y, w, h); p && std::hypot(p->x, p->y) > 150 && std::hypot(p->x, p->y) < 1000) {
+      if (auto p = ground_under(view, x, h - 1 - y, w, h);
+          p && std::hypot(p->x, p->y) > 150 && std::hypot(p->x, p->y) < 1000) {
         const double e = g.sample(p->x, p->y, t).mss_excess;
         excess[static_cast<size_t>(y) * w + x] = e;
         peak = std::max(peak, e);

@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "marea/azimuth.hpp"
@@ -121,8 +121,8 @@ TEST(Gusts, PatchesDriftWithTheWindAtTheDocumentedSpeed) {
   // between the snapshots, which blurs the correlation's peak: several
   // pairs are summed and the tolerance is wider.
   for (const Case c : {Case{8, 60, 1.0, 1e6, 1, 0.015}, Case{8, 60, 1.0, 0, 6, 0.04}, Case{6, 200, 0.7, 0, 6, 0.04}}) {
-    const GustField g =
-        make({.wind_speed_mps = c.u, .wind_direction_deg = c.dir, .drift_ratio = c.ratio, .lifetime_s = c.life, .seed = 5});
+    const GustField g = make(
+        {.wind_speed_mps = c.u, .wind_direction_deg = c.dir, .drift_ratio = c.ratio, .lifetime_s = c.life, .seed = 5});
     const int n = 256;
     const double texel = 4.0, dt = 5.0;
     const GustGrid grid{.origin_m = {-512, -512}, .size_m = {n * texel, n * texel}, .resolution = n};
@@ -190,7 +190,8 @@ TEST(Gusts, SpatialAutocorrelationIsTheBlobsOwn) {
         }
     }
     const double r = lag * texel;
-    std::printf("autocorrelation at %.0f m: %.3f (blobs: %.3f)\n", r, num / den, std::exp(-r * r / (2 * r_blob * r_blob)));
+    std::printf("autocorrelation at %.0f m: %.3f (blobs: %.3f)\n", r, num / den,
+                std::exp(-r * r / (2 * r_blob * r_blob)));
     EXPECT_NEAR(num / den, std::exp(-r * r / (2 * r_blob * r_blob)), 0.05) << "lag " << r << " m";
   }
 }
@@ -302,7 +303,8 @@ TEST(GustsScenario, TheRunnerExposesTheScenariosGustField) {
   // Toward +x (azimuth 90).
   EXPECT_NEAR(g->drift_velocity_mps()[0], 6.0, 1e-12);
   EXPECT_NEAR(g->drift_velocity_mps()[1], 0.0, 1e-12);
-  const GustField same = make({.wind_speed_mps = 6, .wind_direction_deg = 90, .strength = 0.4, .size_m = 30, .seed = 3});
+  const GustField same =
+      make({.wind_speed_mps = 6, .wind_direction_deg = 90, .strength = 0.4, .size_m = 30, .seed = 3});
   for (double x : {-50.0, 0.0, 35.0}) EXPECT_EQ(g->factor(x, 10.0, 4.0), same.factor(x, 10.0, 4.0));
   // The echo keeps the keys: parsing it again gives the same gusts.
   auto again = marea::parse_scenario(marea::scenario_json(*sc), "echo");
@@ -323,10 +325,10 @@ TEST(GustsScenario, BadGustKeysNameThePathAndTheReason) {
     const char* wind;
     const char* says;
   };
-  for (const Bad& b : {Bad{R"({"gust_strength": 5})", "wind.gust_strength"},
-                       Bad{R"({"gust_size_m": 0})", "wind.gust_size_m"},
-                       Bad{R"({"gust_seed": 1.5})", "wind.gust_seed: must be a whole number"},
-                       Bad{R"({"gust_seed": -1})", "wind.gust_seed"}}) {
+  for (const Bad& b :
+       {Bad{R"({"gust_strength": 5})", "wind.gust_strength"}, Bad{R"({"gust_size_m": 0})", "wind.gust_size_m"},
+        Bad{R"({"gust_seed": 1.5})", "wind.gust_seed: must be a whole number"},
+        Bad{R"({"gust_seed": -1})", "wind.gust_seed"}}) {
     const std::string text = std::string(R"({"wind": )") + b.wind + "}";
     auto sc = marea::parse_scenario(text, "bad.json");
     ASSERT_FALSE(sc.ok()) << text;

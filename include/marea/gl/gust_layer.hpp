@@ -57,11 +57,11 @@ namespace marea::gl {
 // plane: a GL_TEXTURE_2D with RGBA = (F, mss ratio, mss excess, P) as
 // marea/gusts.hpp's fill_texture writes them. An empty texture: no gusts.
 struct SurfaceGusts {
-  TextureRef texture;          // GL_TEXTURE_2D, or empty (none)
-  glm::vec2 origin_m{0.0f};    // world (x, z) of the rectangle's corner
-  glm::vec2 size_m{0.0f};      // extent along +x and +z, m (> 0)
-  float fade_m = 0.0f;         // the effect fades to none over this width inside each edge, m
-  float weight = 1.0f;         // multiplies the effect (0: none, 1: the physical one), >= 0
+  TextureRef texture;        // GL_TEXTURE_2D, or empty (none)
+  glm::vec2 origin_m{0.0f};  // world (x, z) of the rectangle's corner
+  glm::vec2 size_m{0.0f};    // extent along +x and +z, m (> 0)
+  float fade_m = 0.0f;       // the effect fades to none over this width inside each edge, m
+  float weight = 1.0f;       // multiplies the effect (0: none, 1: the physical one), >= 0
 };
 
 struct GustLayerDesc {

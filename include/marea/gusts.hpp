@@ -32,9 +32,10 @@
 //
 // Why these numbers (defaults):
 //   * drift: Taylor's (1938) frozen-turbulence hypothesis -- eddies are
-//     carried past a point at the mean wind speed at their height; gust
-//     patterns over water ("cat's paws", Dorman & Mollo-Christensen 1973)
-//     are seen to travel downwind at about the wind speed: drift_ratio 1.
+//     carried past a point at the mean wind speed at their height; the
+//     10 m wind stands for it: drift_ratio 1 (eddies reaching higher
+//     travel faster, so > 1 is plausible too). Gust patterns on water
+//     were observed and measured by Dorman & Mollo-Christensen (1973).
 //   * strength 0.3: a gust patch peaks at 1.3 x the background wind. Over
 //     the sea the 3-s gust factor against the 10-min mean is about 1.2-1.3
 //     (Harper, Kepert & Ginger 2010, WMO/TD-1555, "at-sea" exposure); over

@@ -227,10 +227,13 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
             if (a <= 0.0) return;
             // Texel centres (i + 0.5) h within reach of the centre.
             const double bx = b.x - ox, bz = b.z - oz;  // in the rectangle's frame, m
-            const int i0 = std::max(0, static_cast<int>(std::ceil((bx - reach) / hx - 0.5)));
-            const int i1 = std::min(n - 1, static_cast<int>(std::floor((bx + reach) / hx - 0.5)));
-            const int j0 = std::max(0, static_cast<int>(std::ceil((bz - reach) / hz - 0.5)));
-            const int j1 = std::min(n - 1, static_cast<int>(std::floor((bz + reach) / hz - 0.5)));
+            // (Clamped in double first: a blob far off a tiny rectangle is
+            // more texels away than an int holds.)
+            auto texel = [n](double v) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(n))); };
+            const int i0 = std::max(0, texel(std::ceil((bx - reach) / hx - 0.5)));
+            const int i1 = std::min(n - 1, texel(std::floor((bx + reach) / hx - 0.5)));
+            const int j0 = std::max(0, texel(std::ceil((bz - reach) / hz - 0.5)));
+            const int j1 = std::min(n - 1, texel(std::floor((bz + reach) / hz - 0.5)));
             for (int j = j0; j <= j1; ++j) {
               const double dz = (j + 0.5) * hz - bz;
               for (int i = i0; i <= i1; ++i) {

@@ -266,6 +266,10 @@ TEST(Gusts, BadInputIsAClearError) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().id, "gusts.bad_grid");
   }
+  // Huge patches over a millimetre: one texel, the blobs' bounds far outside it.
+  const GustField big = make({.size_m = 1e5, .coverage = 10, .seed = 8});
+  ASSERT_TRUE(big.fill_texture({.origin_m = {3, 4}, .size_m = {1e-3, 1e-3}, .resolution = 2}, 1.0, rgba).ok());
+  EXPECT_NEAR(rgba[0], big.factor(3.00025, 4.00025, 1.0), 1e-5);
   // Tiny patches over a continent: refused, not minutes of hashing.
   const GustField tiny = make({.size_m = 0.1});
   auto huge = tiny.fill_texture({.size_m = {1e5, 1e5}, .resolution = 16}, 0.0, rgba);

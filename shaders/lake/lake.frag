@@ -13,6 +13,7 @@
 #include "reflection/technique.glsl"
 #include "common/surface_layers.glsl"
 #include "common/scene_refraction.glsl"
+#include "common/gusts.glsl"
 #include "ripples.glsl"
 in vec3 v_world;
 in vec2 v_rest;
@@ -34,6 +35,7 @@ void main() {
   vec3 r = v_reflect;
   vec3 t = v_refract;
   float rough_var = 0.0;
+  float gust_var_calm = -1.0;  // the ripples' unresolved variance without the gust (< 0: no gust here)
   // Extra layers' slopes (dynamic waves), filtered by the pixel's footprint.
   vec2 rest_dx = dFdx(v_rest), rest_dy = dFdy(v_rest);
   vec2 layer_slope = u_layer_count > 0 ? layers_slope(v_rest, rest_dx, rest_dy) : vec2(0.0);
@@ -44,6 +46,14 @@ void main() {
       // Per-pixel footprint of the surface, m, for the ripples' filtering.
       float footprint = max(length(dFdx(v_world.xz)), length(dFdy(v_world.xz)));
       rn = ripple_normal(v_world.xz, footprint, rough_var);
+      if (u_gust_on != 0) {
+        // Wind gusts: the ripples' slope variance, drawn and unresolved,
+        // grows by Cox & Munk's mss(U F) / mss(U) (marea/gusts.hpp).
+        float m = max(gust_at(v_world.xz).g, 0.0);
+        rn = normalize(vec3(rn.x * sqrt(m), rn.y, rn.z * sqrt(m)));
+        gust_var_calm = rough_var;
+        rough_var *= m;
+      }
     }
     // Slopes add (both small-slope fields): n ~ (-sx, 1, -sz).
     if (layered) rn = normalize(vec3(rn.x / rn.y - layer_slope.x, 1.0, rn.z / rn.y - layer_slope.y));
@@ -97,6 +107,10 @@ void main() {
     glint = u_sun_irradiance * f_sun * (s + 8.0) / (8.0 * 3.14159265) * pow(ndh, s) * max(dot(n, u_sun_dir), 0.0);
   }
 
+  // Inside a gust its rougher facets hide more of the reflection at grazing
+  // views (common/gusts.glsl; 0.0006 is the glint's floor above): the patch darkens.
+  if (gust_var_calm >= 0.0 && rough_var > gust_var_calm)
+    l_reflect *= gust_masking_change(dot(-i, n), 0.0006 + gust_var_calm, 0.0006 + rough_var);
   vec3 l = mix(l_refract, l_reflect, fresnel) + glint;
 
   // Foam the layers bring (wake, splash): Lambertian whitewater (albedo

@@ -1,14 +1,16 @@
 // marea/scenario.hpp -- scenarios: a JSON file that says what happens to the
 // water (the scene, the sea, the dynamic-wave window, stones and moving
 // disturbances, when to take snapshots), a GL-free runner that plays it on a
-// marea::WaveField, and simulate(), which writes the snapshots to a
-// directory (what `marea simulate` runs).
+// marea::WaveField and a marea::SurfaceFlow, and simulate(), which writes the
+// snapshots to a directory (what `marea simulate` runs).
 //
 // What it does NOT do: no rendering (a renderer runs the scenario to its
 // time with run_scenario() and draws the field), no FFT ocean (the "sea" is
 // parsed, validated and echoed for the renderer; the snapshots hold the
-// dynamic waves only), no surface flow or gusts (the "wind" block is parsed
-// and echoed; "gusts": true warns "scenario.not_simulated").
+// dynamic waves only), no gusts ("gusts": true warns
+// "scenario.not_simulated"). The wind drives the surface flow's drift
+// current, which carries the waves (its window mean, WaveField::set_current);
+// the snapshots hold the waves only.
 //
 // The format (docs/interaction.md, "Scenarios", has every key, its default
 // and its range):
@@ -54,6 +56,7 @@
 #include "marea/log.hpp"
 #include "marea/result.hpp"
 #include "marea/spectrum.hpp"
+#include "marea/surface_flow.hpp"
 #include "marea/terrain.hpp"
 #include "marea/waves.hpp"
 
@@ -86,7 +89,7 @@ struct ScenarioWaves {
 };
 
 struct ScenarioWind {
-  double speed_mps = 0.0;      // U10, [0, 75] m/s (recorded; no flow layer yet)
+  double speed_mps = 0.0;      // U10, [0, 75] m/s: drives the surface flow's drift current (3 % of U10)
   double direction_deg = 0.0;  // compass azimuth it blows toward, finite
   bool gusts = false;          // not simulated yet: warns "scenario.not_simulated"
 };
@@ -138,10 +141,22 @@ std::vector<WaveObstacle> scenario_lake_obstacles();
 // depth = -terrain height, dry land masked, depth bands 0.5, 2, 6 m).
 WaveFieldDesc scenario_wave_field_desc(const Scenario& scenario, unsigned threads = 1);
 
-// Plays a scenario on a WaveField with its fixed step, from t = 0.
+// The SurfaceFlowDesc a scenario runs with: the wave window (same size and
+// centre) at half the waves' resolution, clamped to [16, 256]; the wind's
+// speed and azimuth drive the drift current. The flow ignores the lake's
+// shores (it is periodic in its window).
+SurfaceFlowDesc scenario_flow_desc(const Scenario& scenario, unsigned threads = 1);
+
+// Plays a scenario on a WaveField and a SurfaceFlow with their fixed steps,
+// from t = 0. The moving disturbances drag the flow and make wake foam, the
+// impulses make splash foam; every kScenarioCouplingS of field time (fixed
+// times, so the result does not depend on how advance_to is called) the
+// flow is brought to the field's time and its window mean becomes the
+// waves' current.
+inline constexpr double kScenarioCouplingS = 0.25;
 class ScenarioRunner {
  public:
-  // Builds the field and schedules every disturbance.
+  // Builds the field and the flow and schedules every disturbance.
   // @errors "waves.*", "fft.bad_size". @thread_safety any thread.
   static Result<ScenarioRunner> create(const Scenario& scenario, const Logger& log = {}, unsigned threads = 1);
   // Runs the internal steps up to the last one ending at or before t_s
@@ -152,13 +167,18 @@ class ScenarioRunner {
   Result<void> advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress = {});
   const WaveField& field() const { return field_; }
   WaveField& field() { return field_; }
+  // The surface flow, at the field's time (to within one flow step).
+  const SurfaceFlow& flow() const { return flow_; }
+  SurfaceFlow& flow() { return flow_; }
   const Scenario& scenario() const { return scenario_; }
 
  private:
-  ScenarioRunner(Scenario s, WaveField f, Logger log)
-      : scenario_(std::move(s)), field_(std::move(f)), log_(std::move(log)) {}
+  ScenarioRunner(Scenario s, WaveField f, SurfaceFlow flow, Logger log)
+      : scenario_(std::move(s)), field_(std::move(f)), flow_(std::move(flow)), log_(std::move(log)) {}
+  void flow_to_field_time();
   Scenario scenario_;
   WaveField field_;
+  SurfaceFlow flow_;
   Logger log_;
 };
 

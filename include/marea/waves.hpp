@@ -52,7 +52,7 @@
 //
 // Errors: every fallible call returns Result<> with a stable id
 // ("waves.bad_desc", "waves.bad_source", "waves.bad_time", "waves.bad_span",
-// "waves.bad_id", "fft.bad_size") and logs it; nothing throws or prints.
+// "waves.bad_id", "waves.bad_current", "fft.bad_size") and logs it; nothing throws or prints.
 // Warnings go to the Logger ("waves.behind" when advance() drops time).
 //
 // Thread safety: a WaveField is not safe to modify from two threads. After
@@ -61,6 +61,7 @@
 // bit-identical for any thread count.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -252,6 +253,25 @@ class WaveField {
   // Pressure heads (m) of bodies, held until replaced (an empty span
   // removes them); they force the waves like a disturbance does.
   Result<void> set_pressure_sources(std::span<const WavePointSource> sources);
+
+  // The moving disturbances now (their paths, start_s resolved to field
+  // time), in the order added: what a SurfaceFlow follows
+  // (SurfaceFlow::set_disturbances). @thread_safety const.
+  std::vector<WaveDisturbance> disturbances() const;
+
+  // A uniform current (u_x, u_z), m/s, that carries the waves from the next
+  // step on: every mode is shifted exactly in Fourier space by
+  // exp(-i k.U dt) per step (omega -> omega + k.U, the Doppler shift of
+  // linear waves on a uniform current; Phillips 1977, "The Dynamics of the
+  // Upper Ocean", sec. 3.6), and the pressure sources act in the water's
+  // frame at mid-step. The state's vertical velocity is then the rate
+  // following the current, D eta / Dt. Only the uniform part of a flow is
+  // taken (a SurfaceFlow's mean_velocity_mps()): refraction by a
+  // non-uniform current is not modelled (docs/interaction.md, "Surface
+  // flow"). @errors "waves.bad_current" (not finite or |U| > 100 m/s;
+  // nothing changes).
+  Result<void> set_current(double velocity_x_mps, double velocity_z_mps);
+  std::array<double, 2> current_mps() const;
 
   // Posts and rocks (replaces the previous list); blocked texels are those
   // whose centre is inside a cylinder or where depth_at_m <= 0.

@@ -92,18 +92,27 @@ WaveFieldDesc scenario_wave_field_desc(const Scenario& s, unsigned threads) {
   return d;
 }
 
+SurfaceFlowDesc scenario_flow_desc(const Scenario& s, unsigned threads) {
+  return SurfaceFlowDesc{.size_m = s.waves.window_m,
+                         .resolution = std::clamp(s.waves.resolution / 2, 16, 256),
+                         .center_x_m = s.waves.center_m[0],
+                         .center_z_m = s.waves.center_m[1],
+                         .wind_speed_mps = s.wind.speed_mps,
+                         .wind_direction_deg = s.wind.direction_deg,
+                         .threads = threads};
+}
+
 Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& log, unsigned threads) {
   auto field = WaveField::create(scenario_wave_field_desc(s, threads), log);
   if (!field) return field.error();
+  auto flow = SurfaceFlow::create(scenario_flow_desc(s, threads), log);
+  if (!flow) return flow.error();
   if (s.water.scene == ScenarioScene::lake) {
     const auto obstacles = scenario_lake_obstacles();
     if (auto ok = field->set_obstacles(obstacles); !ok) return ok.error();
   }
   if (s.wind.gusts)
     log.warning("scenario.not_simulated", s.source + ": wind.gusts: gusts are not simulated yet (ignored)");
-  if (s.wind.speed_mps > 0)
-    log.info("scenario.not_simulated",
-             s.source + ": wind.speed_mps: recorded; the dynamic waves have no wind or surface flow yet");
   // Every disturbance is scheduled now, in field time (steps * dt from 0).
   for (size_t i = 0; i < s.disturbances.size(); ++i) {
     const ScenarioDisturbance& d = s.disturbances[i];
@@ -114,6 +123,9 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
                                .radius_m = d.radius_m,
                                .strength_m = d.strength_m,
                                .time_s = d.t_s});
+      // The splash: foam over the stone's radius (a radius beyond the
+      // flow's window / 4 cannot be, the windows are the same).
+      if (ok) ok = flow->add_foam({.x_m = d.position_m[0], .z_m = d.position_m[1], .radius_m = d.radius_m, .time_s = d.t_s});
     } else {
       auto id = field->add_disturbance({.x_m = d.position_m[0],
                                         .z_m = d.position_m[1],
@@ -129,7 +141,18 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
       return detail::logged_error(log, "scenario.invalid",
                                   s.source + ": disturbances[" + std::to_string(i) + "]: " + ok.error().message);
   }
-  return ScenarioRunner(s, std::move(*field), log);
+  // The moving ones drag the flow along their paths.
+  if (auto ok = flow->set_disturbances(field->disturbances()); !ok)
+    return detail::logged_error(log, "scenario.invalid", s.source + ": disturbances: " + ok.error().message);
+  if (auto ok = field->set_current(flow->mean_velocity_mps()[0], flow->mean_velocity_mps()[1]); !ok) return ok.error();
+  return ScenarioRunner(s, std::move(*field), std::move(*flow), log);
+}
+
+// The flow's steps that end at or before the field's time (exact counts, so
+// the flow's state at a given field step never depends on the chunking).
+void ScenarioRunner::flow_to_field_time() {
+  const int64_t want = steps_until(field_.time_s(), flow_.desc().time_step_s);
+  while (flow_.steps() < want) flow_.step();
 }
 
 Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress) {
@@ -145,8 +168,17 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
   // Chunks of whole steps (advance() refreshes the output fields once per
   // call), at most the field's per-call limit, about 1 % of the run each.
   const int64_t chunk = std::clamp<int64_t>(total / 100, 1, field_.desc().max_steps_per_advance);
+  // Coupling times: every `couple` field steps the flow catches up and its
+  // mean becomes the waves' current; chunks end there.
+  const int64_t couple = std::max<int64_t>(1, std::llround(kScenarioCouplingS / dt));
   while (field_.steps() < target) {
-    const int64_t want = std::min(field_.steps() + chunk, target);
+    if (field_.steps() % couple == 0) {
+      flow_to_field_time();
+      const auto mean = flow_.mean_velocity_mps();
+      if (auto ok = field_.set_current(mean[0], mean[1]); !ok) return ok;
+    }
+    const int64_t next_couple = (field_.steps() / couple + 1) * couple;
+    const int64_t want = std::min({field_.steps() + chunk, target, next_couple});
     if (auto ok = field_.advance(static_cast<double>(want - field_.steps()) * dt); !ok) return ok;
     // advance() counts caller time in floating point; make the count exact.
     while (field_.steps() < want) field_.step();
@@ -154,6 +186,7 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
       return detail::logged_error(log_, "scenario.cancelled",
                                   "scenario run cancelled at " + fmt(field_.time_s()) + " s");
   }
+  flow_to_field_time();
   return {};
 }
 

@@ -365,6 +365,7 @@ void detail::WaveFieldState::run_step() {
   // 2. The spectrum of the pressure head of this step (disturbances at
   // mid-step and the bodies' pressure sources).
   const bool has_pressure = fill_pressure(t_mid);
+  if (has_pressure && current_on) shift_by_current(pressure_spec.data(), true);
   if (!spec_valid) {
     std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
     fft.forward(spec.data(), pool.get());
@@ -378,6 +379,11 @@ void detail::WaveFieldState::run_step() {
     const cf* press = has_pressure ? pressure_spec.data() : nullptr;
     parallel_for(pool.get(), static_cast<size_t>(n),
                  [&](size_t jb, size_t je) { rotate_rows(jb, je, co, spec.data(), press, out); });
+  }
+  // The current carries every band's waves (wave_field_current.cpp).
+  if (current_on) {
+    shift_by_current(state.data(), false);
+    for (auto& b : band_out) shift_by_current(b.data(), false);
   }
   // Without a spatial pass the rotated spectrum is the next state's.
   if (spatial_identity) std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));

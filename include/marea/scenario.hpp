@@ -142,9 +142,12 @@ std::vector<WaveObstacle> scenario_lake_obstacles();
 WaveFieldDesc scenario_wave_field_desc(const Scenario& scenario, unsigned threads = 1);
 
 // The SurfaceFlowDesc a scenario runs with: the wave window (same size and
-// centre) at half the waves' resolution, clamped to [16, 256]; the wind's
-// speed and azimuth drive the drift current. The flow ignores the lake's
-// shores (it is periodic in its window).
+// centre) at half the waves' resolution, clamped to [16, 128] (a 128^2 step
+// costs under 1 ms of one core, a 256^2 one about 3 ms: bench/); the wind's
+// speed and azimuth drive the drift current; foam decays as whitecaps in
+// fresh water on the lake (2.54 s) and salt water on the ocean (3.85 s,
+// Monahan 1971). The flow ignores the lake's shores (it is periodic in its
+// window).
 SurfaceFlowDesc scenario_flow_desc(const Scenario& scenario, unsigned threads = 1);
 
 // Plays a scenario on a WaveField and a SurfaceFlow with their fixed steps,

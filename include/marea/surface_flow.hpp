@@ -42,9 +42,11 @@
 // steps, so 30, 60 and 144 Hz callers run the same steps.
 //
 // Wind drift: the surface drift current is drift_fraction (default 0.03) of
-// U10 toward the wind's azimuth (the "3% rule", Wu 1975, "Wind-induced drift
-// currents", J. Fluid Mech. 68; Wu 1983, "Sea-surface drift currents induced
-// by wind and waves", J. Phys. Oceanogr. 13). The window's mean velocity
+// U10 toward the wind's azimuth (the "3% rule": AMS Glossary of Meteorology,
+// "wind drift", "surface current": 2.5-3.0 % at the surface; Wu 1975,
+// "Wind-induced drift currents", J. Fluid Mech. 68, measured the total
+// surface drift approaching 3.5 % of the wind at long fetch). The Ekman
+// deflection (about 10 degrees) is not modelled. The window's mean velocity
 // relaxes toward it with the time scale drift_relaxation_s (default: the
 // spin-up of a surface layer of 5 cm by the wind stress, below), and so does
 // the background current around the window; the flow starts at the drift
@@ -101,7 +103,7 @@ struct SurfaceFlowDesc {
   double viscosity_m2ps = 0.01;
   double wind_speed_mps = 0.0;      // U10, [0, 75] m/s
   double wind_direction_deg = 0.0;  // compass azimuth the wind blows toward, finite
-  double drift_fraction = 0.03;     // surface drift / U10, [0, 0.2] (Wu 1975, 1983: about 3 %)
+  double drift_fraction = 0.03;     // surface drift / U10, [0, 0.2] (about 3 %, see above)
   // Time scale of the mean flow's relaxation toward the drift current, s.
   // 0 = default: the spin-up of a surface layer of h = 0.05 m by the wind
   // stress, T = drift_fraction U10 rho_w h / (rho_a C_D U10^2) (about 105 s
@@ -115,8 +117,10 @@ struct SurfaceFlowDesc {
   int margin_texels = -1;            // -1 = default: max(2, n/16)
   double margin_rate_per_s = 4.0;    // (0, 1e4] 1/s
   // Foam: e-folding time of foam left alone, s; 0 = no decay. Default: the
-  // whitecap decay constant of Monahan & Lu 1990 (3.53 s).
-  double foam_decay_s = 3.53;
+  // whitecap decay constant in salt water, 3.85 s (Monahan 1971, J. Phys.
+  // Oceanogr. 1; 2.54 s in fresh water; single whitecaps range 0.5-8 s,
+  // Callaghan et al. 2012).
+  double foam_decay_s = 3.85;
   // Moving disturbances and bodies: how fast they drag the water under them
   // toward their velocity, 1/s, [0, 1e4], and the wake foam they make at
   // their centre, coverage per second, [0, 1e3], scaled by their speed

@@ -4,7 +4,8 @@
 //
 // What it does NOT do: no rendering (the renderer uploads fields() over
 // window()), no FFT ocean (the caller adds this field to Ocean queries and
-// fields), no surface flow or foam (the stable-fluids layer), no scenario
+// fields), no surface flow or foam (marea/surface_flow.hpp; its mean
+// velocity carries the waves through set_current), no scenario
 // files, no nonlinearity (linear waves: amplitudes small against the
 // wavelength). Whatever leaves the window is gone: the absorbing margin eats
 // it and nothing outside the window is ever simulated.

@@ -94,11 +94,13 @@ WaveFieldDesc scenario_wave_field_desc(const Scenario& s, unsigned threads) {
 
 SurfaceFlowDesc scenario_flow_desc(const Scenario& s, unsigned threads) {
   return SurfaceFlowDesc{.size_m = s.waves.window_m,
-                         .resolution = std::clamp(s.waves.resolution / 2, 16, 256),
+                         .resolution = std::clamp(s.waves.resolution / 2, 16, 128),
                          .center_x_m = s.waves.center_m[0],
                          .center_z_m = s.waves.center_m[1],
                          .wind_speed_mps = s.wind.speed_mps,
                          .wind_direction_deg = s.wind.direction_deg,
+                         // Whitecap decay: fresh water on the lake, salt on the ocean (Monahan 1971).
+                         .foam_decay_s = s.water.scene == ScenarioScene::lake ? 2.54 : 3.85,
                          .threads = threads};
 }
 

@@ -11,32 +11,6 @@ namespace marea {
 
 namespace {
 
-// Catmull-Rom weights at fraction t in [0, 1) for taps -1, 0, 1, 2.
-inline void catmull_rom(float t, float w[4]) {
-  const float t2 = t * t, t3 = t2 * t;
-  w[0] = 0.5f * (-t3 + 2 * t2 - t);
-  w[1] = 0.5f * (3 * t3 - 5 * t2 + 2);
-  w[2] = 0.5f * (-3 * t3 + 4 * t2 + t);
-  w[3] = 0.5f * (t3 - t2);
-}
-
-// Bilinear sample of two fields at texel coordinates (x, y), periodic.
-inline void bilinear2(const float* a, const float* b, int n, float x, float y, float& va, float& vb) {
-  const float fx = std::floor(x), fy = std::floor(y);
-  const int mask = n - 1;
-  const int i0 = static_cast<int>(fx) & mask, j0 = static_cast<int>(fy) & mask;
-  const int i1 = (i0 + 1) & mask, j1 = (j0 + 1) & mask;
-  const float tx = x - fx, ty = y - fy;
-  const size_t r0 = static_cast<size_t>(j0) * static_cast<size_t>(n), r1 = static_cast<size_t>(j1) * static_cast<size_t>(n);
-  const auto mix = [&](const float* f) {
-    const float top = f[r0 + static_cast<size_t>(i0)] * (1 - tx) + f[r0 + static_cast<size_t>(i1)] * tx;
-    const float bot = f[r1 + static_cast<size_t>(i0)] * (1 - tx) + f[r1 + static_cast<size_t>(i1)] * tx;
-    return top * (1 - ty) + bot * ty;
-  };
-  va = mix(a);
-  vb = mix(b);
-}
-
 // van Leer's limited slope from the upwind difference a and the local b:
 // phi(a / b) b with phi(theta) = (theta + |theta|) / (1 + |theta|).
 inline float van_leer(float a, float b) { return a * b > 0 ? 2 * a * b / (a + b) : 0.0f; }
@@ -53,47 +27,87 @@ inline float face_flux(float c, float qm1, float q0, float q1, float q2) {
 
 }  // namespace
 
+namespace {
+
+// One row of header step 2 (see advect_velocity) on the padded copies pu,
+// pw (stride P, the window's texel (i, j) at [(j + G) P + i + G], periodic
+// ghosts G texels wide), so no index wraps and no branch is needed: every
+// coordinate is positive and truncation is the floor. Scalar: GCC 12 does
+// not vectorise its gathers (surface_flow_bench: about 60 % of a step).
+void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const float* pw_in,
+                float* ur_in, float* wr_in) {
+  const float* __restrict pu = pu_in;
+  const float* __restrict pw = pw_in;
+  float* __restrict ur = ur_in;
+  float* __restrict wr = wr_in;
+  const float lim = static_cast<float>(G - 3);  // the farthest departure the ghosts hold
+  const float yj = static_cast<float>(j + G);
+  const float* __restrict cu = pu_in + (j + G) * P + G;
+  const float* __restrict cw = pw_in + (j + G) * P + G;
+  for (int i = 0; i < n; ++i) {
+    const float xi = static_cast<float>(i + G);
+    const float u_c = cu[i], w_c = cw[i];
+    // Midpoint of the backtrace, bilinear.
+    const float mx = xi - std::min(lim, std::max(-lim, 0.5f * c * u_c));
+    const float my = yj - std::min(lim, std::max(-lim, 0.5f * c * w_c));
+    const int bx = static_cast<int>(mx), by = static_cast<int>(my);
+    const float tx = mx - static_cast<float>(bx), ty = my - static_cast<float>(by);
+    const int q = by * P + bx;
+    const float um = (pu[q] * (1 - tx) + pu[q + 1] * tx) * (1 - ty) + (pu[q + P] * (1 - tx) + pu[q + P + 1] * tx) * ty;
+    const float wm = (pw[q] * (1 - tx) + pw[q + 1] * tx) * (1 - ty) + (pw[q + P] * (1 - tx) + pw[q + P + 1] * tx) * ty;
+    // Departure point, Catmull-Rom.
+    const float x = xi - std::min(lim, std::max(-lim, c * um));
+    const float y = yj - std::min(lim, std::max(-lim, c * wm));
+    const int ix = static_cast<int>(x), iy = static_cast<int>(y);
+    const float fx = x - static_cast<float>(ix), fy = y - static_cast<float>(iy);
+    const float fx2 = fx * fx, fx3 = fx2 * fx, fy2 = fy * fy, fy3 = fy2 * fy;
+    const float ax0 = 0.5f * (-fx3 + 2 * fx2 - fx), ax1 = 0.5f * (3 * fx3 - 5 * fx2 + 2);
+    const float ax2 = 0.5f * (-3 * fx3 + 4 * fx2 + fx), ax3 = 0.5f * (fx3 - fx2);
+    const float ay0 = 0.5f * (-fy3 + 2 * fy2 - fy), ay1 = 0.5f * (3 * fy3 - 5 * fy2 + 2);
+    const float ay2 = 0.5f * (-3 * fy3 + 4 * fy2 + fy), ay3 = 0.5f * (fy3 - fy2);
+    const int r0 = (iy - 1) * P + ix - 1, r1 = r0 + P, r2 = r1 + P, r3 = r2 + P;
+    ur[i] = ay0 * (ax0 * pu[r0] + ax1 * pu[r0 + 1] + ax2 * pu[r0 + 2] + ax3 * pu[r0 + 3]) +
+            ay1 * (ax0 * pu[r1] + ax1 * pu[r1 + 1] + ax2 * pu[r1 + 2] + ax3 * pu[r1 + 3]) +
+            ay2 * (ax0 * pu[r2] + ax1 * pu[r2 + 1] + ax2 * pu[r2 + 2] + ax3 * pu[r2 + 3]) +
+            ay3 * (ax0 * pu[r3] + ax1 * pu[r3 + 1] + ax2 * pu[r3 + 2] + ax3 * pu[r3 + 3]);
+    wr[i] = ay0 * (ax0 * pw[r0] + ax1 * pw[r0 + 1] + ax2 * pw[r0 + 2] + ax3 * pw[r0 + 3]) +
+            ay1 * (ax0 * pw[r1] + ax1 * pw[r1 + 1] + ax2 * pw[r1 + 2] + ax3 * pw[r1 + 3]) +
+            ay2 * (ax0 * pw[r2] + ax1 * pw[r2 + 1] + ax2 * pw[r2 + 2] + ax3 * pw[r2 + 3]) +
+            ay3 * (ax0 * pw[r3] + ax1 * pw[r3 + 1] + ax2 * pw[r3 + 2] + ax3 * pw[r3 + 3]);
+  }
+}
+
+}  // namespace
+
 // Header step 2: u(x) <- u0(x - dt u0(x - dt/2 u0(x))) (midpoint
 // backtrace, bilinear for the midpoint velocity, Catmull-Rom for the value
 // at the departure point). Unconditionally stable: each new value is an
 // interpolation of old ones (Stam 1999, sec. 3); the cubic overshoots by a
-// bounded amount near sharp gradients but diffuses far less.
+// bounded amount near sharp gradients but diffuses far less. The old field
+// is copied with periodic ghosts n/4 + 3 texels wide; a departure point
+// farther than n/4 texels is clamped there (a window could not hold such a
+// flow anyway).
 void detail::SurfaceFlowState::advect_velocity() {
-  u0 = fields.velocity_x;
-  w0 = fields.velocity_z;
-  const float c = static_cast<float>(desc.time_step_s / texel);  // texels per (m/s)
+  const int G = n / 4 + 3, P = n + 2 * G;
+  const size_t sP = static_cast<size_t>(P);
+  u0.resize(sP * sP);
+  w0.resize(sP * sP);
   const int mask = n - 1;
-  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
-    for (size_t j = jb; j < je; ++j) {
-      float* ur = fields.velocity_x.data() + j * static_cast<size_t>(n);
-      float* wr = fields.velocity_z.data() + j * static_cast<size_t>(n);
-      for (int i = 0; i < n; ++i) {
-        const size_t p = j * static_cast<size_t>(n) + static_cast<size_t>(i);
-        const float xi = static_cast<float>(i), yj = static_cast<float>(j);
-        float um, wm;
-        bilinear2(u0.data(), w0.data(), n, xi - 0.5f * c * u0[p], yj - 0.5f * c * w0[p], um, wm);
-        const float x = xi - c * um, y = yj - c * wm;
-        const float fx = std::floor(x), fy = std::floor(y);
-        float wx[4], wy[4];
-        catmull_rom(x - fx, wx);
-        catmull_rom(y - fy, wy);
-        const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-        float su = 0, sw = 0;
-        for (int b = 0; b < 4; ++b) {
-          const size_t row = static_cast<size_t>((iy - 1 + b) & mask) * static_cast<size_t>(n);
-          float ru = 0, rw = 0;
-          for (int a = 0; a < 4; ++a) {
-            const size_t q = row + static_cast<size_t>((ix - 1 + a) & mask);
-            ru += wx[a] * u0[q];
-            rw += wx[a] * w0[q];
-          }
-          su += wy[b] * ru;
-          sw += wy[b] * rw;
-        }
-        ur[i] = su;
-        wr[i] = sw;
+  parallel_for(pool.get(), sP, [&](size_t jb, size_t je) {
+    for (size_t jj = jb; jj < je; ++jj) {
+      const size_t src = static_cast<size_t>((static_cast<int>(jj) - G) & mask) * static_cast<size_t>(n);
+      for (int ii = 0; ii < P; ++ii) {
+        const size_t s = src + static_cast<size_t>((ii - G) & mask);
+        u0[jj * sP + static_cast<size_t>(ii)] = fields.velocity_x[s];
+        w0[jj * sP + static_cast<size_t>(ii)] = fields.velocity_z[s];
       }
     }
+  });
+  const float c = static_cast<float>(desc.time_step_s / texel);  // texels per (m/s)
+  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+    for (size_t j = jb; j < je; ++j)
+      advect_row(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(),
+                 fields.velocity_x.data() + j * static_cast<size_t>(n), fields.velocity_z.data() + j * static_cast<size_t>(n));
   });
 }
 

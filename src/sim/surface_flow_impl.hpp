@@ -6,7 +6,8 @@
 //
 // Buffers (n*n elements each, row-major [j * n + i]):
 //   u, w            velocity along x and z, m/s (also fields().velocity_*)
-//   u0, w0          the velocity before advection (the advected field)
+//   u0, w0          the velocity before advection, with periodic ghosts
+//                   (surface_flow_advect.cpp), (n + 2G)^2
 //   foam            coverage (fields().foam); foam_tmp the sweep's scratch
 //   spec, spec_out  FFT(u + i w) before and after the spectral update
 //   force_u/w       accelerations of this frame's add_force, m/s^2

@@ -135,6 +135,16 @@ Result<SurfaceFlow> SurfaceFlow::create(const SurfaceFlowDesc& desc_in, const Lo
   m.foam_rate.assign(nn, 0.0f);
   m.kx.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) m.kx[static_cast<size_t>(i)] = static_cast<float>(m.wavenumber(i));
+  // Per mode: the viscous factor of one step and 1 / k^2 (0 at k = 0).
+  m.visc.assign(nn, 1.0f);
+  m.inv_k2.assign(nn, 0.0f);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double k2 = m.wavenumber(i) * m.wavenumber(i) + m.wavenumber(j) * m.wavenumber(j);
+      const size_t p = static_cast<size_t>(j) * n + i;
+      m.visc[p] = static_cast<float>(std::exp(-d.viscosity_m2ps * k2 * d.time_step_s));
+      if (k2 > 0) m.inv_k2[p] = static_cast<float>(1.0 / k2);
+    }
   // The margin's rate: sin^2 ramp from 0 at its inner edge to the full rate
   // at the window's edge (smooth, as the wave field's sponge), stored as the
   // per-step factor exp(-sigma dt); 2D factors are products of two.
@@ -215,7 +225,6 @@ void detail::SurfaceFlowState::spectral_update(bool project_only) {
   for (size_t p = 0; p < nn; ++p) spec[p] = cf(uu[p], ww[p]);
   fft.forward(spec.data(), pool.get());
   const double dt = desc.time_step_s;
-  const float nu_dt = static_cast<float>(project_only ? 0.0 : desc.viscosity_m2ps * dt);
   parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
     for (size_t j = jb; j < je; ++j) {
       const size_t jm = (static_cast<size_t>(n) - j) % static_cast<size_t>(n);
@@ -236,13 +245,13 @@ void detail::SurfaceFlowState::spectral_update(bool project_only) {
         const float ur = 0.5f * (z.real() + zm.real()), ui = 0.5f * (z.imag() + zm.imag());
         const float wr = 0.5f * (z.imag() - zm.imag()), wi = -0.5f * (z.real() - zm.real());
         const float kxi = kx[static_cast<size_t>(i)];
-        const float k2 = kxi * kxi + kz * kz;
-        if (k2 == 0) {
+        const size_t p = j * static_cast<size_t>(n) + static_cast<size_t>(i);
+        if (i == 0 && j == 0) {
           orow[i] = z;  // the mean: handled below in double
           continue;
         }
-        const float d = std::exp(-nu_dt * k2);
-        const float dr = (kxi * ur + kz * wr) / k2, di = (kxi * ui + kz * wi) / k2;
+        const float d = project_only ? 1.0f : visc[p], ik2 = inv_k2[p];
+        const float dr = (kxi * ur + kz * wr) * ik2, di = (kxi * ui + kz * wi) * ik2;
         const float pur = d * (ur - kxi * dr), pui = d * (ui - kxi * di);
         const float pwr = d * (wr - kz * dr), pwi = d * (wi - kz * di);
         orow[i] = cf(pur - pwi, pui + pwr);  // U' + i W'

@@ -7,6 +7,13 @@
 
 #include "surface_flow_impl.hpp"
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define MAREA_FLOW_AVX2 1
+#else
+#define MAREA_FLOW_AVX2 0
+#endif
+
 namespace marea {
 
 namespace {
@@ -32,10 +39,12 @@ namespace {
 // One row of header step 2 (see advect_velocity) on the padded copies pu,
 // pw (stride P, the window's texel (i, j) at [(j + G) P + i + G], periodic
 // ghosts G texels wide), so no index wraps and no branch is needed: every
-// coordinate is positive and truncation is the floor. Scalar: GCC 12 does
-// not vectorise its gathers (surface_flow_bench: about 60 % of a step).
+// coordinate is positive and truncation is the floor. This is the portable
+// path; advect_row_avx2 below does the same IEEE operations in the same
+// order eight texels at a time (no FMA: ISO C++ mode does not contract), so
+// results do not depend on the CPU (tested).
 void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const float* pw_in,
-                float* ur_in, float* wr_in) {
+                float* ur_in, float* wr_in, int i_begin = 0) {
   const float* __restrict pu = pu_in;
   const float* __restrict pw = pw_in;
   float* __restrict ur = ur_in;
@@ -44,7 +53,7 @@ void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const f
   const float yj = static_cast<float>(j + G);
   const float* __restrict cu = pu_in + (j + G) * P + G;
   const float* __restrict cw = pw_in + (j + G) * P + G;
-  for (int i = 0; i < n; ++i) {
+  for (int i = i_begin; i < n; ++i) {
     const float xi = static_cast<float>(i + G);
     const float u_c = cu[i], w_c = cw[i];
     // Midpoint of the backtrace, bilinear.
@@ -77,7 +86,92 @@ void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const f
   }
 }
 
+
+#if MAREA_FLOW_AVX2
+// advect_row, eight texels per iteration with AVX2 gathers; every operation
+// mirrors the portable line it stands for.
+#define MAREA_AVX2 __attribute__((target("avx2"), always_inline)) inline
+MAREA_AVX2 __m256 clamp8(__m256 v, __m256 lim, __m256 nlim) { return _mm256_min_ps(lim, _mm256_max_ps(nlim, v)); }
+
+// Bilinear: (f[q](1 - tx) + f[q+1] tx)(1 - ty) + (f[q+P](1 - tx) + f[q+P+1] tx) ty.
+MAREA_AVX2 __m256 lerp8(const float* f, __m256i q, __m256i vP, __m256 tx, __m256 ty) {
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256i one_i = _mm256_set1_epi32(1);
+  const __m256 a = _mm256_i32gather_ps(f, q, 4), b = _mm256_i32gather_ps(f, _mm256_add_epi32(q, one_i), 4);
+  const __m256i qp = _mm256_add_epi32(q, vP);
+  const __m256 d0 = _mm256_i32gather_ps(f, qp, 4), d1 = _mm256_i32gather_ps(f, _mm256_add_epi32(qp, one_i), 4);
+  const __m256 omx = _mm256_sub_ps(one, tx);
+  const __m256 top = _mm256_add_ps(_mm256_mul_ps(a, omx), _mm256_mul_ps(b, tx));
+  const __m256 bot = _mm256_add_ps(_mm256_mul_ps(d0, omx), _mm256_mul_ps(d1, tx));
+  return _mm256_add_ps(_mm256_mul_ps(top, _mm256_sub_ps(one, ty)), _mm256_mul_ps(bot, ty));
+}
+
+// Catmull-Rom weights, as the portable ax0..ax3.
+MAREA_AVX2 void weights8(__m256 f, __m256 w[4]) {
+  const __m256 half = _mm256_set1_ps(0.5f), two = _mm256_set1_ps(2.0f), three = _mm256_set1_ps(3.0f);
+  const __m256 four = _mm256_set1_ps(4.0f), five = _mm256_set1_ps(5.0f), mthree = _mm256_set1_ps(-3.0f);
+  const __m256 f2 = _mm256_mul_ps(f, f), f3 = _mm256_mul_ps(f2, f);
+  w[0] = _mm256_mul_ps(half, _mm256_sub_ps(_mm256_add_ps(_mm256_xor_ps(f3, _mm256_set1_ps(-0.0f)), _mm256_mul_ps(two, f2)), f));
+  w[1] = _mm256_mul_ps(half, _mm256_add_ps(_mm256_sub_ps(_mm256_mul_ps(three, f3), _mm256_mul_ps(five, f2)), two));
+  w[2] = _mm256_mul_ps(half, _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(mthree, f3), _mm256_mul_ps(four, f2)), f));
+  w[3] = _mm256_mul_ps(half, _mm256_sub_ps(f3, f2));
+}
+
+MAREA_AVX2 __m256 row8(const float* f, __m256i r, const __m256 ax[4]) {
+  __m256 s = _mm256_mul_ps(ax[0], _mm256_i32gather_ps(f, r, 4));
+  s = _mm256_add_ps(s, _mm256_mul_ps(ax[1], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(1)), 4)));
+  s = _mm256_add_ps(s, _mm256_mul_ps(ax[2], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(2)), 4)));
+  return _mm256_add_ps(s, _mm256_mul_ps(ax[3], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(3)), 4)));
+}
+
+MAREA_AVX2 __m256 cubic8(const float* f, __m256i r0, __m256i vP, const __m256 ax[4], const __m256 ay[4]) {
+  const __m256i r1 = _mm256_add_epi32(r0, vP), r2 = _mm256_add_epi32(r1, vP), r3 = _mm256_add_epi32(r2, vP);
+  __m256 s = _mm256_mul_ps(ay[0], row8(f, r0, ax));
+  s = _mm256_add_ps(s, _mm256_mul_ps(ay[1], row8(f, r1, ax)));
+  s = _mm256_add_ps(s, _mm256_mul_ps(ay[2], row8(f, r2, ax)));
+  return _mm256_add_ps(s, _mm256_mul_ps(ay[3], row8(f, r3, ax)));
+}
+
+__attribute__((target("avx2"))) void advect_row_avx2(int n, int G, int P, int j, float c, const float* pu,
+                                                     const float* pw, float* ur, float* wr) {
+  const __m256 lim = _mm256_set1_ps(static_cast<float>(G - 3)), nlim = _mm256_set1_ps(-static_cast<float>(G - 3));
+  const __m256 yj = _mm256_set1_ps(static_cast<float>(j + G));
+  const __m256 half_c = _mm256_set1_ps(0.5f * c), cc = _mm256_set1_ps(c);
+  const __m256i vP = _mm256_set1_epi32(P), one_i = _mm256_set1_epi32(1);
+  const float* cu = pu + (j + G) * P + G;
+  const float* cw = pw + (j + G) * P + G;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 xi = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(i + G)));
+    const __m256 u_c = _mm256_loadu_ps(cu + i), w_c = _mm256_loadu_ps(cw + i);
+    const __m256 mx = _mm256_sub_ps(xi, clamp8(_mm256_mul_ps(half_c, u_c), lim, nlim));
+    const __m256 my = _mm256_sub_ps(yj, clamp8(_mm256_mul_ps(half_c, w_c), lim, nlim));
+    const __m256i bx = _mm256_cvttps_epi32(mx), by = _mm256_cvttps_epi32(my);
+    const __m256 tx = _mm256_sub_ps(mx, _mm256_cvtepi32_ps(bx)), ty = _mm256_sub_ps(my, _mm256_cvtepi32_ps(by));
+    const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(by, vP), bx);
+    const __m256 um = lerp8(pu, q, vP, tx, ty), wm = lerp8(pw, q, vP, tx, ty);
+    const __m256 x = _mm256_sub_ps(xi, clamp8(_mm256_mul_ps(cc, um), lim, nlim));
+    const __m256 y = _mm256_sub_ps(yj, clamp8(_mm256_mul_ps(cc, wm), lim, nlim));
+    const __m256i ix = _mm256_cvttps_epi32(x), iy = _mm256_cvttps_epi32(y);
+    __m256 ax[4], ay[4];
+    weights8(_mm256_sub_ps(x, _mm256_cvtepi32_ps(ix)), ax);
+    weights8(_mm256_sub_ps(y, _mm256_cvtepi32_ps(iy)), ay);
+    const __m256i r0 = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(iy, one_i), vP), _mm256_sub_epi32(ix, one_i));
+    _mm256_storeu_ps(ur + i, cubic8(pu, r0, vP, ax, ay));
+    _mm256_storeu_ps(wr + i, cubic8(pw, r0, vP, ax, ay));
+  }
+  if (i < n) advect_row(n, G, P, j, c, pu, pw, ur, wr, i);
+}
+#undef MAREA_AVX2
+#endif
+
 }  // namespace
+
+#if MAREA_FLOW_AVX2
+bool detail::flow_use_avx2 = __builtin_cpu_supports("avx2");
+#else
+bool detail::flow_use_avx2 = false;
+#endif
 
 // Header step 2: u(x) <- u0(x - dt u0(x - dt/2 u0(x))) (midpoint
 // backtrace, bilinear for the midpoint velocity, Catmull-Rom for the value
@@ -105,9 +199,17 @@ void detail::SurfaceFlowState::advect_velocity() {
   });
   const float c = static_cast<float>(desc.time_step_s / texel);  // texels per (m/s)
   parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
-    for (size_t j = jb; j < je; ++j)
-      advect_row(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(),
-                 fields.velocity_x.data() + j * static_cast<size_t>(n), fields.velocity_z.data() + j * static_cast<size_t>(n));
+    for (size_t j = jb; j < je; ++j) {
+      float* ur = fields.velocity_x.data() + j * static_cast<size_t>(n);
+      float* wr = fields.velocity_z.data() + j * static_cast<size_t>(n);
+#if MAREA_FLOW_AVX2
+      if (detail::flow_use_avx2) {
+        advect_row_avx2(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(), ur, wr);
+        continue;
+      }
+#endif
+      advect_row(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(), ur, wr);
+    }
   });
 }
 

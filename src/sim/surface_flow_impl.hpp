@@ -30,6 +30,12 @@ namespace marea {
 
 inline constexpr double kFlowPi = 3.14159265358979323846;
 
+namespace detail {
+// Whether the semi-Lagrangian kernel takes its AVX2 path (the CPU has it);
+// tests turn it off to check that both paths give the same bits.
+extern bool flow_use_avx2;
+}  // namespace detail
+
 struct detail::SurfaceFlowState {
   using cf = std::complex<float>;
 
@@ -60,6 +66,8 @@ struct detail::SurfaceFlowState {
   bool force_nonzero = false, inc_nonzero = false, foam_queue_nonzero = false, foam_rate_nonzero = false;
   std::vector<float> sponge;  // margin factor exp(-sigma dt) per step, by texel index (n)
   std::vector<float> kx;      // wavenumber of FFT index i, rad/m (n)
+  std::vector<float> visc;    // exp(-nu k^2 dt) per mode (n*n)
+  std::vector<float> inv_k2;  // 1 / k^2 per mode, m^2 (n*n; 0 at k = 0)
 
   std::vector<FlowBody> bodies;
   std::vector<WaveDisturbance> disturbances;

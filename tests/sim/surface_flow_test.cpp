@@ -20,6 +20,7 @@
 #include "marea/scenario.hpp"
 #include "marea/surface_flow.hpp"
 #include "marea/waves.hpp"
+#include "sim/surface_flow_impl.hpp"  // detail::flow_use_avx2
 
 namespace {
 
@@ -436,6 +437,14 @@ TEST(SurfaceFlowTime, BitIdenticalForAnyThreadCount) {
     }
   }
   EXPECT_GT(rms(a.fields().foam), 0.0);
+  // The AVX2 and portable paths of the advection give the same bits.
+  const bool had = marea::detail::flow_use_avx2;
+  marea::detail::flow_use_avx2 = false;
+  const SurfaceFlow portable = run(1);
+  marea::detail::flow_use_avx2 = had;
+  EXPECT_EQ(a.fields().velocity_x, portable.fields().velocity_x) << "avx2 " << had;
+  EXPECT_EQ(a.fields().velocity_z, portable.fields().velocity_z);
+  EXPECT_EQ(a.fields().foam, portable.fields().foam);
 }
 
 TEST(SurfaceFlowWindow, FollowingKeepsTheFlowWhereItIs) {

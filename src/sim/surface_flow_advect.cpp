@@ -7,7 +7,7 @@
 
 #include "surface_flow_impl.hpp"
 
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
 #include <immintrin.h>
 #define MAREA_FLOW_AVX2 1
 #else

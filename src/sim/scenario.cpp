@@ -173,6 +173,7 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
   // Coupling times: every `couple` field steps the flow catches up and its
   // mean becomes the waves' current; chunks end there.
   const int64_t couple = std::max<int64_t>(1, std::llround(kScenarioCouplingS / dt));
+  int64_t next_report = first + chunk;  // progress stays at about every 1 %
   while (field_.steps() < target) {
     if (field_.steps() % couple == 0) {
       flow_to_field_time();
@@ -184,6 +185,8 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
     if (auto ok = field_.advance(static_cast<double>(want - field_.steps()) * dt); !ok) return ok;
     // advance() counts caller time in floating point; make the count exact.
     while (field_.steps() < want) field_.step();
+    if (progress && field_.steps() < next_report && field_.steps() < target) continue;
+    next_report = field_.steps() + chunk;
     if (progress && !progress(field_.steps() - first, total))
       return detail::logged_error(log_, "scenario.cancelled",
                                   "scenario run cancelled at " + fmt(field_.time_s()) + " s");

@@ -67,6 +67,8 @@
 //   auto [ux, uz] = flow->mean_velocity_mps();
 //   field.set_current(ux, uz);                        // the waves drift with it
 //   const marea::FlowFields& f = flow->fields();      // velocity and foam, n*n
+//   std::vector<float> foam(field.window().resolution * field.window().resolution);
+//   flow->resample_foam(field.window(), foam);        // on the waves' texels
 //
 // Errors: every fallible call returns Result<> with a stable id
 // ("flow.bad_desc", "flow.bad_time", "flow.bad_source", "flow.bad_span",
@@ -257,6 +259,12 @@ class SurfaceFlow {
   FlowSample sample(double x_m, double z_m) const;
   // Total foam in the window: sum of coverage times texel area, m^2.
   double foam_area_m2() const;
+  // The foam resampled onto another window's texels (a WaveField's, for
+  // gl::WaveLayer::upload(field, foam)): bilinear, periodic inside this
+  // window, 0 outside it; `out` holds target.resolution^2 floats, layout of
+  // WaveFields. @errors "flow.bad_span" (wrong size or resolution <= 0).
+  // @thread_safety const.
+  Result<void> resample_foam(const WaveWindow& target, std::span<float> out) const;
 
  private:
   explicit SurfaceFlow(std::unique_ptr<detail::SurfaceFlowState> impl);

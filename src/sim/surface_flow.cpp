@@ -340,6 +340,19 @@ double SurfaceFlow::foam_area_m2() const {
   return s * impl_->texel * impl_->texel;
 }
 
+Result<void> SurfaceFlow::resample_foam(const WaveWindow& target, std::span<float> out) const {
+  const int tn = target.resolution;
+  if (tn <= 0 || out.size() != static_cast<size_t>(tn) * static_cast<size_t>(tn))
+    return logged_error(impl_->log, "flow.bad_span",
+                        "resample_foam: " + std::to_string(out.size()) + " values for a window of resolution " +
+                            std::to_string(tn));
+  for (int j = 0; j < tn; ++j)
+    for (int i = 0; i < tn; ++i)
+      out[static_cast<size_t>(j) * static_cast<size_t>(tn) + static_cast<size_t>(i)] = static_cast<float>(
+          sample(target.origin_x_m + i * target.texel_m, target.origin_z_m + j * target.texel_m).foam);
+  return {};
+}
+
 FlowSample SurfaceFlow::sample(double x_m, double z_m) const {
   const detail::SurfaceFlowState& m = *impl_;
   FlowSample s;

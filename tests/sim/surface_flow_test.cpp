@@ -220,6 +220,27 @@ TEST(SurfaceFlowFoam, DecaysWithItsTimeScaleAndSplashesSaturate) {
   EXPECT_NEAR(f.foam_area_m2() / m0, std::exp(-1.0), 0.005);
 }
 
+TEST(SurfaceFlowFoam, ResampledOntoTheWavesTexelsKeepsItsArea) {
+  SurfaceFlow f = make({.size_m = 32, .resolution = 32, .foam_decay_s = 0});
+  ASSERT_TRUE(f.add_foam({.x_m = 3, .z_m = -4, .radius_m = 2, .amount = 0.7}).ok());
+  f.step();
+  // The same window: the same values.
+  std::vector<float> same(32 * 32);
+  ASSERT_TRUE(f.resample_foam(f.window(), same).ok());
+  EXPECT_EQ(same, f.fields().foam);
+  // A wave field of 4x the resolution over the same square.
+  auto waves = marea::WaveField::create({.size_m = 32, .resolution = 128});
+  ASSERT_TRUE(waves.ok());
+  std::vector<float> fine(128 * 128);
+  ASSERT_TRUE(f.resample_foam(waves->window(), fine).ok());
+  double area = 0;
+  for (float v : fine) area += D(v) * 0.25 * 0.25;
+  std::printf("foam area on the flow's texels %.4f m^2, resampled onto 4x finer ones %.4f m^2\n", f.foam_area_m2(), area);
+  EXPECT_NEAR(area / f.foam_area_m2(), 1.0, 0.01);
+  std::vector<float> wrong(10);
+  EXPECT_EQ(f.resample_foam(waves->window(), wrong).error().id, "flow.bad_span");
+}
+
 // --- Waves carried by a current: Galilean invariance ----------------------------
 
 TEST(SurfaceFlowCurrent, MovingDisturbanceAndStillOneInACurrentMakeTheSameWaves) {
@@ -572,6 +593,8 @@ TEST(SurfaceFlowHeader, UsageCompilesAndRuns) {
   auto [ux, uz] = flow->mean_velocity_mps();
   ASSERT_TRUE(field.set_current(ux, uz).ok());
   const marea::FlowFields& f = flow->fields();
+  std::vector<float> foam(static_cast<size_t>(field.window().resolution * field.window().resolution));
+  ASSERT_TRUE(flow->resample_foam(field.window(), foam).ok());
   EXPECT_EQ(f.foam.size(), 128u * 128u);
   EXPECT_NEAR(ux, 0.24, 0.01);
 }

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <span>
 #include <tuple>
 #include <utility>
 
@@ -17,12 +18,14 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/gl/gust_layer.hpp"
 #include "marea/gl/wave_layer.hpp"
 #include "marea/output_file.hpp"
 #include "marea/scenario.hpp"
 #include "headless_session.hpp"
 #include "render_ocean.hpp"
 #include "render_options.hpp"
+#include "scenario_render.hpp"
 
 namespace marea::app {
 namespace {
@@ -64,6 +67,8 @@ struct RenderArgs {
 struct ScenarioFrame {
   const Scenario* scenario = nullptr;
   const WaveField* waves = nullptr;
+  std::span<const float> foam = {};  // the surface flow's wake and splash foam on the waves' texels
+  const GustField* gusts = nullptr;
 };
 
 // The default camera of a scenario render: above and south (+z) of the
@@ -119,6 +124,8 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
   o.verbose = a.verbose;
   if (const Scenario* sc = scenario.scenario) {
     o.waves = scenario.waves;
+    o.foam = scenario.foam;
+    o.gusts = scenario.gusts;
     o.scenario = sc->source;
     if (sc->water.sea == ScenarioSeaKind::still) o.sim_path = "flat";  // no FFT waves
     if (sc->water.sea == ScenarioSeaKind::preset) o.preset = sc->water.sea_preset;
@@ -164,16 +171,23 @@ int run_render_scenario(const RenderArgs& a, const CLI::App& cmd) {
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  Result<WaveField> waves = run_scenario(*sc, a.time_s, log, 0);  // the same field for any thread count
-  if (!waves) {
+  // The same state for any thread count: waves, surface flow, gusts.
+  Result<ScenarioRunner> runner = ScenarioRunner::create(*sc, log, 0);
+  if (runner) {
+    if (Result<void> ok = runner->advance_to(a.time_s); !ok) runner = ok.error();
+  }
+  if (!runner) {
     std::fprintf(stderr, "marea render: --scenario '%s' could not be simulated (see above)\n", a.scenario.c_str());
     return 2;
   }
+  const WaveField& waves = runner->field();
+  const int n = waves.window().resolution;
+  std::vector<float> foam(static_cast<size_t>(n) * static_cast<size_t>(n), 0.0f);
+  if (!runner->flow().resample_foam(waves.window(), foam)) foam.clear();
   std::printf("marea render: simulated scenario %s to t=%.4f s (%lld steps of %.5f s) in %.0f ms\n",
-              a.scenario.c_str(), waves->time_s(), static_cast<long long>(waves->steps()),
-              waves->desc().time_step_s,
+              a.scenario.c_str(), waves.time_s(), static_cast<long long>(waves.steps()), waves.desc().time_step_s,
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &*waves});
+  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &waves, .foam = foam, .gusts = runner->gusts()});
 }
 
 int run_render(const RenderArgs& a, const CLI::App& cmd) {
@@ -255,10 +269,14 @@ int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFra
       a.reflection == "static" ? gl::ReflectionMode::static_environment : gl::ReflectionMode::dynamic_cubemap;
   s.ripple_strength = a.ripple;
 
-  gl::WaveLayer waves;  // the scenario's dynamic waves on the lake
+  gl::WaveLayer waves({.log = log});  // the scenario's dynamic waves and their foam on the lake
+  gl::GustLayer gusts;
   if (scenario.waves != nullptr) {
-    waves.upload(*scenario.waves);
+    waves.upload(*scenario.waves, scenario.foam);
     renderer.set_surface_layers({waves.layer()});
+    if (scenario.gusts != nullptr &&
+        gusts.upload(*scenario.gusts, scenario_gust_grid(scenario.waves->window()), a.time_s))
+      renderer.set_gusts(gusts.gusts());
   }
 
   session->bind_target();

@@ -11,7 +11,9 @@
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/gust_layer.hpp"
 #include "marea/gl/wave_layer.hpp"
+#include "scenario_render.hpp"
 #include "marea/ocean_presets.hpp"
 
 namespace marea::app {
@@ -91,11 +93,16 @@ int render_ocean(const OceanRenderArgs& a) {
   gl::OceanRenderer renderer(shaders, log, scene);
 
   // The scenario's dynamic waves, a layer over their window on the sea.
-  gl::WaveLayer waves;
+  gl::WaveLayer waves({.log = log});
   std::vector<gl::SurfaceLayer> layers;
   if (a.waves != nullptr) {
-    waves.upload(*a.waves);
+    waves.upload(*a.waves, a.foam);
     layers.push_back(waves.layer());
+  }
+  gl::GustLayer gusts;
+  if (a.gusts != nullptr && a.waves != nullptr) {
+    const WaveWindow w = a.waves->window();
+    if (gusts.upload(*a.gusts, scenario_gust_grid(w), a.time_s)) renderer.set_gusts(gusts.gusts());
   }
   const gl::LayeredSurface surface(sim, layers);
 

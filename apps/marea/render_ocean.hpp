@@ -9,7 +9,10 @@
 
 #include "marea/output_file.hpp"
 #include "marea/spectrum.hpp"
+#include "marea/gusts.hpp"
 #include "marea/waves.hpp"
+
+#include <span>
 
 #include <optional>
 #include <string>
@@ -45,6 +48,8 @@ struct OceanRenderArgs {
   // scenario's own spectrum instead of the preset's (foam as the preset's),
   // and the scenario's name for the summary line.
   const WaveField* waves = nullptr;
+  std::span<const float> foam = {};    // the flow's foam on the waves' texels (WaveLayer::upload)
+  const GustField* gusts = nullptr;    // the scenario's gusts, drawn over the waves' window and around
   std::optional<SpectrumDesc> spectrum = {};
   std::string scenario = {};
 };

@@ -56,6 +56,7 @@
 #include <string>
 #include <vector>
 
+#include "marea/bodies.hpp"
 #include "marea/gusts.hpp"
 #include "marea/log.hpp"
 #include "marea/result.hpp"
@@ -113,6 +114,25 @@ struct ScenarioDisturbance {
   double strength_m = 0.1;                                      // |.| <= 100, != 0; default 0.1 impulse, 0.05 moving
 };
 
+// A floating body ("bodies": [...], docs/bodies.md). Positions are the
+// centre of mass, world metres; rotation_deg about the world x, then y,
+// then z axes.
+struct ScenarioBody {
+  std::string name = {};                      // "name": required, unique
+  BodyShape shape = BodyShape::box;           // "shape": box | sphere | cylinder | capsule | boat | mesh
+  std::array<double, 3> size_m = {1, 1, 1};   // box: full extents
+  double radius_m = 0.5;                      // sphere, cylinder, capsule
+  double height_m = 1.0;                      // cylinder, capsule (straight part)
+  double length_m = 6.0;                      // boat
+  std::string mesh = {};                      // "mesh": an OBJ file, relative to the scenario's directory
+  double density_kgm3 = 0;                    // one of density_kgm3 / mass_kg
+  double mass_kg = 0;
+  std::array<double, 3> position_m = {0, 0, 0};   // required
+  std::array<double, 3> rotation_deg = {0, 0, 0};
+  std::array<double, 3> velocity_mps = {0, 0, 0};
+  BodyMotion motion = BodyMotion::free;       // "motion": "free" | "prescribed"
+};
+
 struct ScenarioOutput {
   std::vector<double> snapshots_s = {};  // strictly increasing, each in [0, 1e7] s
   double sample_hz = 60.0;               // caller rate of a viewer/renderer, (0, 1e4]; does not change the result
@@ -124,6 +144,7 @@ struct Scenario {
   ScenarioWaves waves = {};
   ScenarioWind wind = {};
   std::vector<ScenarioDisturbance> disturbances = {};
+  std::vector<ScenarioBody> bodies = {};
   ScenarioOutput output = {};
 };
 
@@ -185,6 +206,10 @@ class ScenarioRunner {
   // scenario's wind speed and direction; nullptr otherwise. The field is a
   // function of (x, z, t): sample it at field().time_s().
   const GustField* gusts() const { return gusts_ ? &*gusts_ : nullptr; }
+  // The scenario's floating bodies (docs/bodies.md), stepped with the waves
+  // (two internal steps per wave step, against still water plus the
+  // dynamic waves); nullptr when the scenario has none.
+  const BodyWorld* bodies() const { return bodies_ ? &*bodies_ : nullptr; }
 
  private:
   ScenarioRunner(Scenario s, WaveField f, SurfaceFlow flow, Logger log)
@@ -195,6 +220,7 @@ class ScenarioRunner {
   SurfaceFlow flow_;
   Logger log_;
   std::optional<GustField> gusts_ = {};
+  std::optional<BodyWorld> bodies_ = {};
 };
 
 // The WaveField of `scenario` at t_s (run from 0 with the fixed step): what

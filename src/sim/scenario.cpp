@@ -13,6 +13,7 @@
 #include "logged_error.hpp"
 #include "marea/scenario.hpp"
 #include "marea/version.hpp"
+#include "scenario_bodies.hpp"
 
 namespace marea {
 
@@ -32,7 +33,7 @@ int64_t steps_until(double t_s, double dt_s) { return static_cast<int64_t>(std::
 
 bool is_simulate_file_name(const std::string& name) {
   static const std::regex re(R"(^waves\.[0-9]{4,}\.npy$)");
-  return name == "simulate.json" || std::regex_match(name, re);
+  return name == "simulate.json" || name == "bodies.csv" || std::regex_match(name, re);
 }
 
 std::string snapshot_name(size_t index) {
@@ -162,6 +163,9 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
   if (auto ok = field->set_current(flow->mean_velocity_mps()[0], flow->mean_velocity_mps()[1]); !ok) return ok.error();
   ScenarioRunner runner(s, std::move(*field), std::move(*flow), log);
   runner.gusts_ = std::move(gusts);
+  auto bodies = detail::scenario_body_world(s, log);
+  if (!bodies) return bodies.error();
+  runner.bodies_ = std::move(*bodies);
   return runner;
 }
 
@@ -196,10 +200,15 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
       if (auto ok = field_.set_current(mean[0], mean[1]); !ok) return ok;
     }
     const int64_t next_couple = (field_.steps() / couple + 1) * couple;
-    const int64_t want = std::min({field_.steps() + chunk, target, next_couple});
+    // With bodies, one step at a time: they float on the waves of each step.
+    const int64_t want = std::min({field_.steps() + (bodies_ ? 1 : chunk), target, next_couple});
     if (auto ok = field_.advance(static_cast<double>(want - field_.steps()) * dt); !ok) return ok;
     // advance() counts caller time in floating point; make the count exact.
     while (field_.steps() < want) field_.step();
+    if (bodies_) {
+      const WaterSurface water({.waves = &field_, .log = log_});
+      if (auto ok = bodies_->advance(dt, water); !ok) return ok;
+    }
     if (progress && field_.steps() < next_report && field_.steps() < target) continue;
     next_report = field_.steps() + chunk;
     if (progress && !progress(field_.steps() - first, total))
@@ -263,7 +272,27 @@ Result<SimulateSummary> simulate(const SimulateDesc& desc, const Logger& log) {
   const int64_t total = steps_until(desc.duration_s, dt);
   std::vector<BakeFile> files;
   ordered_json snapshots = ordered_json::array();
+  // bodies.csv: every body at t = k / sample_hz up to the duration, taken
+  // between the snapshots in time order.
+  std::string csv;
+  int64_t next_sample = 0;
+  const double hz = sc.output.sample_hz;
+  auto sample_until = [&](double t_end) -> Result<void> {
+    if (run->bodies() == nullptr) return {};
+    for (; static_cast<double>(next_sample) / hz <= t_end + 1e-9; ++next_sample) {
+      const double ts = static_cast<double>(next_sample) / hz;
+      const int64_t before = run->field().steps();
+      auto ok = run->advance_to(ts, [&](int64_t done, int64_t) {
+        return desc.progress ? desc.progress(before + done, total) : true;
+      });
+      if (!ok) return ok;
+      detail::append_bodies_csv(*run->bodies(), run->field().time_s(), csv);
+    }
+    return {};
+  };
+  if (run->bodies() != nullptr) csv = detail::kBodiesCsvHeader;
   for (size_t i = 0; i < times.size(); ++i) {
+    if (auto ok = sample_until(times[i]); !ok) return ok.error();
     const int64_t before = run->field().steps();
     auto ok = run->advance_to(
         times[i], [&](int64_t done, int64_t) { return desc.progress ? desc.progress(before + done, total) : true; });
@@ -294,8 +323,14 @@ Result<SimulateSummary> simulate(const SimulateDesc& desc, const Logger& log) {
                          {"resolution", snap.resolution}});
     summary.snapshots.push_back(snap);
   }
-  // The rest of the duration (nothing more is written, but the run is the
-  // run asked for, and its progress reaches the end).
+  // The rest of the duration (the bodies' samples, and the run is the run
+  // asked for: its progress reaches the end).
+  if (auto ok = sample_until(desc.duration_s); !ok) return ok.error();
+  if (run->bodies() != nullptr) {
+    auto file = staging->write("bodies.csv", std::vector<uint8_t>(csv.begin(), csv.end()));
+    if (!file) return file.error();
+    files.push_back(*file);
+  }
   if (auto ok = run->advance_to(desc.duration_s,
                                 [&, before = run->field().steps()](int64_t done, int64_t) {
                                   return desc.progress ? desc.progress(before + done, total) : true;

@@ -328,6 +328,78 @@ void parse_disturbances(const json& j, Scenario& s) {
   }
 }
 
+// [x, y, z], three finite numbers within +-limit.
+std::array<double, 3> triple(const json& j, const std::string& path, double limit) {
+  if (!j.is_array() || j.size() != 3) fail(path, "must be an array of three numbers [x, y, z], got " + show(j));
+  std::array<double, 3> p{};
+  for (size_t i = 0; i < 3; ++i) {
+    const std::string pi = path + "[" + std::to_string(i) + "]";
+    p[i] = number(j[i], pi);
+    within(p[i], -limit, limit, pi);
+  }
+  return p;
+}
+
+void parse_bodies(const json& j, Scenario& s) {
+  if (!j.is_array()) fail("bodies", "must be an array, got " + show(j));
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string path = "bodies[" + std::to_string(i) + "]";
+    const json& e = j[i];
+    expect_object(e, path,
+                  {"name", "shape", "size_m", "radius_m", "height_m", "length_m", "mesh", "density_kgm3", "mass_kg",
+                   "position_m", "rotation_deg", "velocity_mps", "motion"});
+    ScenarioBody b;
+    const json* name = member(e, "name");
+    if (!name) fail(child(path, "name"), "missing (a name for bodies.csv)");
+    b.name = string_of(*name, child(path, "name"));
+    if (b.name.empty() || b.name.find_first_of(",\"\n\r") != std::string::npos)
+      fail(child(path, "name"), "must be non-empty without commas, quotes or line breaks, got " + show(*name));
+    for (const ScenarioBody& other : s.bodies)
+      if (other.name == b.name) fail(child(path, "name"), "\"" + b.name + "\" is already the name of another body");
+    const json* shape = member(e, "shape");
+    if (!shape) fail(child(path, "shape"), "missing (box, sphere, cylinder, capsule, boat or mesh)");
+    const std::string sh = string_of(*shape, child(path, "shape"));
+    if (sh == "box") b.shape = BodyShape::box;
+    else if (sh == "sphere") b.shape = BodyShape::sphere;
+    else if (sh == "cylinder") b.shape = BodyShape::cylinder;
+    else if (sh == "capsule") b.shape = BodyShape::capsule;
+    else if (sh == "boat") b.shape = BodyShape::boat;
+    else if (sh == "mesh") b.shape = BodyShape::mesh;
+    else fail(child(path, "shape"), "must be box, sphere, cylinder, capsule, boat or mesh, got " + show(*shape));
+    if (const json* v = member(e, "size_m")) {
+      b.size_m = triple(*v, child(path, "size_m"), 1e4);
+      for (size_t c = 0; c < 3; ++c) above(b.size_m[c], 0, child(path, "size_m") + "[" + std::to_string(c) + "]");
+    }
+    b.radius_m = number_or(e, path, "radius_m", b.radius_m);
+    within(b.radius_m, 1e-3, 1e4, child(path, "radius_m"));
+    b.height_m = number_or(e, path, "height_m", b.height_m);
+    within(b.height_m, 0, 1e4, child(path, "height_m"));
+    b.length_m = number_or(e, path, "length_m", b.length_m);
+    within(b.length_m, 0.1, 500, child(path, "length_m"));
+    if (const json* m = member(e, "mesh")) b.mesh = string_of(*m, child(path, "mesh"));
+    if (b.shape == BodyShape::mesh && b.mesh.empty()) fail(child(path, "mesh"), "missing (an OBJ file) for shape mesh");
+    b.density_kgm3 = number_or(e, path, "density_kgm3", 0.0);
+    b.mass_kg = number_or(e, path, "mass_kg", 0.0);
+    if (member(e, "density_kgm3") && member(e, "mass_kg"))
+      fail(child(path, "mass_kg"), "give density_kgm3 or mass_kg, not both");
+    if (member(e, "density_kgm3")) within(b.density_kgm3, 1, 1e5, child(path, "density_kgm3"));
+    else if (member(e, "mass_kg")) within(b.mass_kg, 1e-3, 1e9, child(path, "mass_kg"));
+    else fail(child(path, "density_kgm3"), "missing (give density_kgm3 or mass_kg)");
+    const json* pos = member(e, "position_m");
+    if (!pos) fail(child(path, "position_m"), "missing (world [x, y, z] of the centre of mass, m)");
+    b.position_m = triple(*pos, child(path, "position_m"), kMaxPosition_m);
+    if (const json* v = member(e, "rotation_deg")) b.rotation_deg = triple(*v, child(path, "rotation_deg"), 1e4);
+    if (const json* v = member(e, "velocity_mps")) b.velocity_mps = triple(*v, child(path, "velocity_mps"), 1000);
+    if (const json* m = member(e, "motion")) {
+      const std::string mo = string_of(*m, child(path, "motion"));
+      if (mo == "free") b.motion = BodyMotion::free;
+      else if (mo == "prescribed") b.motion = BodyMotion::prescribed;
+      else fail(child(path, "motion"), "must be \"free\" or \"prescribed\", got " + show(*m));
+    }
+    s.bodies.push_back(b);
+  }
+}
+
 void parse_output(const json& j, Scenario& s) {
   const std::string path = "output";
   expect_object(j, path, {"snapshots_s", "sample_hz"});
@@ -362,7 +434,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& sour
   Scenario s;
   s.source = source;
   try {
-    expect_object(j, "", {"water", "waves", "wind", "disturbances", "output"});
+    expect_object(j, "", {"water", "waves", "wind", "disturbances", "bodies", "output"});
     // Order matters: the scene decides what water allows, the window
     // bounds the disturbances' radii.
     if (const json* w = member(j, "water"))
@@ -372,6 +444,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& sour
     if (const json* w = member(j, "waves")) parse_waves(*w, s);
     if (const json* w = member(j, "wind")) parse_wind(*w, s);
     if (const json* d = member(j, "disturbances")) parse_disturbances(*d, s);
+    if (const json* b = member(j, "bodies")) parse_bodies(*b, s);
     if (const json* o = member(j, "output")) parse_output(*o, s);
   } catch (const Invalid& e) {
     return detail::logged_error(log, "scenario.invalid", source + ": " + e.path + ": " + e.reason);
@@ -437,6 +510,28 @@ std::string scenario_json(const Scenario& s) {
     e["strength_m"] = d.strength_m;
     disturbances.push_back(e);
   }
+  ordered_json bodies = ordered_json::array();
+  for (const ScenarioBody& b : s.bodies) {
+    ordered_json e{{"name", b.name}, {"shape", to_string(b.shape)}};
+    switch (b.shape) {
+      case BodyShape::box: e["size_m"] = b.size_m; break;
+      case BodyShape::sphere: e["radius_m"] = b.radius_m; break;
+      case BodyShape::cylinder:
+      case BodyShape::capsule:
+        e["radius_m"] = b.radius_m;
+        e["height_m"] = b.height_m;
+        break;
+      case BodyShape::boat: e["length_m"] = b.length_m; break;
+      case BodyShape::mesh: e["mesh"] = b.mesh; break;
+    }
+    if (b.mass_kg > 0) e["mass_kg"] = b.mass_kg;
+    else e["density_kgm3"] = b.density_kgm3;
+    e["position_m"] = b.position_m;
+    e["rotation_deg"] = b.rotation_deg;
+    e["velocity_mps"] = b.velocity_mps;
+    e["motion"] = b.motion == BodyMotion::prescribed ? "prescribed" : "free";
+    bodies.push_back(e);
+  }
   const ordered_json j{
       {"water", water},
       {"waves",
@@ -452,6 +547,7 @@ std::string scenario_json(const Scenario& s) {
         {"gust_size_m", s.wind.gust_size_m},
         {"gust_seed", s.wind.gust_seed}}},
       {"disturbances", disturbances},
+      {"bodies", bodies},
       {"output", {{"snapshots_s", s.output.snapshots_s}, {"sample_hz", s.output.sample_hz}}}};
   return j.dump(2);
 }

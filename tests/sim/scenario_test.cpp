@@ -121,7 +121,7 @@ TEST(ScenarioParse, EveryErrorNamesThePathAndTheReason) {
       {"{", "not JSON: parse error at line 1, column 2...", "scenario.bad_json"},
       {"", "not JSON: ...", "scenario.bad_json"},
       {"[1, 2]", "(top level): must be an object, got [1,2]"},
-      {R"({"colour": 1})", "colour: unknown key (expected one of water, waves, wind, disturbances, output)"},
+      {R"({"colour": 1})", "colour: unknown key (expected one of water, waves, wind, disturbances, bodies, output)"},
       {R"({"water": {"colour": "blue"}})",
        "water.colour: unknown key (expected one of scene, sea, depth_m, density_kgm3)"},
       {R"({"water": 3})", "water: must be an object, got 3"},

@@ -18,6 +18,7 @@
 #include "marea/gl/program.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/texture.hpp"
+#include "marea/gl/body_meshes.hpp"
 #include "marea/gl/gust_layer.hpp"
 #include "marea/gl/wave_layer.hpp"
 #include "marea/output_file.hpp"
@@ -69,6 +70,7 @@ struct ScenarioFrame {
   const WaveField* waves = nullptr;
   std::span<const float> foam = {};  // the surface flow's wake and splash foam on the waves' texels
   const GustField* gusts = nullptr;
+  const BodyWorld* bodies = nullptr;
 };
 
 // The default camera of a scenario render: above and south (+z) of the
@@ -126,6 +128,7 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
     o.waves = scenario.waves;
     o.foam = scenario.foam;
     o.gusts = scenario.gusts;
+    o.bodies = scenario.bodies;
     o.scenario = sc->source;
     if (sc->water.sea == ScenarioSeaKind::still) o.sim_path = "flat";  // no FFT waves
     if (sc->water.sea == ScenarioSeaKind::preset) o.preset = sc->water.sea_preset;
@@ -187,7 +190,8 @@ int run_render_scenario(const RenderArgs& a, const CLI::App& cmd) {
   std::printf("marea render: simulated scenario %s to t=%.4f s (%lld steps of %.5f s) in %.0f ms\n",
               a.scenario.c_str(), waves.time_s(), static_cast<long long>(waves.steps()), waves.desc().time_step_s,
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &waves, .foam = foam, .gusts = runner->gusts()});
+  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &waves, .foam = foam, .gusts = runner->gusts(),
+                                   .bodies = runner->bodies()});
 }
 
 int run_render(const RenderArgs& a, const CLI::App& cmd) {
@@ -269,6 +273,12 @@ int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFra
       a.reflection == "static" ? gl::ReflectionMode::static_environment : gl::ReflectionMode::dynamic_cubemap;
   s.ripple_strength = a.ripple;
 
+  gl::BodyMeshes bodies(session->shaders(), log);  // the scenario's floating bodies, in view and reflected
+  if (scenario.bodies != nullptr) {
+    bodies.update(*scenario.bodies);
+    renderer.set_scene_hook([&bodies](const gl::ScenePassRequest& r) { bodies.draw(r); },
+                            gl::SceneHookPasses::captures_and_main);
+  }
   gl::WaveLayer waves({.log = log});  // the scenario's dynamic waves and their foam on the lake
   gl::GustLayer gusts;
   if (scenario.waves != nullptr) {

@@ -11,6 +11,7 @@
 #include "marea/gl/ocean_renderer.hpp"
 #include "marea/gl/ocean_simulation.hpp"
 #include "marea/gl/program.hpp"
+#include "marea/gl/body_meshes.hpp"
 #include "marea/gl/gust_layer.hpp"
 #include "marea/gl/wave_layer.hpp"
 #include "scenario_render.hpp"
@@ -98,6 +99,14 @@ int render_ocean(const OceanRenderArgs& a) {
   if (a.waves != nullptr) {
     waves.upload(*a.waves, a.foam);
     layers.push_back(waves.layer());
+  }
+  // The bodies: drawn through the scene hook, in the main view and in the
+  // water's reflection.
+  gl::BodyMeshes bodies(shaders, log);
+  if (a.bodies != nullptr) {
+    bodies.update(*a.bodies);
+    renderer.set_scene_hook([&bodies](const gl::ScenePassRequest& r) { bodies.draw(r); },
+                            gl::SceneHookPasses::captures_and_main);
   }
   gl::GustLayer gusts;
   if (a.gusts != nullptr && a.waves != nullptr) {

@@ -9,6 +9,7 @@
 
 #include "marea/output_file.hpp"
 #include "marea/spectrum.hpp"
+#include "marea/bodies.hpp"
 #include "marea/gusts.hpp"
 #include "marea/waves.hpp"
 
@@ -50,6 +51,7 @@ struct OceanRenderArgs {
   const WaveField* waves = nullptr;
   std::span<const float> foam = {};    // the flow's foam on the waves' texels (WaveLayer::upload)
   const GustField* gusts = nullptr;    // the scenario's gusts, drawn over the waves' window and around
+  const BodyWorld* bodies = nullptr;   // the scenario's floating bodies, drawn (and reflected)
   std::optional<SpectrumDesc> spectrum = {};
   std::string scenario = {};
 };

@@ -68,6 +68,7 @@ struct detail::OceanRendererState {
   uint64_t frame = 0;
   detail::ClampLogged clamp_logged;
   SceneHook hook;
+  SceneHookPasses hook_passes = SceneHookPasses::captures;
   bool layers_logged = false;          // "surface.bad_layer" said once
   SurfaceGusts gusts;                  // set_gusts(); none by default
   bool gusts_logged = false;           // "surface.bad_gusts" said once
@@ -132,7 +133,10 @@ bool OceanRenderer::reload_shaders_if_changed() {
   return any;
 }
 
-void OceanRenderer::set_scene_hook(SceneHook hook) { impl_->hook = std::move(hook); }
+void OceanRenderer::set_scene_hook(SceneHook hook, SceneHookPasses passes) {
+  impl_->hook = std::move(hook);
+  impl_->hook_passes = passes;
+}
 void OceanRenderer::set_gusts(const SurfaceGusts& gusts) {
   impl_->gusts = detail::usable_gusts(gusts, impl_->log, impl_->gusts_logged);
 }
@@ -196,6 +200,15 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // is, or with a scene hook a mirrored-eye capture of the sky and the
   // caller's scene above the water (exact for a flat sea; its mips blur it
   // as the sky's do), every frame.
+  // A hook's request carries the light the ocean's objects would get
+  // (scene_hook.hpp): the sun through the cloud deck, the ocean's sky.
+  const auto with_lighting = [&](ScenePassRequest& r) {
+    r.sun_dir = glm::vec3(light.sun_dir);
+    r.sun_irradiance = glm::vec3(light.e_sun);
+    r.sky_cubemap = s.ocean_sky.cubemap();
+    r.sky_ambient_lod = static_cast<float>(std::max(0, s.ocean_sky.mip_levels() - 2));  // as the ocean's ambient
+    r.visibility_m = 25000.0f;
+  };
   ReflectionTechnique* technique = &s.sky_reflection;
   s.sky_reflection.set(s.ocean_sky.cubemap(), 1.0f, s.ocean_sky.face_size(), s.ocean_sky.mip_levels());
   if (s.injected) {
@@ -230,7 +243,9 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         glEnable(GL_CLIP_DISTANCE0);
-        s.hook(request);
+        ScenePassRequest r = request;
+        with_lighting(r);
+        s.hook(r);
         glDisable(GL_CLIP_DISTANCE0);
       }
       detail::set_internal_pass_state();
@@ -254,6 +269,28 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                 .exposure = light.exposure,
                 .depth = view.depth,
                 .sun_disc_radius_deg = 0.6f});
+  if (s.hook && s.hook_passes == SceneHookPasses::captures_and_main) {
+    ScenePassRequest r;
+    r.kind = ScenePassKind::main;
+    r.view = view.view;
+    r.projection = view.projection;
+    r.eye = view.eye;
+    r.depth = view.depth;
+    r.exposure = light.exposure;
+    r.output = target.output;
+    with_lighting(r);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(detail::depth_less(view.depth));
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CLIP_DISTANCE0);
+    s.hook(r);
+    glDisable(GL_CLIP_DISTANCE0);
+    // Whatever the hook changed: the main pass's state again.
+    detail::set_internal_pass_state();
+    glViewport(vp.x, vp.y, vp.z, vp.w);
+    keep.begin_main_pass(view.depth);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+  }
 
   // Mesh layout for this camera.
   const OceanMeshDesc& md = s.mesh.desc();

@@ -53,6 +53,7 @@ struct detail::LakeRendererState {
   uint64_t frame = 0;
   detail::ClampLogged clamp_logged;
   SceneHook user_hook;
+  SceneHookPasses hook_passes = SceneHookPasses::captures;
 
   LakeRendererState(const ShaderLibrary& shaders, const Logger& l, const LakeSceneDesc& d)
       : log(l),
@@ -125,8 +126,9 @@ void LakeRenderer::set_gusts(const SurfaceGusts& gusts) {
   impl_->gusts = detail::usable_gusts(gusts, impl_->log, impl_->gusts_logged);
 }
 
-void LakeRenderer::set_scene_hook(SceneHook hook) {
+void LakeRenderer::set_scene_hook(SceneHook hook, SceneHookPasses passes) {
   impl_->user_hook = std::move(hook);
+  impl_->hook_passes = passes;
   impl_->dynamic.invalidate();
   if (impl_->injected) impl_->injected->invalidate();
 }
@@ -209,6 +211,14 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     pass.depth = r.depth;
     s.scene.draw(pass);
   };
+  // A request carries the light the own objects get (scene_hook.hpp).
+  const auto with_lighting = [&](ScenePassRequest& r) {
+    r.sun_dir = lighting.sun_dir;
+    r.sun_irradiance = lighting.sun_irradiance;
+    r.sky_cubemap = lighting.sky_cubemap;
+    r.sky_ambient_lod = lighting.sky_ambient_lod;
+    r.visibility_m = lighting.visibility_m;
+  };
   const bool draw_sky = st.draw_sky;
   // What a reflection capture sees: the sky, the lake's own terrain and
   // objects, then the caller's scene (linear radiance).
@@ -223,6 +233,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                   .sun_disc_radius_deg = 0.6f});
     ScenePassRequest r = request;
     r.exposure = lighting.exposure;
+    with_lighting(r);
     own_objects(r);
     if (s.user_hook) {
       // As the request says: depth LESS with writes, the clip plane on.
@@ -288,7 +299,20 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     r.depth = view.depth;
     r.exposure = main.exposure;
     r.output = target.output;
+    with_lighting(r);
     own_objects(r);
+    if (s.user_hook && s.hook_passes == SceneHookPasses::captures_and_main) {
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(detail::depth_less(view.depth));
+      glDepthMask(GL_TRUE);
+      glEnable(GL_CLIP_DISTANCE0);
+      s.user_hook(r);
+      glDisable(GL_CLIP_DISTANCE0);
+      // Whatever the hook changed: the main pass's state again.
+      detail::set_internal_pass_state();
+      glViewport(vp.x, vp.y, vp.z, vp.w);
+      keep.begin_main_pass(view.depth);
+    }
   }
 
   // Water.

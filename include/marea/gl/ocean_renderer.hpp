@@ -197,7 +197,7 @@ class OceanRenderer {
   // for a flat sea; blurred by roughness as the sky is). An empty function
   // removes it; renders without a hook are unchanged.
   // @thread_safety GL thread.
-  void set_scene_hook(SceneHook hook);
+  void set_scene_hook(SceneHook hook, SceneHookPasses passes = SceneHookPasses::captures);
 
   // Wind gusts (marea/gl/gust_layer.hpp) for the next renders: inside the
   // patches the unresolved slope variance gains Cox & Munk's excess

@@ -147,7 +147,7 @@ class LakeRenderer {
   // hook of the same type (marea/gl/scene_hook.hpp). An empty function
   // removes it. The captures are redone on the next frame.
   // @thread_safety GL thread.
-  void set_scene_hook(SceneHook hook);
+  void set_scene_hook(SceneHook hook, SceneHookPasses passes = SceneHookPasses::captures);
 
   // Forces the dynamic reflection to update on the next frame.
   void invalidate_reflection();

@@ -7,12 +7,16 @@
 // caller's scene is treated exactly like the built-in one.
 //
 // The ocean uses the same hook for its reflection (OceanRenderer::
-// set_scene_hook: reflection requests only, from the mirrored eye).
+// set_scene_hook: reflection requests from the mirrored eye, and the main
+// view with SceneHookPasses::captures_and_main).
 //
 // What it does NOT do: no refraction from the caller's scene colour/depth
 // textures yet (the ocean shows no refraction of the caller's scene); with
 // ReflectionMode::static_environment the lake has no captures, so no hook
 // is called.
+//
+// With SceneHookPasses::captures_and_main the main view calls the hook too
+// (kind main, the caller's depth convention and output encoding).
 //
 // Usage:
 //   lake.set_scene_hook([&](const marea::gl::ScenePassRequest& r) {  // captures only
@@ -30,6 +34,7 @@
 #include <functional>
 
 #include "marea/gl/frame.hpp"
+#include "marea/gl/gl_object.hpp"
 #include "marea/view.hpp"
 
 namespace marea::gl {
@@ -57,7 +62,20 @@ struct ScenePassRequest {
   // value writes c / exposure. Main: the frame's output encoding.
   float exposure = 0.08f;  // display value per kcd/m^2 of the main view
   OutputEncoding output = OutputEncoding::display_srgb;
+  // The light the renderer's own objects get, so a hook can light its
+  // objects the same (marea/gl/scene.hpp's ScenePass takes these as they are).
+  glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
+  glm::vec3 sun_irradiance{0.0f};       // klux, linear sRGB
+  TextureRef sky_cubemap;               // the sky, mipmapped: ambient from a low mip
+  float sky_ambient_lod = 5.0f;
+  float visibility_m = 25000.0f;        // meteorological visibility (haze)
 };
+
+// Which passes call a caller's hook: the captures only (the engine drew its
+// own objects in its opaque pass), or also the main view, right after the
+// renderer's sky and own objects and before the water -- for a caller that
+// lets marea draw its opaque objects with marea's light (the CLI's bodies).
+enum class SceneHookPasses { captures, captures_and_main };
 
 // Draws into the bound framebuffer and viewport with depth testing as the
 // request says. It may change any state but must leave the framebuffer

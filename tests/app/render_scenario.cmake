@@ -60,6 +60,31 @@ foreach(case "stone;32;ocean;3" "lake_jetty;32;lake;4")
   endif()
 endforeach()
 
+# Bodies: drawn (the image differs from the same scenario without them),
+# deterministically; the crate's OBJ found beside the scenario.
+file(COPY "${SOURCE_DIR}/examples/scenarios/crate.obj" DESTINATION "${OUT}")
+file(READ "${SOURCE_DIR}/examples/scenarios/floating.json" json)
+string(JSON json SET "${json}" waves resolution 128)
+string(JSON json SET "${json}" waves window_m 32)
+file(WRITE "${OUT}/floating.json" "${json}")
+string(JSON json SET "${json}" bodies "[]")
+file(WRITE "${OUT}/floating_empty.json" "${json}")
+foreach(name floating floating_empty)
+  run_render(${name} 0 --scenario "${OUT}/${name}.json" --time 2 --camera -6,4,20 --look-at 1,0,4
+             --out "${OUT}/${name}.png")
+endforeach()
+run_render(floating_again 0 --scenario "${OUT}/floating.json" --time 2 --camera -6,4,20 --look-at 1,0,4
+           --out "${OUT}/floating_again.png")
+file(SHA256 "${OUT}/floating.png" hf)
+file(SHA256 "${OUT}/floating_again.png" hg)
+file(SHA256 "${OUT}/floating_empty.png" he)
+if(NOT hf STREQUAL hg)
+  message(FATAL_ERROR "render --scenario with bodies: two runs differ")
+endif()
+if(hf STREQUAL he)
+  message(FATAL_ERROR "render --scenario: the bodies do not show")
+endif()
+
 # Bad input: exit 2 and a message naming it.
 run_render(missing 2 --scenario "${OUT}/nope.json" --out "${OUT}/bad.png")
 if(NOT err MATCHES "nope.json")

@@ -59,6 +59,7 @@
 #include "marea/bodies.hpp"
 #include "marea/gusts.hpp"
 #include "marea/log.hpp"
+#include "marea/ocean.hpp"
 #include "marea/result.hpp"
 #include "marea/spectrum.hpp"
 #include "marea/surface_flow.hpp"
@@ -178,6 +179,13 @@ WaveFieldDesc scenario_wave_field_desc(const Scenario& scenario, unsigned thread
 // window).
 SurfaceFlowDesc scenario_flow_desc(const Scenario& scenario, unsigned threads = 1);
 
+// The FFT sea of a scenario whose "sea" is a preset or a spectrum, as
+// `marea render --scenario` draws it by default: the preset's OceanDesc
+// (marea/ocean_presets.hpp) at this resolution, cascade count and seed; a
+// spectrum object replaces beaufort6's spectrum. nullopt for "still".
+std::optional<OceanDesc> scenario_ocean_desc(const Scenario& scenario, int resolution = 256, int cascades = 4,
+                                             uint64_t seed = 7, unsigned threads = 1);
+
 // Plays a scenario on a WaveField and a SurfaceFlow with their fixed steps,
 // from t = 0. The moving disturbances drag the flow and make wake foam, the
 // impulses make splash foam; every kScenarioCouplingS of field time (fixed
@@ -207,9 +215,13 @@ class ScenarioRunner {
   // function of (x, z, t): sample it at field().time_s().
   const GustField* gusts() const { return gusts_ ? &*gusts_ : nullptr; }
   // The scenario's floating bodies (docs/bodies.md), stepped with the waves
-  // (two internal steps per wave step, against still water plus the
+  // (two internal steps per wave step, on the FFT sea (ocean()) plus the
   // dynamic waves); nullptr when the scenario has none.
   const BodyWorld* bodies() const { return bodies_ ? &*bodies_ : nullptr; }
+  // The FFT sea the bodies float on (scenario_ocean_desc), kept at the
+  // field's time; only when the scenario has bodies and a sea that is not
+  // "still" (nullptr otherwise). The snapshots never hold it.
+  const Ocean* ocean() const { return ocean_ ? &*ocean_ : nullptr; }
 
  private:
   ScenarioRunner(Scenario s, WaveField f, SurfaceFlow flow, Logger log)
@@ -221,6 +233,7 @@ class ScenarioRunner {
   Logger log_;
   std::optional<GustField> gusts_ = {};
   std::optional<BodyWorld> bodies_ = {};
+  std::optional<Ocean> ocean_ = {};
 };
 
 // The WaveField of `scenario` at t_s (run from 0 with the fixed step): what

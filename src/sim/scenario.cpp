@@ -11,6 +11,7 @@
 #include "bake_formats.hpp"
 #include "bake_staging.hpp"
 #include "logged_error.hpp"
+#include "marea/ocean_presets.hpp"
 #include "marea/scenario.hpp"
 #include "marea/version.hpp"
 #include "scenario_bodies.hpp"
@@ -166,6 +167,13 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
   auto bodies = detail::scenario_body_world(s, log);
   if (!bodies) return bodies.error();
   runner.bodies_ = std::move(*bodies);
+  if (runner.bodies_) {
+    if (const std::optional<OceanDesc> od = scenario_ocean_desc(s, 256, 4, 7, threads)) {
+      auto ocean = Ocean::create(*od, log);
+      if (!ocean) return detail::logged_error(log, "scenario.invalid", s.source + ": water.sea: " + ocean.error().message);
+      runner.ocean_ = std::move(*ocean);
+    }
+  }
   return runner;
 }
 
@@ -206,7 +214,8 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
     // advance() counts caller time in floating point; make the count exact.
     while (field_.steps() < want) field_.step();
     if (bodies_) {
-      const WaterSurface water({.waves = &field_, .log = log_});
+      if (ocean_) ocean_->update(field_.time_s());
+      const WaterSurface water({.ocean = ocean_ ? &*ocean_ : nullptr, .waves = &field_, .log = log_});
       if (auto ok = bodies_->advance(dt, water); !ok) return ok;
     }
     if (progress && field_.steps() < next_report && field_.steps() < target) continue;
@@ -217,6 +226,18 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
   }
   flow_to_field_time();
   return {};
+}
+
+std::optional<OceanDesc> scenario_ocean_desc(const Scenario& s, int resolution, int cascades, uint64_t seed,
+                                             unsigned threads) {
+  if (s.water.sea == ScenarioSeaKind::still) return std::nullopt;
+  const std::optional<SeaPreset> sea =
+      find_sea_preset(s.water.sea == ScenarioSeaKind::preset ? s.water.sea_preset : std::string("beaufort6"));
+  if (!sea) return std::nullopt;
+  OceanDesc d = sea->ocean_desc(resolution, cascades, seed);
+  if (s.water.sea == ScenarioSeaKind::spectrum) d.spectrum = s.water.spectrum;
+  d.threads = threads;
+  return d;
 }
 
 Result<WaveField> run_scenario(const Scenario& scenario, double t_s, const Logger& log, unsigned threads) {

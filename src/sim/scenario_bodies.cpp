@@ -11,10 +11,6 @@ namespace marea::detail {
 
 Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Logger& log) {
   if (s.bodies.empty()) return std::optional<BodyWorld>{};
-  if (s.water.sea != ScenarioSeaKind::still)
-    log.warning("scenario.bodies_on_still_water",
-                s.source + ": bodies: they feel still water and the dynamic waves; the FFT sea is not in their "
-                           "water yet");
   auto world = BodyWorld::create({.water_density_kgm3 = s.water.density_kgm3, .time_step_s = s.waves.time_step_s / 2},
                                  log);
   if (!world) return logged_error(log, "scenario.invalid", s.source + ": bodies: " + world.error().message);

@@ -83,4 +83,38 @@ TEST(ScenarioBodies, AreEchoedAndFloatOnTheRunnersWater) {
   EXPECT_NEAR(w.state(ids[2])->position_m[0], -6 + 3 * run->field().time_s(), 1e-6);
 }
 
+TEST(ScenarioBodies, FloatOnTheScenariosFftSeaAsTheRendererDrawsIt) {
+  // The same box on a beaufort 4 sea and on still water: on the sea it
+  // rides the waves the renderer draws for this scenario (the same OceanDesc).
+  auto run_for = [](const std::string& sea) {
+    auto s = marea::parse_scenario(R"({"water": {"scene": "ocean", "sea": ")" + sea + R"("},
+      "waves": {"window_m": 32, "resolution": 64},
+      "bodies": [{"name": "box", "shape": "box", "size_m": [1, 1, 1], "density_kgm3": 500, "position_m": [0, 0.012, 0]}]})",
+                                   "sea.json");
+    EXPECT_TRUE(s.ok());
+    auto run = marea::ScenarioRunner::create(*s);
+    EXPECT_TRUE(run.ok());
+    double lo = 1e9, hi = -1e9;
+    for (int k = 1; k <= 30; ++k) {
+      EXPECT_TRUE(run->advance_to(0.1 * k).ok());
+      const double y = run->bodies()->state(run->bodies()->bodies()[0])->position_m[1];
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    if (sea != "still") {
+      EXPECT_NE(run->ocean(), nullptr);
+      EXPECT_NEAR(run->ocean()->time_s(), run->field().time_s(), 1e-9) << "the sea is kept at the waves' time";
+      const auto od = marea::scenario_ocean_desc(*s);
+      EXPECT_TRUE(od.has_value());
+      EXPECT_EQ(run->ocean()->desc().spectrum.wind_speed_mps, od->spectrum.wind_speed_mps);
+    } else {
+      EXPECT_EQ(run->ocean(), nullptr);
+    }
+    return hi - lo;
+  };
+  const double sea = run_for("beaufort4"), still = run_for("still");
+  EXPECT_GT(sea, 0.05) << "it heaves with the sea";
+  EXPECT_LT(still, 0.01) << "near its rest on still water";
+}
+
 }  // namespace

@@ -131,8 +131,12 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
     o.bodies = scenario.bodies;
     o.scenario = sc->source;
     if (sc->water.sea == ScenarioSeaKind::still) o.sim_path = "flat";  // no FFT waves
+    o.sea_label = sc->water.sea == ScenarioSeaKind::still    ? "(still sea)"
+                  : sc->water.sea == ScenarioSeaKind::preset ? sc->water.sea_preset
+                                                             : "(scenario's spectrum)";
     if (sc->water.sea == ScenarioSeaKind::preset) o.preset = sc->water.sea_preset;
-    if (sc->water.sea == ScenarioSeaKind::spectrum) o.spectrum = sc->water.spectrum;
+    // The sea the scenario's bodies float on (ScenarioRunner::ocean()) at this render's resolution.
+    o.ocean = scenario_ocean_desc(*sc, o.resolution, o.cascades, o.seed);
     if (!o.camera && !o.look_at) std::tie(o.camera, o.look_at) = scenario_camera(*sc);
   }
   return render_ocean(o);

@@ -49,8 +49,7 @@ int render_ocean(const OceanRenderArgs& a) {
   OceanMeshDesc mesh;
   mesh.ring_half_cells = a.mesh_half_cells;
   if (const Result<void> ok = validate(mesh); !ok) return bad(ok.error().message.c_str());
-  OceanDesc ocean = sea->ocean_desc(a.resolution, a.cascades, a.seed);
-  if (a.spectrum) ocean.spectrum = *a.spectrum;
+  OceanDesc ocean = a.ocean ? *a.ocean : sea->ocean_desc(a.resolution, a.cascades, a.seed);
   if (const Result<void> ok = validate(ocean); !ok) return bad(ok.error().message.c_str());
 
   // Settings: the time of day, then the overrides.
@@ -124,7 +123,7 @@ int render_ocean(const OceanRenderArgs& a) {
       "marea render: wrote %s (%dx%d, scene ocean%s%s, preset %s, %s, t=%.3f s, sun %.1f/%.1f deg, %s Fresnel, "
       "sim %s: %s) in %.0f ms; mesh %llu vertices, %llu triangles, %d levels from %.2f m cells to %.0f m\n",
       a.out.c_str(), a.width, a.height, a.scenario.empty() ? "" : ", scenario ", a.scenario.c_str(),
-      a.spectrum ? "(scenario's spectrum)" : (a.waves != nullptr && path == gl::OceanSimPath::flat ? "(still sea)" : sea->name),
+      a.sea_label.empty() ? sea->name : a.sea_label.c_str(),
       tod->name, a.time_s, static_cast<double>(s.sun_elevation_deg),
       static_cast<double>(s.sun_azimuth_deg), gl::to_string(s.fresnel), gl::to_string(sim.path()),
       sim.path_reason().c_str(), ms, static_cast<unsigned long long>(st.vertices),

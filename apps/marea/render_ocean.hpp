@@ -8,7 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "marea/output_file.hpp"
-#include "marea/spectrum.hpp"
+#include "marea/ocean.hpp"
 #include "marea/bodies.hpp"
 #include "marea/gusts.hpp"
 #include "marea/waves.hpp"
@@ -52,8 +52,9 @@ struct OceanRenderArgs {
   std::span<const float> foam = {};    // the flow's foam on the waves' texels (WaveLayer::upload)
   const GustField* gusts = nullptr;    // the scenario's gusts, drawn over the waves' window and around
   const BodyWorld* bodies = nullptr;   // the scenario's floating bodies, drawn (and reflected)
-  std::optional<SpectrumDesc> spectrum = {};
+  std::optional<OceanDesc> ocean = {};  // the scenario's sea (scenario_ocean_desc) instead of the preset's
   std::string scenario = {};
+  std::string sea_label = {};  // the summary's "preset" when a scenario chose the sea
 };
 
 // Renders and writes the PNG; returns the process exit code (0 ok, 1 no GL

@@ -183,7 +183,8 @@ SurfaceFlowDesc scenario_flow_desc(const Scenario& scenario, unsigned threads = 
 // impulses make splash foam; every kScenarioCouplingS of field time (fixed
 // times, so the result does not depend on how advance_to is called) the
 // flow is brought to the field's time and its window mean becomes the
-// waves' current.
+// waves' current, and the field's breaking crests (marea/wave_foam.hpp,
+// default WaveFoamDesc) become the flow's foam production until the next.
 inline constexpr double kScenarioCouplingS = 0.25;
 class ScenarioRunner {
  public:
@@ -221,6 +222,11 @@ class ScenarioRunner {
   Logger log_;
   std::optional<GustField> gusts_ = {};
   std::optional<BodyWorld> bodies_ = {};
+  // The waves' own foam (marea/wave_foam.hpp) on the flow's texels, 1/s:
+  // computed from the field at each coupling time, held for the flow's
+  // steps until the next one (fixed times: independent of the chunking).
+  std::vector<float> wave_foam_rate_ = {};
+  bool wave_foam_nonzero_ = false;
 };
 
 // The WaveField of `scenario` at t_s (run from 0 with the fixed step): what

@@ -14,6 +14,7 @@
 #include "marea/scenario.hpp"
 #include "marea/version.hpp"
 #include "scenario_bodies.hpp"
+#include "marea/wave_foam.hpp"
 
 namespace marea {
 
@@ -173,7 +174,11 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
 // the flow's state at a given field step never depends on the chunking).
 void ScenarioRunner::flow_to_field_time() {
   const int64_t want = steps_until(field_.time_s(), flow_.desc().time_step_s);
-  while (flow_.steps() < want) flow_.step();
+  while (flow_.steps() < want) {
+    // Valid by construction (n*n, finite, >= 0); it counts for this step.
+    if (wave_foam_nonzero_) (void)flow_.add_foam_rate(wave_foam_rate_);
+    flow_.step();
+  }
 }
 
 Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int64_t, int64_t)>& progress) {
@@ -198,6 +203,10 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
       flow_to_field_time();
       const auto mean = flow_.mean_velocity_mps();
       if (auto ok = field_.set_current(mean[0], mean[1]); !ok) return ok;
+      const size_t fn = static_cast<size_t>(flow_.window().resolution);
+      wave_foam_rate_.resize(fn * fn);
+      if (auto ok = wave_foam_rate_on(field_, flow_.window(), {}, wave_foam_rate_, log_); !ok) return ok;
+      wave_foam_nonzero_ = std::any_of(wave_foam_rate_.begin(), wave_foam_rate_.end(), [](float r) { return r > 0; });
     }
     const int64_t next_couple = (field_.steps() / couple + 1) * couple;
     // With bodies, one step at a time: they float on the waves of each step.

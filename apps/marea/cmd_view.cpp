@@ -40,6 +40,10 @@ struct ViewOptions {
   std::string screenshot;  // written after the last frame when --frames is given
   bool screenshot_ui = false;  // that screenshot includes the ImGui panel
   int frames = 0;          // 0 = run until the window closes
+  // Scripted input at the second frame (the scene has seen the camera once;
+  // smoke tests, screenshots): a stone in the middle of the lower half (a
+  // left click there), the boat (B).
+  bool stone = false, boat = false;
   bool strict = false;     // exit 4 when the library warned or fell back
   bool follow_symlinks = false;
 };
@@ -206,6 +210,12 @@ int run_view(const ViewOptions& options, const CLI::App& cmd) {
     input.turn_right = key(GLFW_KEY_RIGHT);
     input.faster = key(GLFW_KEY_UP);
     input.slower = key(GLFW_KEY_DOWN);
+    if (frame == 1 && options.stone) {
+      input.clicked = true;
+      input.click_x = 0.5 * fb_w;
+      input.click_y = 0.75 * fb_h;
+    }
+    if (frame == 1 && options.boat) input.toggle_boat = true;
     scene->input(input, camera, fb_w, fb_h);
     if (fb_w > 0 && fb_h > 0) scene->render(camera, sim_time, fb_w, fb_h);
     times.push(static_cast<float>(dt * 1000.0));
@@ -292,6 +302,8 @@ void register_view(CLI::App& root, int& exit_code) {
   cmd->add_option("--frames", options->frames, "Quit after N frames (0 = run until closed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--screenshot", options->screenshot, "With --frames: write the last frame to this PNG");
   cmd->add_flag("--screenshot-ui", options->screenshot_ui, "Include the ImGui panel in the --screenshot");
+  cmd->add_flag("--stone", options->stone, "At the second frame, throw a stone at the middle of the window's lower half (as a left click)");
+  cmd->add_flag("--boat", options->boat, "At the second frame, start the boat (as B)");
   cmd->add_flag("--strict", options->strict, "Exit 4 at the end when anything fell back or warned");
   cmd->add_flag("--follow-symlinks", options->follow_symlinks,
                 "Write screenshots through a symbolic link (default: refuse it)");

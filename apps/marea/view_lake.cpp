@@ -24,7 +24,8 @@ class LakeView final : public ViewScene {
                [this](double x, double z) {
                  return -static_cast<double>(basin_.height_at(static_cast<float>(x), static_cast<float>(z)));
                },
-               {0.5, 2.0, static_cast<double>(desc_.lake_depth_m)}),
+               {0.5, 2.0, static_cast<double>(desc_.lake_depth_m)},
+               2.54),  // whitecap decay in fresh water (Monahan 1971)
         gusts_(log, 256.0, 128, true) {
     // The ripples travel along LakeDrawParams' default wind_dir (0.6, -0.8):
     // the gusts drift that way, at a light breeze the panel sets.

@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <utility>
+
+#include "marea/wave_foam.hpp"
 
 namespace marea::app {
 namespace {
@@ -38,8 +41,13 @@ std::optional<glm::dvec2> water_under_pixel(const FrameView& v, double px, doubl
 
 }  // namespace
 
-ViewWaves::ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth, std::vector<double> bands)
-    : log_(log), depth_m_(std::clamp(depth_m, 0.01, 11000.0)), depth_at_(std::move(depth)), bands_(std::move(bands)) {
+ViewWaves::ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth, std::vector<double> bands,
+                     double foam_decay_s)
+    : log_(log),
+      depth_m_(std::clamp(depth_m, 0.01, 11000.0)),
+      depth_at_(std::move(depth)),
+      bands_(std::move(bands)),
+      foam_decay_s_(foam_decay_s) {
   rebuild();
 }
 
@@ -66,6 +74,23 @@ void ViewWaves::rebuild() {
   last_error_.clear();
   field_ = std::move(*f);
   steps_last_frame_ = 0;
+  // The flow over the same window (128^2: its wakes are metres wide, the
+  // waves' texels centimetres), from the same clock (both start at 0 s, so
+  // the boat's path is the same in both).
+  const WaveWindow w = field_->window();
+  auto flow = SurfaceFlow::create({.size_m = w.size_m,
+                                   .resolution = 128,
+                                   .center_x_m = w.origin_x_m + 0.5 * w.size_m,
+                                   .center_z_m = w.origin_z_m + 0.5 * w.size_m,
+                                   .foam_decay_s = foam_decay_s_,
+                                   .threads = 0},
+                                  log_);
+  flow_.reset();
+  if (flow) flow_ = std::move(*flow);
+  else last_error_ = flow.error().message;
+  foam_.assign(static_cast<size_t>(w.resolution) * static_cast<size_t>(w.resolution), 0.0f);
+  wave_foam_rate_.assign(128 * 128, 0.0f);
+  flow_steps_last_frame_ = 0;
 }
 
 void ViewWaves::input(const ViewInput& in, const FrameView& view, int width, int height) {
@@ -76,6 +101,10 @@ void ViewWaves::input(const ViewInput& in, const FrameView& view, int width, int
       const auto r = field_->add_impulse({.x_m = p->x, .z_m = p->y, .radius_m = stone_radius_m_,
                                           .strength_m = stone_depth_m_});
       if (!r) last_error_ = r.error().message;
+      // Its splash: foam over the stone's radius (as a scenario's impulse).
+      else if (flow_)
+        if (const auto fr = flow_->add_foam({.x_m = p->x, .z_m = p->y, .radius_m = stone_radius_m_}); !fr)
+          last_error_ = fr.error().message;
     }
   }
   if (in.toggle_boat || std::exchange(pending_toggle_, false)) {
@@ -112,6 +141,7 @@ void ViewWaves::update(const Camera& camera, double time_s) {
   const double dt = last_time_s_ < 0 ? 0.0 : std::clamp(time_s - last_time_s_, 0.0, 0.25);
   last_time_s_ = time_s;
   const auto t0 = Clock::now();
+  std::optional<FlowBody> boat_body;
   if (boat_) {
     // Steer: 45 deg/s turns, 1 m/s^2 throttle, 0..8 m/s.
     boat_heading_deg_ += 45.0 * turn_ * dt;
@@ -122,6 +152,10 @@ void ViewWaves::update(const Camera& camera, double time_s) {
     (void)field_->update_disturbance(*boat_, {.x_m = boat_x_, .z_m = boat_z_, .velocity_x_mps = vx,
                                               .velocity_z_mps = vz, .radius_m = boat_radius_m_,
                                               .strength_m = boat_strength_m_});
+    // The flow's boat: the same patch, at mid-frame, as a body (its own
+    // clock: the flow may have been off while the field ran on).
+    boat_body = FlowBody{.x_m = boat_x_ + 0.5 * vx * dt, .z_m = boat_z_ + 0.5 * vz * dt,
+                         .radius_m = static_cast<double>(boat_radius_m_), .velocity_x_mps = vx, .velocity_z_mps = vz};
     boat_x_ += vx * dt;
     boat_z_ += vz * dt;
   }
@@ -146,8 +180,37 @@ void ViewWaves::update(const Camera& camera, double time_s) {
   const double adv_ms = ms_since(t_adv);
   steps_last_frame_ = field_->steps() - steps0;
   if (steps_last_frame_ > 0) smooth(step_ms_, adv_ms / static_cast<double>(steps_last_frame_));
+  // The flow follows the same point, is dragged by the boat and gets the waves' breaking crests as foam
+  // (marea/wave_foam.hpp) for this frame; its mean carries the waves.
+  const bool flow_on = flow_enabled_ && flow_.has_value();
+  if (flow_on) {
+    (void)flow_->follow(fx, fz);
+    if (boat_body) (void)flow_->set_bodies(std::span<const FlowBody>(&*boat_body, 1));
+    else (void)flow_->set_bodies({});
+    const auto t_rate = Clock::now();
+    double resample_ms = 0;
+    if (wave_foam_rate_on(*field_, flow_->window(), {}, wave_foam_rate_, log_)) {
+      resample_ms += ms_since(t_rate);
+      (void)flow_->add_foam_rate(wave_foam_rate_);
+    }
+    const int64_t fsteps0 = flow_->steps();
+    const auto t_flow = Clock::now();
+    (void)flow_->advance(dt);
+    const double flow_ms = ms_since(t_flow);
+    flow_steps_last_frame_ = flow_->steps() - fsteps0;
+    if (flow_steps_last_frame_ > 0) smooth(flow_step_ms_, flow_ms / static_cast<double>(flow_steps_last_frame_));
+    const auto mean = flow_->mean_velocity_mps();
+    (void)field_->set_current(mean[0], mean[1]);
+    const auto t_back = Clock::now();
+    (void)flow_->resample_foam(field_->window(), foam_);
+    smooth(flow_resample_ms_, resample_ms + ms_since(t_back));
+  } else {
+    flow_steps_last_frame_ = 0;
+    (void)field_->set_current(0, 0);
+  }
   const auto t_up = Clock::now();
-  layer_.upload(*field_);
+  if (flow_on) layer_.upload(*field_, foam_);
+  else layer_.upload(*field_);
   smooth(upload_ms_, ms_since(t_up));
   smooth(frame_ms_, ms_since(t0));
 }
@@ -168,7 +231,13 @@ void ViewWaves::panel() {
     ImGui::Text("cost: %.2f ms per step (%lld steps this frame, dt %.1f ms),", step_ms_,
                 static_cast<long long>(steps_last_frame_), 1000.0 * field_->desc().time_step_s);
     ImGui::Text("      upload %.2f ms, whole frame %.2f ms", upload_ms_, frame_ms_);
+    if (flow_ && flow_enabled_) {
+      ImGui::Text("flow %d^2: %.2f ms per step (%lld steps, dt %.1f ms),", flow_->window().resolution,
+                  flow_step_ms_, static_cast<long long>(flow_steps_last_frame_), 1000.0 * flow_->desc().time_step_s);
+      ImGui::Text("      foam resampling %.2f ms; foam %.2f m^2", flow_resample_ms_, flow_->foam_area_m2());
+    }
   }
+  ImGui::Checkbox("surface flow (foam, the boat's drag)", &flow_enabled_);
   ImGui::SliderFloat("window size (m)", &size_m_, 8.0f, 256.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
   dirty_ |= ImGui::IsItemDeactivatedAfterEdit();
   int res_index = std::clamp(static_cast<int>(std::log2(resolution_)) - 6, 0, 3);

@@ -4,8 +4,11 @@
 // advanced with the viewer's simulation time; a left click on the water
 // throws a stone where the click's ray meets y = 0; B starts or stops a
 // moving pressure disturbance (a "boat" without a hull) steered with the
-// arrow keys; the panel has the window's size, resolution and damping and
-// shows the field's cost per step.
+// arrow keys; a SurfaceFlow (128^2 over the same window, following it)
+// carries the foam the stones, the boat and the waves' breaking crests
+// (marea/wave_foam.hpp) make, and the boat drags the water; its foam is
+// uploaded with the waves. The panel has the window's size, resolution and
+// damping and shows the field's and the flow's cost per step.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +20,7 @@
 #include "marea/gl/surface_inputs.hpp"
 #include "marea/gl/wave_layer.hpp"
 #include "marea/log.hpp"
+#include "marea/surface_flow.hpp"
 #include "marea/view.hpp"
 #include "marea/waves.hpp"
 
@@ -34,8 +38,10 @@ struct ViewInput {
 class ViewWaves {
  public:
   // depth: the world's water depth (the lake's basin), or empty for open
-  // water of depth_m everywhere.
-  ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth = {}, std::vector<double> bands = {});
+  // water of depth_m everywhere. foam_decay_s: the flow's whitecap decay
+  // (Monahan 1971: 3.85 s in salt water, 2.54 s in fresh).
+  ViewWaves(const Logger& log, double depth_m, WaterDepthFunction depth = {}, std::vector<double> bands = {},
+            double foam_decay_s = 3.85);
 
   // Stones and the boat from this frame's input; `view` is the FrameView
   // the scene renders with, for the click's ray.
@@ -62,6 +68,12 @@ class ViewWaves {
   bool follow_boat_ = true;
   bool dirty_ = false;
   std::optional<WaveField> field_;
+  // The surface flow over the field's window (rebuilt with it) and its foam
+  // on the field's texels, uploaded with the waves.
+  double foam_decay_s_;
+  bool flow_enabled_ = true;
+  std::optional<SurfaceFlow> flow_;
+  std::vector<float> foam_, wave_foam_rate_;
   gl::WaveLayer layer_;
   double last_time_s_ = -1;
   // The boat: a pressure patch at (x, z), heading in compass degrees
@@ -75,6 +87,9 @@ class ViewWaves {
   // Cost: wall time of advance() per internal step and of the upload, smoothed.
   double step_ms_ = 0, upload_ms_ = 0, frame_ms_ = 0;
   int64_t steps_last_frame_ = 0;
+  // The flow's: advance() per flow step, and the foam's resampling both ways.
+  double flow_step_ms_ = 0, flow_resample_ms_ = 0;
+  int64_t flow_steps_last_frame_ = 0;
   std::string last_error_;
 };
 

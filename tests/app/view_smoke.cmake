@@ -18,9 +18,10 @@ expect_png_size(${OUT}/view.png 320 180)
 if(err MATCHES "fallback_used")
   message(FATAL_ERROR "the viewer fell back to a fallback shader:\n${err}")
 endif()
-# The ocean scene through the same window, with its panel in the shot.
+# The ocean scene through the same window, with its panel in the shot, a
+# stone and the boat (the dynamic waves and the surface flow's foam).
 execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${MAREA} view --scene ocean --preset beaufort6
-                        --frames 3 --size 320x180 --screenshot ${OUT}/view_ocean.png --screenshot-ui
+                        --frames 3 --stone --boat --size 320x180 --screenshot ${OUT}/view_ocean.png --screenshot-ui
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/view_ocean.png)
   message(FATAL_ERROR "marea view --scene ocean failed (${rc}):\n${out}\n${err}")

@@ -42,8 +42,8 @@
 //
 // Usage (what ScenarioRunner does every kScenarioCouplingS):
 //   std::vector<float> rate(flow.window().resolution * flow.window().resolution);
-//   marea::wave_foam_rate_on(field, flow.window(), {}, rate);
-//   flow.add_foam_rate(rate);  // before each flow step it should count for
+//   if (!marea::wave_foam_rate_on(field, flow.window(), {}, rate)) return;
+//   if (!flow.add_foam_rate(rate)) return;  // before each flow step it should count for
 //
 // Errors: Result<> with "wave_foam.bad_desc" (a field out of range, named)
 // and "wave_foam.bad_span" (a buffer of the wrong size); logged, never thrown.

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <span>
@@ -20,7 +21,10 @@
 #include "marea/log.hpp"
 #include "marea/ocean.hpp"
 #include "marea/result.hpp"
+#include "marea/surface_flow.hpp"
 #include "marea/terrain.hpp"
+#include "marea/wave_foam.hpp"
+#include "marea/waves.hpp"
 
 namespace {
 
@@ -95,6 +99,18 @@ TEST(HeaderExamples, GustsUsageCompilesAndRuns) {
   if (!gusts->fill_texture({.origin_m = {-128, -128}, .size_m = {256, 256}, .resolution = 128}, t, rgba)) FAIL();
   EXPECT_GE(f, 1.0);
   EXPECT_EQ(rgba.size(), 4u * 128u * 128u);
+}
+
+TEST(HeaderExamples, WaveFoamUsageCompilesAndRuns) {
+  auto field = marea::WaveField::create({.size_m = 16, .resolution = 64});
+  auto made = marea::SurfaceFlow::create({.size_m = 16, .resolution = 32});
+  if (!field || !made) FAIL();
+  marea::SurfaceFlow& flow = *made;
+  // marea/wave_foam.hpp
+  std::vector<float> rate(flow.window().resolution * flow.window().resolution);
+  if (!marea::wave_foam_rate_on(*field, flow.window(), {}, rate)) FAIL();
+  if (!flow.add_foam_rate(rate)) FAIL();  // before each flow step it should count for
+  EXPECT_EQ(*std::max_element(rate.begin(), rate.end()), 0.0f);  // a still field breaks nowhere
 }
 
 }  // namespace

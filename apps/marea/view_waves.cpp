@@ -75,8 +75,7 @@ void ViewWaves::rebuild() {
   field_ = std::move(*f);
   steps_last_frame_ = 0;
   // The flow over the same window (128^2: its wakes are metres wide, the
-  // waves' texels centimetres), from the same clock (both start at 0 s, so
-  // the boat's path is the same in both).
+  // waves' texels centimetres); the boat reaches it as a body each frame.
   const WaveWindow w = field_->window();
   auto flow = SurfaceFlow::create({.size_m = w.size_m,
                                    .resolution = 128,

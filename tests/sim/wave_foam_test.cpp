@@ -184,7 +184,7 @@ TEST(WaveFoam, ResampledOntoACoarserWindowKeepsTheCrest) {
 TEST(WaveFoam, ScenarioRunnerFeedsItToTheFlow) {
   // The same splash foam (add_foam at the impulse) for both stones; only the
   // steep one's crests add the waves' own foam.
-  auto foam_at = [](double strength) {
+  auto foam_at = [](double strength, double caller_step_s = 2.0) {
     marea::Scenario s;
     s.waves.window_m = 32;
     s.waves.resolution = 128;
@@ -195,10 +195,13 @@ TEST(WaveFoam, ScenarioRunnerFeedsItToTheFlow) {
                               .strength_m = strength});
     auto run = marea::ScenarioRunner::create(s);
     EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
-    EXPECT_TRUE(run->advance_to(2.0).ok());
+    for (int k = 1; k * caller_step_s <= 2.0 + 1e-9; ++k) EXPECT_TRUE(run->advance_to(k * caller_step_s).ok());
     return run->flow().foam_area_m2();
   };
   const double steep = foam_at(0.4), gentle = foam_at(0.03);
+  // Held between coupling times: the same for any caller steps.
+  EXPECT_EQ(foam_at(0.4, 0.1), steep);
+  EXPECT_EQ(foam_at(0.4, 1.0 / 30), steep);
   std::printf("[runner] foam area at 2 s: steep stone %.4f m^2, gentle %.4f m^2\n", steep, gentle);
   EXPECT_GT(steep, 1.2 * gentle);
 }

@@ -26,7 +26,9 @@
 //     with the inverse FFT's e^{+i k.x} this makes the energy F(k) travel
 //     toward +k, i.e. the direction the spectrum says (the brief writes the
 //     same formula with t -> -t, whose waves run against the wind);
-//   * displacement D = sum -i k/|k| h~ e^{ik.x}, slopes sum i k h~ e^{ik.x};
+//   * displacement D = sum +i k/|k| h~ e^{ik.x} (the sign that sharpens the
+//     crests, as the Gerstner trochoid's: Tessendorf's Eq. 29 with -lambda;
+//     src/sim/cascade.cpp), slopes sum i k h~ e^{ik.x};
 //     the surface point above rest position x0 is
 //     P(x0) = (x0 + lambda Dx, h, z0 + lambda Dz).
 //

@@ -29,12 +29,11 @@
 // (the field's own slope fields read it to 0.1 %; without them, central
 // differences of the height stand in).
 //
-// Where the foam lands: where the displaced surface crowds. With the
-// field's sign (x + lambda D, D = IFFT(-i k/|k| eta^), Tessendorf's Eq. 29
-// as written) lambda > 0 crowds a plane wave's troughs, not its crests
-// (tests/sim/wave_foam_test.cpp measures it): the foam follows what the
-// field displaces and the renderer draws, and moves to the crests if the
-// field's sign is ever flipped.
+// Where the foam lands: where the displaced surface crowds. The field
+// displaces x + lambda D with D = IFFT(+i k/|k| eta^), the sign that
+// crowds the crests (as the Gerstner trochoid; src/sim/cascade.cpp), so
+// the foam sits on the crests (tests/sim/wave_foam_test.cpp measures
+// where).
 //
 // What it does NOT do: no foam of its own state (the flow holds it), no
 // spray, no energy taken out of the waves (a breaking crest keeps its height

@@ -9,7 +9,7 @@ layout(std140, binding = 16) uniform OceanSim {
   int u_n;                          // resolution
   int u_cascades;                   // layers in use
   float u_dt_ref_s;                 // t - t_ref, seconds, small
-  float u_lambda;                   // choppiness
+  float u_lambda;                   // minus the choppiness (crests sharpen: src/sim/cascade.cpp)
   float u_decay;                    // foam: exp(-dt / tau)
   float u_gain;                     // foam: rate * dt
   float u_threshold;                // J_sum below which foam forms

@@ -158,7 +158,8 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   k.u_n = s.n;
   k.u_cascades = s.cascades;
   k.u_dt_ref_s = static_cast<float>(time_s - g.t_ref_s);
-  k.u_lambda = static_cast<float>(s.ocean->desc().choppiness);
+  // Negated as on the CPU (src/sim/cascade.cpp): crests sharpen.
+  k.u_lambda = static_cast<float>(-s.ocean->desc().choppiness);
   k.u_decay = step.decay;
   k.u_gain = step.gain;
   k.u_threshold = static_cast<float>(s.desc.foam.jacobian_threshold);

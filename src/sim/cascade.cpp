@@ -112,7 +112,14 @@ void Cascade::evolve_rows(double time_s, size_t row_begin, size_t row_end) {
     EvolveRow row;
     row.n = n;
     row.dk = static_cast<float>(band_.dk_rad_per_m);
-    row.lambda = static_cast<float>(setup_.lambda);
+    // The kernel packs lambda D~ with D~ = -i (k/|k|) h (Tessendorf 2001,
+    // Eq. 29 as written). With x = x0 + lambda D that moves a surface point
+    // away from the crests (a cosine crest's dDx/dx = +a k): troughs
+    // sharpen. Real crests sharpen (the Gerstner trochoid, x = x0 - a sin,
+    // Tessendorf's own remark on the sign of lambda), so the kernel takes
+    // -lambda: D~ = +i (k/|k|) h, crests compressed (J < 1), troughs
+    // stretched -- measured in tests/sim/ocean_validation_test.cpp.
+    row.lambda = static_cast<float>(-setup_.lambda);
     row.time_s = time_s;
     row.kz = row.dk * static_cast<float>(signed_index(static_cast<int>(j), n));
     row.a = a_.data() + off;

@@ -475,8 +475,8 @@ void detail::WaveFieldState::odd_products_row(int nn_side, size_t j, size_t jm, 
 }
 
 // Height and vertical velocity from the state; slopes and displacement
-// from the height's spectrum: slope = IFFT(i k eta^), D = IFFT(-i k/|k|
-// eta^) (Tessendorf 2001, Eq. 37 and 29), two real fields per complex
+// from the height's spectrum: slope = IFFT(i k eta^), D = IFFT(+i k/|k|
+// eta^) (Tessendorf 2001, Eq. 37 and 29 with the sign that sharpens crests), two real fields per complex
 // inverse. The Nyquist row and column are left out of these odd fields
 // (their i k has no Hermitian partner).
 void detail::WaveFieldState::refresh() {
@@ -498,7 +498,9 @@ void detail::WaveFieldState::refresh() {
     spec_valid = true;
   }
   // Both products at once: A = i f_x eta^, B = i f_z eta^ with f = k
-  // (slopes) or f = -lambda k/|k| (displacement); eta^ = (Z(k) + conj
+  // (slopes) or f = lambda k/|k| (displacement: D^ = i lambda k/|k| eta^,
+  // so x0 + D moves points toward the crests and the crests sharpen, as
+  // the Gerstner trochoid's; see src/sim/cascade.cpp); eta^ = (Z(k) + conj
   // Z(-k)) / 2 / n^2. Plain float arithmetic (no std::complex operators)
   // so the row loop vectorises.
   const auto build = [&](bool displacement) {
@@ -506,7 +508,7 @@ void detail::WaveFieldState::refresh() {
       std::vector<float> rev(2 * static_cast<size_t>(n));
       for (size_t jj = jb; jj < je; ++jj) {
         const size_t jm = (static_cast<size_t>(n) - jj) % static_cast<size_t>(n);
-        odd_products_row(n, jj, jm, displacement ? static_cast<float>(-desc.choppiness) : 0.0f, rev.data());
+        odd_products_row(n, jj, jm, displacement ? static_cast<float>(desc.choppiness) : 0.0f, rev.data());
       }
     });
   };

@@ -202,6 +202,8 @@ TEST(OceanSynthesis, PackedFieldsEqualSeparateTransformsOfTheHeightSpectrum) {
   // The production path packs 8 (11) fields into 4 (5 + c2r) transforms and
   // evolves rows k and -k together; here each field is its own complex
   // inverse FFT of (factor(k) * h~(k, t)), built from height_spectrum().
+  // The displacement is D~ = +i lambda (k/|k|) h~ (src/sim/cascade.cpp:
+  // crests sharpen), so its gradient is -lambda k k^T/|k| h~.
   const int n = 64;
   const double L = 250.0, lambda = 0.8, t = 33.3;
   marea::detail::CascadeSetup setup{.spectrum = {.wind_speed_mps = 14},
@@ -253,25 +255,25 @@ TEST(OceanSynthesis, PackedFieldsEqualSeparateTransformsOfTheHeightSpectrum) {
   const F I(0, 1);
   auto safe = [](double k) { return k > 0 ? 1.0 / k : 0.0; };
   compare(f.height, field_of(h, [](double, double, double) { return F(1); }), 1e-5, "height");
-  compare(f.displacement_x, field_of(h, [&](double kx, double, double k) { return -I * lambda * kx * safe(k); }), 1e-5,
+  compare(f.displacement_x, field_of(h, [&](double kx, double, double k) { return I * lambda * kx * safe(k); }), 1e-5,
           "displacement_x");
-  compare(f.displacement_z, field_of(h, [&](double, double kz, double k) { return -I * lambda * kz * safe(k); }), 1e-5,
+  compare(f.displacement_z, field_of(h, [&](double, double kz, double k) { return I * lambda * kz * safe(k); }), 1e-5,
           "displacement_z");
   compare(f.slope_x, field_of(h, [&](double kx, double, double) { return I * kx; }), 1e-5, "slope_x");
   compare(f.slope_z, field_of(h, [&](double, double kz, double) { return I * kz; }), 1e-5, "slope_z");
-  compare(f.ddx_dx, field_of(h, [&](double kx, double, double k) { return F(lambda * kx * kx * safe(k)); }), 1e-5,
+  compare(f.ddx_dx, field_of(h, [&](double kx, double, double k) { return F(-lambda * kx * kx * safe(k)); }), 1e-5,
           "ddx_dx");
-  compare(f.ddz_dz, field_of(h, [&](double, double kz, double k) { return F(lambda * kz * kz * safe(k)); }), 1e-5,
+  compare(f.ddz_dz, field_of(h, [&](double, double kz, double k) { return F(-lambda * kz * kz * safe(k)); }), 1e-5,
           "ddz_dz");
-  compare(f.ddx_dz, field_of(h, [&](double kx, double kz, double k) { return F(lambda * kx * kz * safe(k)); }), 1e-5,
+  compare(f.ddx_dz, field_of(h, [&](double kx, double kz, double k) { return F(-lambda * kx * kz * safe(k)); }), 1e-5,
           "ddx_dz");
   // Velocity against a central difference in time of the spectrum.
   std::vector<std::complex<float>> dh(nn);
   for (size_t i = 0; i < nn; ++i) dh[i] = std::complex<float>((F(hp[i]) - F(hm[i])) / (2 * dt));
   compare(f.velocity_y, field_of(dh, [](double, double, double) { return F(1); }), 2e-3, "velocity_y");
-  compare(f.velocity_x, field_of(dh, [&](double kx, double, double k) { return -I * lambda * kx * safe(k); }), 2e-3,
+  compare(f.velocity_x, field_of(dh, [&](double kx, double, double k) { return I * lambda * kx * safe(k); }), 2e-3,
           "velocity_x");
-  compare(f.velocity_z, field_of(dh, [&](double, double kz, double k) { return -I * lambda * kz * safe(k); }), 2e-3,
+  compare(f.velocity_z, field_of(dh, [&](double, double kz, double k) { return I * lambda * kz * safe(k); }), 2e-3,
           "velocity_z");
   // Jacobian (Tessendorf 2001, Eq. 44) from the separately transformed terms.
   for (size_t i = 0; i < nn; i += 7) {
@@ -279,6 +281,32 @@ TEST(OceanSynthesis, PackedFieldsEqualSeparateTransformsOfTheHeightSpectrum) {
                      static_cast<double>(f.ddx_dz[i]) * static_cast<double>(f.ddx_dz[i]);
     EXPECT_NEAR(static_cast<double>(f.jacobian[i]), J, 1e-5);
   }
+}
+
+// Choppy waves sharpen their crests, as the Gerstner trochoid's do: where
+// the surface is high the displaced grid is compressed (J < 1), where it is
+// low stretched -- the height and J - 1 are anticorrelated.
+TEST(OceanSynthesis, ChoppinessSharpensTheCrestsNotTheTroughs) {
+  marea::OceanDesc d;
+  d.spectrum = {.type = marea::SpectrumType::jonswap, .wind_speed_mps = 12, .fetch_km = 100};
+  d.resolution = 128;
+  d.cascade_count = 1;
+  d.choppiness = 1.0;
+  d.threads = 1;
+  auto o = marea::Ocean::create(d);
+  ASSERT_TRUE(o.ok());
+  o->update(10.0);
+  const marea::CascadeFields& f = o->fields(0);
+  double hj = 0, h2 = 0, j2 = 0;
+  for (size_t i = 0; i < f.height.size(); ++i) {
+    const double h = f.height[i], j = static_cast<double>(f.jacobian[i]) - 1.0;
+    hj += h * j;
+    h2 += h * h;
+    j2 += j * j;
+  }
+  const double corr = hj / std::sqrt(h2 * j2);
+  RecordProperty("corr_height_jacobian", std::to_string(corr));
+  EXPECT_LT(corr, -0.5) << "crests compressed (J < 1), troughs stretched";
 }
 
 TEST(OceanTime, PhaseWrappedAccuratelyAtLargeTimes) {

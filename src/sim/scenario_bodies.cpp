@@ -32,7 +32,9 @@ Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Lo
     if (b.shape == BodyShape::mesh) {
       std::filesystem::path file(b.mesh);
       if (file.is_relative()) file = std::filesystem::path(s.source).parent_path() / file;
-      auto mesh = load_obj_mesh(file.string(), log);
+      // generic_string: '/' on every system (Windows opens it too), so the
+      // error names the mesh the way the scenario and its source are named.
+      auto mesh = load_obj_mesh(file.generic_string(), log);
       if (!mesh) return logged_error(log, "scenario.invalid", path + ".mesh: " + mesh.error().message);
       d.mesh = std::move(*mesh);
     }

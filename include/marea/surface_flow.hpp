@@ -7,8 +7,9 @@
 // What it does NOT do: no waves (marea::WaveField; the flow's mean velocity
 // carries them, WaveField::set_current), no rendering (the renderer uploads
 // fields()), no vertical structure (one depth-averaged surface layer), no
-// coupling of the flow back into the wind, no shores (the flow is periodic
-// in its window and ignores terrain and obstacles). What leaves the window
+// coupling of the flow back into the wind, no exact walls (shores and posts,
+// SurfaceFlowDesc::depth_at_m and set_obstacles, are a mask applied by
+// alternating projections: see "Shores and posts" below). What leaves the window
 // is gone: the relaxing margin turns the flow into the background current
 // and eats the foam; nothing outside the window is simulated.
 //
@@ -40,6 +41,18 @@
 //   5. debris points move with the new velocity (midpoint RK2, bilinear).
 // advance(dt) of any caller step accumulates time and runs whole internal
 // steps, so 30, 60 and 144 Hz callers run the same steps.
+//
+// Shores and posts: texels where depth_at_m(x, z) <= 0 or whose centre is
+// inside an obstacle (a vertical cylinder, WaveObstacle) are blocked. After
+// the projection the velocity is zeroed there, projected again and zeroed
+// again (two rounds of alternating projections onto the divergence-free
+// fields and the fields that vanish in the blocked texels, whose
+// intersection is the flow that goes around them; von Neumann 1950): each
+// step brings the flow closer to it, so a current meeting a wall stops
+// against it over a few seconds rather than at once (measured in
+// tests/sim/surface_flow_test.cpp). Foam crosses no face of a blocked texel
+// (its mass is kept), sources on dry land make none, and debris stops at a
+// shore.
 //
 // Wind drift: the surface drift current is drift_fraction (default 0.03) of
 // U10 toward the wind's azimuth (the "3% rule": AMS Glossary of Meteorology,
@@ -133,6 +146,9 @@ struct SurfaceFlowDesc {
   // faster than the body (docs/interaction.md measures both).
   double body_coupling_per_s = 2.0;
   double wake_foam_per_s = 4.0;
+  // Optional world depth (e.g. -terrain height): texels where it is <= 0
+  // are dry land, blocked (see "Shores and posts").
+  WaterDepthFunction depth_at_m = {};
   unsigned threads = 1;              // worker threads counting the caller; 0 = all cores
   int max_steps_per_advance = 240;   // advance() drops older time beyond this ("flow.behind"), >= 1
 };
@@ -244,6 +260,10 @@ class SurfaceFlow {
   Result<void> add_foam_rate(std::span<const float> rate_per_s);
   // Floating debris. @errors "flow.bad_source" (non-finite point).
   Result<void> add_debris(std::span<const FlowParticle> points);
+  // Posts and rocks standing in the water (replaces the previous list):
+  // texels whose centre is inside a cylinder are blocked, as dry land is.
+  // @errors "flow.bad_source" (a non-finite position or a radius <= 0).
+  Result<void> set_obstacles(std::span<const WaveObstacle> obstacles);
   void clear_debris();
   std::span<const FlowParticle> debris() const;
 

@@ -96,7 +96,7 @@ WaveFieldDesc scenario_wave_field_desc(const Scenario& s, unsigned threads) {
 }
 
 SurfaceFlowDesc scenario_flow_desc(const Scenario& s, unsigned threads) {
-  return SurfaceFlowDesc{.size_m = s.waves.window_m,
+  SurfaceFlowDesc d{.size_m = s.waves.window_m,
                          .resolution = std::clamp(s.waves.resolution / 2, 16, 128),
                          .center_x_m = s.waves.center_m[0],
                          .center_z_m = s.waves.center_m[1],
@@ -105,6 +105,10 @@ SurfaceFlowDesc scenario_flow_desc(const Scenario& s, unsigned threads) {
                          // Whitecap decay: fresh water on the lake, salt on the ocean (Monahan 1971).
                          .foam_decay_s = s.water.scene == ScenarioScene::lake ? 2.54 : 3.85,
                          .threads = threads};
+  // On the lake the flow knows the shores as the waves do (the runner adds
+  // the posts and the rock).
+  if (s.water.scene == ScenarioScene::lake) d.depth_at_m = scenario_wave_field_desc(s, threads).depth_at_m;
+  return d;
 }
 
 Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& log, unsigned threads) {
@@ -115,6 +119,7 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
   if (s.water.scene == ScenarioScene::lake) {
     const auto obstacles = scenario_lake_obstacles();
     if (auto ok = field->set_obstacles(obstacles); !ok) return ok.error();
+    if (auto ok = flow->set_obstacles(obstacles); !ok) return ok.error();
   }
   // Gusts: a GustField at the scenario's wind (marea/gusts.hpp); with no
   // wind there are none to ride on (the field is then F = 1 everywhere).

@@ -133,6 +133,7 @@ Result<SurfaceFlow> SurfaceFlow::create(const SurfaceFlowDesc& desc_in, const Lo
   m.inc_w.assign(nn, 0.0f);
   m.foam_queue.assign(nn, 0.0f);
   m.foam_rate.assign(nn, 0.0f);
+  m.rebuild_mask();
   m.kx.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) m.kx[static_cast<size_t>(i)] = static_cast<float>(m.wavenumber(i));
   // Per mode: the viscous factor of one step and 1 / k^2 (0 at k = 0).
@@ -287,9 +288,43 @@ void detail::SurfaceFlowState::run_step() {
   apply_forces(t0 + 0.5 * dt);  // 1. forces, bodies, margin
   advect_velocity();           // 2. semi-Lagrangian
   spectral_update(false);      // 3. viscosity, projection, drift
+  enforce_mask();              //    shores and posts
   advect_foam();               // 4. flux form, decay, margin
   move_debris();               // 5.
   ++steps;
+}
+
+void detail::SurfaceFlowState::rebuild_mask() {
+  if (!desc.depth_at_m && obstacles.empty()) {
+    open.clear();
+    return;
+  }
+  const size_t sn = static_cast<size_t>(n);
+  open.assign(sn * sn, 1.0f);
+  for (size_t j = 0; j < sn; ++j)
+    for (size_t i = 0; i < sn; ++i) {
+      const double x = (static_cast<double>(origin_ix) + static_cast<double>(i)) * texel;
+      const double z = (static_cast<double>(origin_iz) + static_cast<double>(j)) * texel;
+      bool blocked = desc.depth_at_m && !(desc.depth_at_m(x, z) > 0.0);
+      for (const WaveObstacle& o : obstacles)
+        if (!blocked && (x - o.x_m) * (x - o.x_m) + (z - o.z_m) * (z - o.z_m) < o.radius_m * o.radius_m) blocked = true;
+      if (blocked) open[j * sn + i] = 0.0f;
+    }
+}
+
+void detail::SurfaceFlowState::enforce_mask() {
+  if (open.empty()) return;
+  auto zero_blocked = [&] {
+    float* u = fields.velocity_x.data();
+    float* w = fields.velocity_z.data();
+    for (size_t p = 0; p < open.size(); ++p) {
+      u[p] *= open[p];
+      w[p] *= open[p];
+    }
+  };
+  zero_blocked();
+  spectral_update(true);  // project again: toward the flow that goes round
+  zero_blocked();
 }
 
 void SurfaceFlow::step() {

@@ -248,6 +248,7 @@ void detail::SurfaceFlowState::advect_foam() {
         for (int i = 0; i < n; ++i) {
           const int im = (i - 1) & (n - 1), i1 = (i + 1) & (n - 1), i2 = (i + 2) & (n - 1);
           fr[i] = face_flux(c * 0.5f * (ur[i] + ur[i1]), r[im], r[i], r[i1], r[i2]);
+          if (!open.empty()) fr[i] *= open[j * sn + static_cast<size_t>(i)] * open[j * sn + static_cast<size_t>(i1)];
         }
       }
     });
@@ -271,6 +272,11 @@ void detail::SurfaceFlowState::advect_foam() {
         const float* w1r = ww + j1 * sn;
         float* fr = flux.data() + j * sn;
         for (int i = 0; i < n; ++i) fr[i] = face_flux(c * 0.5f * (w0r[i] + w1r[i]), rm[i], r0[i], r1[i], r2[i]);
+        if (!open.empty()) {
+          const float* o0 = open.data() + j * sn;
+          const float* o1 = open.data() + j1 * sn;
+          for (int i = 0; i < n; ++i) fr[i] *= o0[i] * o1[i];
+        }
       }
     });
     parallel_for(pool.get(), sn, [&](size_t jb, size_t je) {
@@ -334,8 +340,15 @@ void detail::SurfaceFlowState::move_debris() {
     double ux, uz, mx, mz;
     velocity_at(p.x_m, p.z_m, ux, uz);
     velocity_at(p.x_m + 0.5 * dt * ux, p.z_m + 0.5 * dt * uz, mx, mz);
-    p.x_m += dt * mx;
-    p.z_m += dt * mz;
+    const double nx = p.x_m + dt * mx, nz = p.z_m + dt * mz;
+    if (!open.empty()) {  // a shore or a post stops it
+      const int64_t i = static_cast<int64_t>(std::floor(nx / texel + 0.5)) - origin_ix;
+      const int64_t j = static_cast<int64_t>(std::floor(nz / texel + 0.5)) - origin_iz;
+      if (i >= 0 && j >= 0 && i < n && j < n && open[static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i)] == 0.0f)
+        continue;
+    }
+    p.x_m = nx;
+    p.z_m = nz;
   }
 }
 

@@ -65,6 +65,8 @@ struct detail::SurfaceFlowState {
   std::vector<float> force_u, force_w, inc_u, inc_w, foam_queue, foam_rate;
   bool force_nonzero = false, inc_nonzero = false, foam_queue_nonzero = false, foam_rate_nonzero = false;
   std::vector<float> sponge;  // margin factor exp(-sigma dt) per step, by texel index (n)
+  std::vector<float> open;    // 1 water, 0 blocked (dry land, obstacles); empty: nothing blocked
+  std::vector<WaveObstacle> obstacles;
   std::vector<float> kx;      // wavenumber of FFT index i, rad/m (n)
   std::vector<float> visc;    // exp(-nu k^2 dt) per mode (n*n)
   std::vector<float> inv_k2;  // 1 / k^2 per mode, m^2 (n*n; 0 at k = 0)
@@ -78,6 +80,8 @@ struct detail::SurfaceFlowState {
   double wavenumber(int i) const;
   void set_drift(double speed_mps, double direction_deg);
   void run_step();
+  void rebuild_mask();      // `open` from depth_at_m and the obstacles
+  void enforce_mask();      // velocity zero in blocked texels, by alternating projections
 
   // surface_flow.cpp: step 3 (spectral), on fields.velocity_*.
   void spectral_update(bool project_only);
@@ -89,7 +93,8 @@ struct detail::SurfaceFlowState {
   // surface_flow_sources.cpp
   void queue_rates(double dt_s);      // this frame's rates count for dt_s
   void apply_forces(double t_mid_s);  // step 1
-  void apply_foam_sources(double t0_s);
+  void apply_foam_sources(double t0_s);             // then none on blocked texels
+  void apply_foam_sources_everywhere(double t0_s);
   // Adds amp * exp(-r^2 / radius^2) around world (x, z) to `field` (radius
   // at least one texel; texels within 4 radii, periodic in the window).
   void splat(std::vector<float>& field, double x_m, double z_m, double radius_m, double amp) const;

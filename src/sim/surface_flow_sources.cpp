@@ -107,6 +107,13 @@ void detail::SurfaceFlowState::queue_rates(double dt_s) {
 // Splashes whose time has come and queued foam: saturating, so coverage
 // never passes 1 (f <- 1 - (1 - f)(1 - a g), f <- 1 - (1 - f) exp(-q)).
 void detail::SurfaceFlowState::apply_foam_sources(double t0) {
+  apply_foam_sources_everywhere(t0);
+  if (open.empty()) return;
+  for (size_t p = 0; p < open.size(); ++p)  // dry land and posts hold no foam
+    if (open[p] == 0.0f) fields.foam[p] = 0.0f;
+}
+
+void detail::SurfaceFlowState::apply_foam_sources_everywhere(double t0) {
   const double slack = 1e-9 * desc.time_step_s;
   std::vector<float>& f = fields.foam;
   for (size_t k = 0; k < foam_sources.size();) {
@@ -287,6 +294,20 @@ Result<void> SurfaceFlow::set_state(std::span<const float> u, std::span<const fl
   return {};
 }
 
+Result<void> SurfaceFlow::set_obstacles(std::span<const WaveObstacle> obstacles) {
+  detail::SurfaceFlowState& m = *impl_;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const WaveObstacle& o = obstacles[i];
+    if (!std::isfinite(o.x_m) || !std::isfinite(o.z_m) || !(o.radius_m > 0) || !std::isfinite(o.radius_m))
+      return logged_error(m.log, "flow.bad_source",
+                          "set_obstacles: obstacle " + std::to_string(i) + " must have a finite position and a radius > 0");
+  }
+  m.obstacles.assign(obstacles.begin(), obstacles.end());
+  m.rebuild_mask();
+  m.enforce_mask();
+  return {};
+}
+
 Result<bool> SurfaceFlow::follow(double x_m, double z_m) {
   detail::SurfaceFlowState& m = *impl_;
   if (!std::isfinite(x_m) || !std::isfinite(z_m) || std::abs(x_m) > 1e9 || std::abs(z_m) > 1e9)
@@ -307,6 +328,7 @@ Result<bool> SurfaceFlow::follow(double x_m, double z_m) {
   shift(m.foam_rate, n, sx, sz, 0.0f);
   m.origin_ix = ix;
   m.origin_iz = iz;
+  m.rebuild_mask();
   // The strip that entered is not divergence-free against the rest: project.
   m.spectral_update(true);
   return true;

@@ -598,3 +598,60 @@ TEST(SurfaceFlowHeader, UsageCompilesAndRuns) {
   EXPECT_EQ(f.foam.size(), 128u * 128u);
   EXPECT_NEAR(ux, 0.24, 0.01);
 }
+
+namespace {
+
+// Shores and posts: a current of 0.5 m/s along +x toward a shore (dry
+// land for 20 <= x < 32 of a 64 m periodic window) stops against it, no
+// velocity is left on dry land, foam carried toward it piles up without
+// crossing it (its mass kept), and a post stays dry while the flow goes
+// round it.
+TEST(SurfaceFlowShores, ACurrentStopsAgainstAShoreAndFoamDoesNotCrossIt) {
+  const int n = 64;
+  const auto shore = [](double x, double) { return (x >= 20.0 && x < 32.0) ? -1.0 : 5.0; };
+  SurfaceFlow f = make({.size_m = 64, .resolution = n, .margin_texels = 0, .foam_decay_s = 0, .depth_at_m = shore});
+  std::vector<float> u(static_cast<size_t>(n) * n, 0.5f), w(u.size(), 0.0f), foam(u.size(), 0.0f);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (tx(f, i) >= 5 && tx(f, i) < 12) foam[static_cast<size_t>(j) * n + i] = 0.5f;
+  ASSERT_TRUE(f.set_state(u, w, foam).ok());
+  const double m0 = f.foam_area_m2();
+  ASSERT_TRUE(f.advance(40.0).ok());
+  double on_land = 0, foam_on_land = 0, into_shore = 0;
+  int nb = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const size_t p = static_cast<size_t>(j) * n + i;
+      const double x = tx(f, i);
+      if (shore(x, 0) <= 0) {
+        on_land = std::max(on_land, std::hypot(D(f.fields().velocity_x[p]), D(f.fields().velocity_z[p])));
+        foam_on_land = std::max(foam_on_land, D(f.fields().foam[p]));
+      } else if (x >= 17 && x < 20) {  // the water's last 3 m before the shore
+        into_shore += D(f.fields().velocity_x[p]);
+        ++nb;
+      }
+    }
+  into_shore /= nb;
+  std::printf("[shore] after 40 s: speed on land %.3g, into the shore %.4f m/s (was 0.5), foam mass %.5f of the start\n",
+              on_land, into_shore, f.foam_area_m2() / m0);
+  EXPECT_EQ(on_land, 0.0);
+  EXPECT_EQ(foam_on_land, 0.0);
+  EXPECT_LT(std::abs(into_shore), 0.05 * 0.5) << "the current has stopped against the shore";
+  EXPECT_NEAR(f.foam_area_m2() / m0, 1.0, 0.01) << "foam piles up, none lost into the land";
+
+  // A post of 1 m radius in a 0.3 m/s current: dry inside, faster beside it.
+  SurfaceFlow g = make({.size_m = 32, .resolution = 64, .margin_texels = 0});
+  const marea::WaveObstacle post{.x_m = 0, .z_m = 0, .radius_m = 1.0};
+  ASSERT_TRUE(g.set_obstacles({&post, 1}).ok());
+  std::vector<float> ug(64 * 64, 0.3f), wg(ug.size(), 0.0f);
+  ASSERT_TRUE(g.set_state(ug, wg, std::vector<float>(ug.size(), 0.0f)).ok());
+  ASSERT_TRUE(g.advance(10.0).ok());
+  const marea::FlowSample c = g.sample(0.0, 0.0), b = g.sample(0.0, 1.6);
+  const double ux = c.velocity_x_mps, uz = c.velocity_z_mps, bx = b.velocity_x_mps;
+  std::printf("[post] speed at its centre %.3g, beside it %.3f m/s (stream 0.3)\n", std::hypot(ux, uz), bx);
+  EXPECT_LT(std::hypot(ux, uz), 0.03);
+  EXPECT_GT(bx, 0.3) << "the flow speeds up round the post";
+  EXPECT_FALSE(g.set_obstacles(std::vector<marea::WaveObstacle>{{.x_m = NAN, .radius_m = 1}}).ok());
+}
+
+}  // namespace

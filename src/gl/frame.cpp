@@ -62,6 +62,19 @@ void begin_main_pass(const GlStateScope& scope, const glm::ivec4& vp, const Fram
   glDepthMask(GL_TRUE);
 }
 
+void call_hook_in_main_pass(const SceneHook& hook, const ScenePassRequest& request, const GlStateScope& scope,
+                            const glm::ivec4& vp) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(depth_less(request.depth));
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CLIP_DISTANCE0);
+  hook(request);
+  glDisable(GL_CLIP_DISTANCE0);
+  set_internal_pass_state();
+  glViewport(vp.x, vp.y, vp.z, vp.w);
+  scope.begin_main_pass(request.depth);
+}
+
 }  // namespace detail
 
 }  // namespace marea::gl

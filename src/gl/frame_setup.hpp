@@ -11,6 +11,7 @@
 
 #include "gl_state.hpp"
 #include "marea/gl/frame.hpp"
+#include "marea/gl/scene_hook.hpp"
 #include "marea/log.hpp"
 #include "marea/view.hpp"
 
@@ -32,5 +33,12 @@ FrameTarget resolve_target(const FrameTarget& target, float& aspect);
 // view's depth range, the clear `target.clear` asks for (inside vp), depth
 // writes on.
 void begin_main_pass(const GlStateScope& scope, const glm::ivec4& vp, const FrameTarget& target, const FrameView& view);
+
+// Calls a caller's scene hook inside the main pass (SceneHookPasses::
+// captures_and_main): depth test and writes on as `request.depth` says, the
+// clip plane enabled; then the main pass's state again (the hook may have
+// changed anything but the framebuffer and the viewport).
+void call_hook_in_main_pass(const SceneHook& hook, const ScenePassRequest& request, const GlStateScope& scope,
+                            const glm::ivec4& vp);
 
 }  // namespace marea::gl::detail

@@ -279,16 +279,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     r.exposure = light.exposure;
     r.output = target.output;
     with_lighting(r);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(detail::depth_less(view.depth));
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CLIP_DISTANCE0);
-    s.hook(r);
-    glDisable(GL_CLIP_DISTANCE0);
-    // Whatever the hook changed: the main pass's state again.
-    detail::set_internal_pass_state();
-    glViewport(vp.x, vp.y, vp.z, vp.w);
-    keep.begin_main_pass(view.depth);
+    detail::call_hook_in_main_pass(s.hook, r, keep, vp);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   }
 

@@ -301,18 +301,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     r.output = target.output;
     with_lighting(r);
     own_objects(r);
-    if (s.user_hook && s.hook_passes == SceneHookPasses::captures_and_main) {
-      glEnable(GL_DEPTH_TEST);
-      glDepthFunc(detail::depth_less(view.depth));
-      glDepthMask(GL_TRUE);
-      glEnable(GL_CLIP_DISTANCE0);
-      s.user_hook(r);
-      glDisable(GL_CLIP_DISTANCE0);
-      // Whatever the hook changed: the main pass's state again.
-      detail::set_internal_pass_state();
-      glViewport(vp.x, vp.y, vp.z, vp.w);
-      keep.begin_main_pass(view.depth);
-    }
+    if (s.user_hook && s.hook_passes == SceneHookPasses::captures_and_main)
+      detail::call_hook_in_main_pass(s.user_hook, r, keep, vp);
   }
 
   // Water.

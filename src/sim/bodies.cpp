@@ -21,11 +21,7 @@ namespace {
 
 constexpr double kG = 9.81;
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
+using detail::num;
 
 struct Body {
   BodyId id = 0;

@@ -21,11 +21,7 @@ Vec3d cross(const Vec3d& a, const Vec3d& b) {
 }
 double dot(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
+using detail::num;
 
 Error bad_shape(const Logger& log, const std::string& what) { return detail::logged_error(log, "body.bad_shape", what); }
 

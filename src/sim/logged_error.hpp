@@ -3,6 +3,7 @@
 // same Error, with its stable dotted id, through the caller's Logger.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -10,6 +11,13 @@
 #include "marea/result.hpp"
 
 namespace marea::detail {
+
+// A number as a message shows it: printf's %g (six significant digits).
+inline std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 // Logs {id, message} as an error and returns it, for `return
 // logged_error(log, "bake.io", "...");`.

@@ -17,11 +17,7 @@ using detail::logged_error;
 
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+using detail::num;
 
 std::string check_point(const std::string& what, double x, double z, double radius, double size_m) {
   if (!std::isfinite(x) || std::abs(x) > 1e9) return what + ".x_m = " + num(x) + ": must be finite, |.| <= 1e9 m";

@@ -21,11 +21,7 @@ namespace {
 
 bool finite(double v) { return std::isfinite(v); }
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+using detail::num;
 
 Error bad(const char* field, double value, const char* why) {
   return Error{"waves.bad_desc", std::string(field) + " = " + num(value) + ": " + why};

@@ -18,11 +18,7 @@ using detail::logged_error;
 
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+using detail::num;
 
 // The first bad field of a source, or an empty string.
 std::string check_point(const char* what, double x, double z, double radius, double size_m) {

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,11 +16,7 @@ namespace {
 
 using detail::logged_error;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using detail::num;
 
 Error bad_desc(const char* field, double v, const char* why) {
   return Error{"wave_foam.bad_desc", std::string("WaveFoamDesc: ") + field + " = " + num(v) + ": " + why};

@@ -113,9 +113,9 @@ void main() {
   // roughness (the reflection technique picks the matching blur).
   vec3 l_sky = vec3(0.0);
   if (on(2)) {
-    vec3 r = reflect(-v, n);
-    r.y = max(r.y, 0.01);  // a ray into the sea would see another wave's sky
-    l_sky = reflection_radiance(world, normalize(r), alpha);
+    // A ray into the sea meets another wave: the sky map's lower hemisphere
+    // holds that wave's radiance (ocean/sea_below_horizon.glsl).
+    l_sky = reflection_radiance(world, reflect(-v, n), alpha);
   }
 
   // The sun: Cook-Torrance with the Beckmann distribution whose variance is

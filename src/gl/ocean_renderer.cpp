@@ -217,8 +217,19 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                                               .sun_azimuth_deg = st.sun_azimuth_deg,
                                               .turbidity = st.turbidity,
                                               .ground_albedo = 0.2});
-  stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, preetham_updated) || preetham_updated;
-  const detail::OceanRadiometry light = detail::ocean_radiometry(st, s.sky.model(), s.ocean_sky.overcast_irradiance());
+  const detail::OceanRadiometry light = detail::ocean_radiometry(st, s.sky.model(), overcast_irradiance_of(s.sky.model()));
+  // Per-frame constants (frame_constants.hpp) for the OceanFrame and
+  // ScenePass blocks; the sea's slopes and body colour also set what the
+  // sky map shows below the horizon (ocean/sea_below_horizon.glsl).
+  const OceanMeshDesc& md = s.mesh.desc();
+  const SurfaceCascades sim = surface.cascades();
+  const detail::OceanFrameConstants k = detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
+                                                                      {.mip_levels = s.ocean_sky.mip_levels()}, time_s);
+  const SeaBelowHorizon below{.mss = static_cast<float>(k.resolved_mss + k.sub_cascade_mss),
+                              .body_radiance = k.frame.u_body_radiance,
+                              .ior = st.ior,
+                              .fresnel_exact = st.fresnel == FresnelModel::exact};
+  stats.sky_updated = s.ocean_sky.update(s.sky, st.overcast, below, preetham_updated) || preetham_updated;
   // The view from under the sea (underwater.hpp): off in the captures, on
   // in the main pass; the ocean's own attenuation and body radiance (as the
   // OceanFrame block's u_absorption and u_body_radiance: marea/water_optics.hpp),
@@ -329,7 +340,6 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   }
 
   // Mesh layout for this camera.
-  const OceanMeshDesc& md = s.mesh.desc();
   const OceanMeshLayout layout = ocean_mesh_layout(md, eye.x, eye.y, eye.z);
   stats.vertices = layout.vertices;
   stats.triangles = layout.triangles;
@@ -338,12 +348,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   stats.finest_cell_m = layout.levels.front().cell_m;
   stats.outer_extent_m = layout.outer_half_extent_m;
 
-  // Per-frame constants (frame_constants.hpp) into the OceanFrame and
-  // ScenePass blocks; the samplers, the output mode and the per-level
-  // values stay uniforms.
-  const SurfaceCascades sim = surface.cascades();
-  const detail::OceanFrameConstants k = detail::ocean_frame_constants(st, view, light, simulation_stats(sim), md,
-                                                                      {.mip_levels = s.ocean_sky.mip_levels()}, time_s);
+  // The per-frame constants (above) into the OceanFrame and ScenePass
+  // blocks; the samplers, the output mode and the per-level values stay uniforms.
   stats.resolved_mss = k.resolved_mss;
   stats.sub_cascade_mss = k.sub_cascade_mss;
   s.frame_block.upload(k.frame);

@@ -25,6 +25,13 @@ double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0
 
 }  // namespace
 
+glm::dvec3 overcast_irradiance_of(const PreethamSky& m) {
+  // The overcast sky carries the daylight that gets through the deck:
+  // E = tau (E_sun sin(elevation) + E_sky).
+  const glm::dvec3 e_clear = m.sun_irradiance() * std::max(m.sun_direction().y, 0.0) + m.sky_irradiance();
+  return glm::dvec3(kOvercastTint) * (kOvercastTransmittance * luminance(e_clear));
+}
+
 OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_size) : log_(log) {
   face_size_ = std::clamp(face_size, 16, 1024);
   levels_ = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(face_size_))));
@@ -34,17 +41,14 @@ OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_siz
       {.name = "ocean_sky", .stages = {"sky/fullscreen.vert", "ocean/sky_capture.frag"}, .defines = {}}, shaders, log);
 }
 
-bool OceanSky::update(const Sky& sky, float overcast, bool force) {
-  if (valid_ && !force && overcast == overcast_) return false;
+bool OceanSky::update(const Sky& sky, float overcast, const SeaBelowHorizon& sea, bool force) {
+  if (valid_ && !force && overcast == overcast_ && sea == sea_) return false;
   valid_ = true;
   overcast_ = overcast;
-  // The overcast sky carries the daylight that gets through the deck:
-  // E = tau (E_sun sin(elevation) + E_sky), Lz = 9 E / (7 pi).
-  const PreethamSky& m = sky.model();
-  const glm::dvec3 e_clear = m.sun_irradiance() * std::max(m.sun_direction().y, 0.0) + m.sky_irradiance();
-  const double e = kOvercastTransmittance * luminance(e_clear);
-  const double lz = 9.0 * e / (7.0 * kPi);
-  overcast_irradiance_ = glm::dvec3(kOvercastTint) * e;
+  sea_ = sea;
+  // Lz = 9 E / (7 pi) of the light through the deck (overcast_irradiance_of).
+  overcast_irradiance_ = overcast_irradiance_of(sky.model());
+  const double lz = 9.0 * luminance(overcast_irradiance_) / (7.0 * kPi);
 
   const GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);
@@ -54,7 +58,10 @@ bool OceanSky::update(const Sky& sky, float overcast, bool force) {
   capture_block_.upload({.u_overcast_tint = kOvercastTint,
                          .u_overcast = overcast,
                          .u_overcast_zenith = static_cast<float>(lz),
-                         .u_below = 0.25f});
+                         .u_sea_mss = sea.mss,
+                         .u_sea_ior = sea.ior,
+                         .u_sea_fresnel_exact = sea.fresnel_exact ? 1 : 0,
+                         .u_sea_body = sea.body_radiance});
   glBindVertexArray(vao_.id());
   capture_.render({.cubemap = cubemap(), .face_size = face_size_, .mip_levels = levels_},
                   [&](const CubeFace& face) {

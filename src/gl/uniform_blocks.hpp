@@ -201,8 +201,12 @@ struct OceanSkyCaptureBlock {
   glm::vec3 u_overcast_tint{1.0f};  // linear sRGB, luminance 1
   float u_overcast = 0.0f;          // cloud cover 0..1
   float u_overcast_zenith = 0.0f;   // Lz, kcd/m^2
-  float u_below = 0.25f;            // below-horizon radiance / horizon radiance
-  float pad0 = 0.0f, pad1 = 0.0f;
+  // The sea below the horizon (ocean/sea_below_horizon.glsl).
+  float u_sea_mss = 0.0f;            // the sea's total mean-square slope (both axes)
+  float u_sea_ior = 1.333f;          // refractive index of the water
+  int u_sea_fresnel_exact = 0;       // 0 Schlick, 1 exact
+  glm::vec3 u_sea_body{0.0f};        // the water body's radiance before (1 - F), kcd/m^2
+  float pad0 = 0.0f;
 };
 
 // The GPU simulation's per-frame constants (ocean_sim/sim_frame.glsl),
@@ -298,8 +302,8 @@ static_assert(std::is_standard_layout_v<PreethamSkyBlock> && offsetof(PreethamSk
 static_assert(offsetof(SkyboxBlock, u_sun_cos_radius) == 12 && offsetof(SkyboxBlock, u_sun_radiance) == 16 &&
               offsetof(SkyboxBlock, u_env_scale) == 28 && offsetof(SkyboxBlock, u_draw_sun) == 32 &&
               sizeof(SkyboxBlock) == 48);
-static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(OceanSkyCaptureBlock, u_below) == 20 &&
-              sizeof(OceanSkyCaptureBlock) == 32);
+static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(OceanSkyCaptureBlock, u_sea_mss) == 20 &&
+              offsetof(OceanSkyCaptureBlock, u_sea_body) == 32 && sizeof(OceanSkyCaptureBlock) == 48);
 static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock, u_softness) == 28 &&
               offsetof(OceanSimBlock, u_dk) == 32 && offsetof(OceanSimBlock, u_patch_m) == 32 + 16 * kMaxCascades &&
               sizeof(OceanSimBlock) == 32 + 32 * kMaxCascades);

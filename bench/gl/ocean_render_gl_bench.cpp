@@ -68,6 +68,7 @@ void BM_OceanRender(benchmark::State& state) {
 BENCHMARK(BM_OceanRender)
     ->ArgNames({"M", "altitude_m", "width"})
     ->ArgsProduct({{16, 32}, {2, 50, 500, 5000}, {320}})
+    ->Args({32, 10, 960})  // the default mesh at 960x540, the CLI's default size
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

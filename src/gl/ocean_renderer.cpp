@@ -217,7 +217,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                                               .sun_azimuth_deg = st.sun_azimuth_deg,
                                               .turbidity = st.turbidity,
                                               .ground_albedo = 0.2});
-  const detail::OceanRadiometry light = detail::ocean_radiometry(st, s.sky.model(), overcast_irradiance_of(s.sky.model()));
+  const detail::OceanRadiometry light =
+      detail::ocean_radiometry(st, s.sky.model(), overcast_irradiance_of(s.sky.model()));
   // Per-frame constants (frame_constants.hpp) for the OceanFrame and
   // ScenePass blocks; the sea's slopes and body colour also set what the
   // sky map shows below the horizon (ocean/sea_below_horizon.glsl).

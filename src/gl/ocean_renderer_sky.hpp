@@ -19,7 +19,7 @@ namespace marea::gl {
 // What the lower hemisphere shows (ocean/sea_below_horizon.glsl): the sea
 // whose other waves a downward ray meets.
 struct SeaBelowHorizon {
-  float mss = 0.0f;              // total mean-square slope (both axes): resolved + unresolved
+  float mss = 0.0f;               // total mean-square slope (both axes): resolved + unresolved
   glm::vec3 body_radiance{0.0f};  // the water body's radiance before (1 - F), kcd/m^2
   float ior = 1.333f;
   bool fresnel_exact = false;

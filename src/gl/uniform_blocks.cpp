@@ -91,7 +91,7 @@ std::vector<Std140Member> std140_members(const SkyboxBlock*) {
 
 std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*) {
   using T = OceanSkyCaptureBlock;
-  return {MAREA_STD140(T, u_overcast_tint, vec3), MAREA_STD140(T, u_overcast, float_),
+  return {MAREA_STD140(T, u_overcast_tint, vec3),     MAREA_STD140(T, u_overcast, float_),
           MAREA_STD140(T, u_overcast_zenith, float_), MAREA_STD140(T, u_sea_mss, float_),
           MAREA_STD140(T, u_sea_ior, float_),         MAREA_STD140(T, u_sea_fresnel_exact, int_),
           MAREA_STD140(T, u_sea_body, vec3)};

@@ -202,10 +202,10 @@ struct OceanSkyCaptureBlock {
   float u_overcast = 0.0f;          // cloud cover 0..1
   float u_overcast_zenith = 0.0f;   // Lz, kcd/m^2
   // The sea below the horizon (ocean/sea_below_horizon.glsl).
-  float u_sea_mss = 0.0f;            // the sea's total mean-square slope (both axes)
-  float u_sea_ior = 1.333f;          // refractive index of the water
-  int u_sea_fresnel_exact = 0;       // 0 Schlick, 1 exact
-  glm::vec3 u_sea_body{0.0f};        // the water body's radiance before (1 - F), kcd/m^2
+  float u_sea_mss = 0.0f;       // the sea's total mean-square slope (both axes)
+  float u_sea_ior = 1.333f;     // refractive index of the water
+  int u_sea_fresnel_exact = 0;  // 0 Schlick, 1 exact
+  glm::vec3 u_sea_body{0.0f};   // the water body's radiance before (1 - F), kcd/m^2
   float pad0 = 0.0f;
 };
 

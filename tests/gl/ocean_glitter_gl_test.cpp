@@ -33,11 +33,11 @@
 namespace marea::test {
 namespace {
 
-constexpr int kSize = 160;           // square image, px
-constexpr float kFovDeg = 100.0f;    // +-50 deg from the nadir: facet tilts to 25 deg, slopes to 0.47
+constexpr int kSize = 160;            // square image, px
+constexpr float kFovDeg = 100.0f;     // +-50 deg from the nadir: facet tilts to 25 deg, slopes to 0.47
 constexpr float kAltitudeM = 120.0f;  // as Cox & Munk's aircraft, high enough that a pixel averages waves
-constexpr double kBin = 0.025;       // slope bin width
-constexpr int kBins = 40;            // bins per axis, slopes -0.5..0.5
+constexpr double kBin = 0.025;        // slope bin width
+constexpr int kBins = 40;             // bins per axis, slopes -0.5..0.5
 
 class OceanGlitterGLTest : public GLTest {};
 
@@ -97,8 +97,8 @@ void accumulate(const std::vector<float>& rgba, const glm::dmat4& inv_vp, double
 }
 
 struct GaussianFit {
-  double mss = 0;             // trace of the covariance (both axes)
-  double var_major = 0;       // principal variances
+  double mss = 0;        // trace of the covariance (both axes)
+  double var_major = 0;  // principal variances
   double var_minor = 0;
   std::array<double, 6> c{};  // ln p = c0 + c1 x + c2 y + c3 x^2 + c4 x y + c5 y^2
   int bins = 0;

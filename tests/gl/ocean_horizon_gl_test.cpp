@@ -96,8 +96,8 @@ std::vector<double> cpu_silhouette(const Ocean& sea, const FrameView& v, std::ve
       const double row = 0.5 * kH * (1.0 - c.y / c.w);  // rows from the top, continuous
       if (row < top[static_cast<size_t>(x)]) {
         top[static_cast<size_t>(x)] = row;
-        dist[static_cast<size_t>(x)] = std::hypot(pts[i].x_m - static_cast<double>(v.eye.x),
-                                                  pts[i].z_m - static_cast<double>(v.eye.z));
+        dist[static_cast<size_t>(x)] =
+            std::hypot(pts[i].x_m - static_cast<double>(v.eye.x), pts[i].z_m - static_cast<double>(v.eye.z));
       }
     }
   }
@@ -133,8 +133,9 @@ TEST_F(OceanHorizonGLTest, CrestsBreakTheHorizonOfARoughSeaAndAStillSeaKeepsItSt
     target.bind();
     ocean.render(view, s, sim, t, {.clear = gl::ClearMode::all});
     target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/" + name + ".png");
-    std::printf("%s: horizon row mean %.2f (geometric %.2f), std about the fitted line %.2f rows, max deviation %.2f rows\n",
-                name, h.mean, horizon_row(0.0, kFovDeg, kH), h.std_dev, h.max_dev);
+    std::printf(
+        "%s: horizon row mean %.2f (geometric %.2f), std about the fitted line %.2f rows, max deviation %.2f rows\n",
+        name, h.mean, horizon_row(0.0, kFovDeg, kH), h.std_dev, h.max_dev);
     return h;
   };
   const gl::OceanSimulation still;  // default-constructed: no textures, a flat sea
@@ -162,8 +163,11 @@ TEST_F(OceanHorizonGLTest, CrestsBreakTheHorizonOfARoughSeaAndAStillSeaKeepsItSt
     sxx += a * a;
     syy += b * b;
   }
-  std::printf("simulation's silhouette: mean row %.2f, highest %.2f, std %.2f rows; rendered mean %.2f, highest %.2f; correlation %.3f\n",
-              cmean, cmin, std::sqrt(sxx / kW), rmean, *std::min_element(rough.top.begin(), rough.top.end()), sxy / std::sqrt(sxx * syy + 1e-12));
+  std::printf(
+      "simulation's silhouette: mean row %.2f, highest %.2f, std %.2f rows; rendered mean %.2f, highest %.2f; "
+      "correlation %.3f\n",
+      cmean, cmin, std::sqrt(sxx / kW), rmean, *std::min_element(rough.top.begin(), rough.top.end()),
+      sxy / std::sqrt(sxx * syy + 1e-12));
   const double corr = sxy / std::sqrt(sxx * syy + 1e-12);
   // Broken: somewhere a crest stands more than the flat sea's rasterisation
   // (its largest deviation, 0-1 row) above the line, and the bumps are the

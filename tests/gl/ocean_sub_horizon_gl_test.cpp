@@ -17,13 +17,13 @@
 #include <vector>
 
 #include "gl/engine_frame_support.hpp"
+#include "gl/frame_constants.hpp"
 #include "gl/gl_test_support.hpp"
 #include "gl/image_compare.hpp"
 #include "gl/ocean_render_support.hpp"
-#include "gl/frame_constants.hpp"
+#include "gl/ocean_renderer_sky.hpp"
 #include "marea/gl/sky.hpp"
 #include "marea/water_optics.hpp"
-#include "gl/ocean_renderer_sky.hpp"
 
 namespace marea::test {
 namespace {
@@ -35,9 +35,9 @@ constexpr double kPi = 3.14159265358979323846;
 class OceanSubHorizonGLTest : public GLTest {};
 
 struct Foreground {
-  double sat_all = 0;   // mean saturation of the foreground water
-  double sat_down = 0;  // of those whose reflected ray points below the horizon
-  double sat_up = 0;    // and above it
+  double sat_all = 0;      // mean saturation of the foreground water
+  double sat_down = 0;     // of those whose reflected ray points below the horizon
+  double sat_up = 0;       // and above it
   double sat_grazing = 0;  // of the sea just below the horizon
   int n_all = 0, n_down = 0, n_grazing = 0;
 };
@@ -80,7 +80,7 @@ Foreground measure(gl::OceanRenderer& ocean, const Camera& cam, const gl::OceanR
   for (int yt = first_row; yt < kH; ++yt) {
     for (int x = 0; x < kW; ++x) {
       const size_t i = (static_cast<size_t>(kH - 1 - yt) * kW + static_cast<size_t>(x)) * 4;  // GL rows
-      if (!(fhd[i + 2] > 0.0f) || fhd[i] > 0.0f) continue;  // sky, or foam drawn
+      if (!(fhd[i + 2] > 0.0f) || fhd[i] > 0.0f) continue;                                    // sky, or foam drawn
       const double nx = 2.0 * (x + 0.5) / kW - 1.0, ny = 1.0 - 2.0 * (yt + 0.5) / kH;
       const glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 0.0, 1.0);
       const glm::dvec3 d = glm::normalize(glm::dvec3(b) / b.w - glm::dvec3(a) / a.w);
@@ -100,10 +100,11 @@ Foreground measure(gl::OceanRenderer& ocean, const Camera& cam, const gl::OceanR
   f.sat_up /= std::max(f.n_all - f.n_down, 1);
   f.sat_down /= std::max(f.n_down, 1);
   f.sat_all /= std::max(f.n_all, 1);
-  std::printf("%s: %d foreground water pixels, saturation %.3f; reflected below the horizon %d (%.1f%%): %.3f, "
-              "above: %.3f; the sea just below the horizon %.3f\n",
-              name.c_str(), f.n_all, f.sat_all, f.n_down, 100.0 * f.n_down / std::max(f.n_all, 1), f.sat_down,
-              f.sat_up, f.sat_grazing);
+  std::printf(
+      "%s: %d foreground water pixels, saturation %.3f; reflected below the horizon %d (%.1f%%): %.3f, "
+      "above: %.3f; the sea just below the horizon %.3f\n",
+      name.c_str(), f.n_all, f.sat_all, f.n_down, 100.0 * f.n_down / std::max(f.n_all, 1), f.sat_down, f.sat_up,
+      f.sat_grazing);
   return f;
 }
 
@@ -158,6 +159,36 @@ TEST_F(OceanSubHorizonGLTest, TheBeaufort8ForegroundIsWaterAsSaturatedAsBeaufort
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
+TEST_F(OceanSubHorizonGLTest, TheSkyMapIsRenderedAgainOnlyWhenTheSeaChanges) {
+  // The sea's part of the map (its mss, body colour, ior, Fresnel model)
+  // is fixed for a simulation and the light: steady frames reuse the map.
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer ocean(shaders, logger(), small_ocean_scene());
+  gl::OceanSimulation b4 = preset_simulation(sea_preset(SeaPresetId::beaufort4), shaders, logger(), 20.0, 32);
+  const gl::OceanSimulation b8 = preset_simulation(sea_preset(SeaPresetId::beaufort8), shaders, logger(), 20.0, 32);
+  gl::OceanRenderSettings s;
+  const Camera cam;
+  auto frame = [&](const gl::OceanSimulation& sim, double t) {
+    auto rt = gl::RenderTarget::create(64, 36, logger());
+    if (!rt) return false;
+    rt->bind();
+    const bool updated =
+        ocean.render(cam, s, sim, t, {.viewport = {0, 0, 64, 36}, .clear = gl::ClearMode::all}).sky_updated;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return updated;
+  };
+  EXPECT_TRUE(frame(b4, 20.0)) << "the first frame renders the map";
+  b4.update(20.5);
+  EXPECT_FALSE(frame(b4, 20.5)) << "the same sea a moment later: the same map";
+  EXPECT_TRUE(frame(b8, 20.5)) << "another sea state";
+  s.water_turbidity = 2.0f;
+  EXPECT_TRUE(frame(b8, 20.5)) << "another body colour";
+  s.fresnel = gl::FresnelModel::exact;
+  EXPECT_TRUE(frame(b8, 20.5)) << "another Fresnel model";
+  EXPECT_FALSE(frame(b8, 20.5));
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
 TEST_F(OceanSubHorizonGLTest, TheSkyMapBelowTheHorizonHoldsTheSeaSeenThere) {
   // The radiance the sky map holds along a ray eps below the horizon (the
   // other wave such a reflected ray meets) against the sea the renderer
@@ -189,8 +220,7 @@ TEST_F(OceanSubHorizonGLTest, TheSkyMapBelowTheHorizonHoldsTheSeaSeenThere) {
   const glm::vec3 body = glm::vec3(optics::body_radiance(gl::detail::water_optics_of(s.water_turbidity),
                                                          gl::detail::ocean_downwelling(light, s.ior)));
   auto lum = [](const float* c) {
-    return 0.2126 * static_cast<double>(c[0]) + 0.7152 * static_cast<double>(c[1]) +
-           0.0722 * static_cast<double>(c[2]);
+    return 0.2126 * static_cast<double>(c[0]) + 0.7152 * static_cast<double>(c[1]) + 0.0722 * static_cast<double>(c[2]);
   };
   for (const SeaPresetId id : {SeaPresetId::beaufort4, SeaPresetId::beaufort8}) {
     constexpr int kTimes = 3;
@@ -244,9 +274,10 @@ TEST_F(OceanSubHorizonGLTest, TheSkyMapBelowTheHorizonHoldsTheSeaSeenThere) {
       // Colour: the blue channel's share of the radiance (grey: 1/3).
       const double b_sea = c_sea[e].b / (c_sea[e].r + c_sea[e].g + c_sea[e].b);
       const double b_map = c_map.b / (c_map.r + c_map.g + c_map.b);
-      std::printf("%s (mss %.4f), %4.1f deg below the horizon: sea drawn %.3f, sky map %.3f kcd/m^2 (ratio %.3f); "
-                  "blue share %.3f drawn, %.3f map\n",
-                  sea_preset(id).name, mss, kEps[e], l_sea[e], l_map, l_map / l_sea[e], b_sea, b_map);
+      std::printf(
+          "%s (mss %.4f), %4.1f deg below the horizon: sea drawn %.3f, sky map %.3f kcd/m^2 (ratio %.3f); "
+          "blue share %.3f drawn, %.3f map\n",
+          sea_preset(id).name, mss, kEps[e], l_sea[e], l_map, l_map / l_sea[e], b_sea, b_map);
       // The colour is the sea's; the radiance a little below the drawn
       // sea's, which shows more sky at grazing views: normals the mip-mapped
       // slopes turn away from the eye are lifted to n.v = 0.02 (F ~ 0.9),

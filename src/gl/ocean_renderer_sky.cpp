@@ -25,12 +25,18 @@ double luminance(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0
 
 }  // namespace
 
-glm::dvec3 overcast_irradiance_of(const PreethamSky& m) {
-  // The overcast sky carries the daylight that gets through the deck:
-  // E = tau (E_sun sin(elevation) + E_sky).
+namespace {
+
+// The overcast sky carries the daylight that gets through the deck:
+// E = tau (E_sun sin(elevation) + E_sky), klux.
+double overcast_illuminance(const PreethamSky& m) {
   const glm::dvec3 e_clear = m.sun_irradiance() * std::max(m.sun_direction().y, 0.0) + m.sky_irradiance();
-  return glm::dvec3(kOvercastTint) * (kOvercastTransmittance * luminance(e_clear));
+  return kOvercastTransmittance * luminance(e_clear);
 }
+
+}  // namespace
+
+glm::dvec3 overcast_irradiance_of(const PreethamSky& m) { return glm::dvec3(kOvercastTint) * overcast_illuminance(m); }
 
 OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_size) : log_(log) {
   face_size_ = std::clamp(face_size, 16, 1024);
@@ -46,9 +52,10 @@ bool OceanSky::update(const Sky& sky, float overcast, const SeaBelowHorizon& sea
   valid_ = true;
   overcast_ = overcast;
   sea_ = sea;
-  // Lz = 9 E / (7 pi) of the light through the deck (overcast_irradiance_of).
-  overcast_irradiance_ = overcast_irradiance_of(sky.model());
-  const double lz = 9.0 * luminance(overcast_irradiance_) / (7.0 * kPi);
+  // Lz = 9 E / (7 pi) of the light through the deck.
+  const double e = overcast_illuminance(sky.model());
+  const double lz = 9.0 * e / (7.0 * kPi);
+  overcast_irradiance_ = glm::dvec3(kOvercastTint) * e;
 
   const GLboolean depth = glIsEnabled(GL_DEPTH_TEST);
   glDisable(GL_DEPTH_TEST);

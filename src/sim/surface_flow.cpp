@@ -377,10 +377,54 @@ Result<void> SurfaceFlow::resample_foam(const WaveWindow& target, std::span<floa
     return logged_error(impl_->log, "flow.bad_span",
                         "resample_foam: " + std::to_string(out.size()) + " values for a window of resolution " +
                             std::to_string(tn));
-  for (int j = 0; j < tn; ++j)
-    for (int i = 0; i < tn; ++i)
-      out[static_cast<size_t>(j) * static_cast<size_t>(tn) + static_cast<size_t>(i)] = static_cast<float>(
-          sample(target.origin_x_m + i * target.texel_m, target.origin_z_m + j * target.texel_m).foam);
+  // sample(x, z).foam at every target texel, with the same arithmetic, but
+  // the bilinear weights are separable: the column's (i0, i1, fu) and the
+  // row's (j0, j1, fv) are found once each instead of once per texel, and
+  // the velocity sample() also interpolates is not computed (it was four
+  // fifths of the cost: 18 % of a scenario tick at 256^2).
+  const detail::SurfaceFlowState& m = *impl_;
+  const FlowWindow w = m.window();
+  struct Tap {
+    int i0 = 0, i1 = 0;
+    double f = 0;
+    bool inside = false;
+  };
+  const auto tap = [&](double world_m, double origin_m) {
+    const double u = (world_m - origin_m) / m.texel;
+    Tap t;
+    t.inside = u >= 0 && u < m.n;
+    if (!t.inside) return t;
+    t.i0 = static_cast<int>(u);
+    t.i1 = (t.i0 + 1) & (m.n - 1);
+    t.f = u - t.i0;
+    return t;
+  };
+  std::vector<Tap> cols(static_cast<size_t>(tn));
+  for (int i = 0; i < tn; ++i) cols[static_cast<size_t>(i)] = tap(target.origin_x_m + i * target.texel_m, w.origin_x_m);
+  const float* foam = m.fields.foam.data();
+  const size_t sn = static_cast<size_t>(m.n);
+  for (int j = 0; j < tn; ++j) {
+    float* orow = out.data() + static_cast<size_t>(j) * static_cast<size_t>(tn);
+    const Tap r = tap(target.origin_z_m + j * target.texel_m, w.origin_z_m);
+    if (!r.inside) {
+      std::fill(orow, orow + tn, 0.0f);
+      continue;
+    }
+    const float* f0 = foam + static_cast<size_t>(r.i0) * sn;
+    const float* f1 = foam + static_cast<size_t>(r.i1) * sn;
+    const double fv = r.f;
+    for (int i = 0; i < tn; ++i) {
+      const Tap& c = cols[static_cast<size_t>(i)];
+      if (!c.inside) {
+        orow[i] = 0.0f;
+        continue;
+      }
+      const double fu = c.f;
+      const auto a00 = static_cast<double>(f0[c.i0]), a10 = static_cast<double>(f0[c.i1]);
+      const auto a01 = static_cast<double>(f1[c.i0]), a11 = static_cast<double>(f1[c.i1]);
+      orow[i] = static_cast<float>((a00 * (1 - fu) + a10 * fu) * (1 - fv) + (a01 * (1 - fu) + a11 * fu) * fv);
+    }
+  }
   return {};
 }
 

@@ -241,6 +241,32 @@ TEST(SurfaceFlowFoam, ResampledOntoTheWavesTexelsKeepsItsArea) {
   EXPECT_EQ(f.resample_foam(waves->window(), wrong).error().id, "flow.bad_span");
 }
 
+// resample_foam finds the bilinear weights once per row and column; every
+// value must still be exactly sample(x, z).foam, inside and outside the
+// window (a target that overhangs it on two sides, at a texel that is no
+// multiple of the flow's).
+TEST(SurfaceFlowFoam, ResampledValuesAreExactlyTheSampledOnes) {
+  SurfaceFlow f = make({.size_m = 32, .resolution = 32, .foam_decay_s = 0});
+  ASSERT_TRUE(f.add_foam({.x_m = 3, .z_m = -4, .radius_m = 5, .amount = 0.7}).ok());
+  ASSERT_TRUE(f.add_foam({.x_m = -14, .z_m = 13, .radius_m = 3, .amount = 0.5}).ok());
+  f.step();
+  const marea::WaveWindow target{.origin_x_m = -27.3, .origin_z_m = -9.1, .texel_m = 0.37, .size_m = 0.37 * 96,
+                                 .resolution = 96};
+  std::vector<float> out(96 * 96, -1.0f);
+  ASSERT_TRUE(f.resample_foam(target, out).ok());
+  int inside = 0, outside = 0, mismatches = 0;
+  for (int j = 0; j < 96; ++j)
+    for (int i = 0; i < 96; ++i) {
+      const marea::FlowSample s = f.sample(target.origin_x_m + i * target.texel_m, target.origin_z_m + j * target.texel_m);
+      (s.inside ? inside : outside) += 1;
+      if (out[static_cast<size_t>(j) * 96 + static_cast<size_t>(i)] != static_cast<float>(s.foam)) ++mismatches;
+    }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+  EXPECT_GT(*std::max_element(out.begin(), out.end()), 0.1f);
+  EXPECT_EQ(mismatches, 0);
+}
+
 // --- Waves carried by a current: Galilean invariance ----------------------------
 
 TEST(SurfaceFlowCurrent, MovingDisturbanceAndStillOneInACurrentMakeTheSameWaves) {

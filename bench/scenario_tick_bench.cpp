@@ -9,10 +9,17 @@
 //   scenario/tick60   {threads}: wall time per tick (the counter `tick_ms`)
 //                     and, measured in the same loop, one 256^2 complex
 //                     inverse FFT on the same number of threads: `ratio`.
+//                     `cpu_ratio` is the same ratio of the process's CPU
+//                     time (all its threads): on a shared machine the
+//                     wall time of a preempted run is inflated, its CPU time
+//                     much less, so on one thread it is the steadier figure;
+//                     on two it counts the work of both cores (the pool's
+//                     waiting included), not the wall time.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <complex>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -23,6 +30,12 @@
 namespace {
 
 using clock_type = std::chrono::steady_clock;
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 void BM_tick60(benchmark::State& state) {
   const auto threads = static_cast<unsigned>(state.range(0));
@@ -44,8 +57,9 @@ void BM_tick60(benchmark::State& state) {
   (void)run->advance_to(2.0);  // the wake and its foam exist
   std::vector<float> foam(256 * 256), gust_rgba(128 * 128 * 4);
   std::vector<std::complex<float>> z(256 * 256, {0.5f, -0.25f});
-  double t = run->field().time_s(), t_tick = 0, t_fft = 0;
+  double t = run->field().time_s(), t_tick = 0, t_fft = 0, c_tick = 0, c_fft = 0;
   for (auto _ : state) {
+    const double c0 = process_cpu_s();
     const auto t0 = clock_type::now();
     t += 1.0 / 60.0;
     (void)run->advance_to(t);
@@ -56,8 +70,12 @@ void BM_tick60(benchmark::State& state) {
                                       .resolution = 128},
                                      t, gust_rgba);
     const auto t1 = clock_type::now();
+    const double c1 = process_cpu_s();
     fft->inverse(z.data(), pool.get());
     const auto t2 = clock_type::now();
+    const double c2 = process_cpu_s();
+    c_tick += c1 - c0;
+    c_fft += c2 - c1;
     benchmark::DoNotOptimize(foam.data());
     benchmark::DoNotOptimize(gust_rgba.data());
     t_tick += std::chrono::duration<double>(t1 - t0).count();
@@ -67,6 +85,7 @@ void BM_tick60(benchmark::State& state) {
   state.counters["tick_ms"] = 1e3 * t_tick / it;
   state.counters["ifft_us"] = 1e6 * t_fft / it;
   state.counters["ratio"] = t_fft > 0 ? t_tick / t_fft : 0;
+  state.counters["cpu_ratio"] = c_fft > 0 ? c_tick / c_fft : 0;
 }
 
 }  // namespace

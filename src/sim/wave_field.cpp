@@ -292,9 +292,11 @@ void detail::WaveFieldState::update_world_texels(int i0, int j0, int i1, int j1)
 #endif
 
 namespace {
-template <bool kPressure>
+template <bool kPressure, bool kShift>
 MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const float* eq, const float* zrow_in, const float* mrow_in,
-                const float* prow_in, float* orow_in, size_t row_offset, float* rev) {
+                const float* prow_in, float* orow_in, size_t row_offset, float* rev, const float* shift_x_in,
+                float shift_zr, float shift_zi) {
+  const float* __restrict xs = shift_x_in;
   const float* __restrict c = co + row_offset;
   const float* __restrict sw = co + nn + row_offset;
   const float* __restrict ws = co + 2 * nn + row_offset;
@@ -324,8 +326,17 @@ MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const floa
     const float ar = er + sr, ai = ei + si;  // deviation from the equilibrium -s
     const float er2 = -sr + ar * c[i] + wr * sw[i], ei2 = -si + ai * c[i] + wi * sw[i];
     const float wr2 = -ar * ws[i] + wr * c[i], wi2 = -ai * ws[i] + wi * c[i];
-    orow[2 * i] = er2 - wi2;  // eta' + i w'
-    orow[2 * i + 1] = ei2 + wr2;
+    const float outr = er2 - wi2, outi = ei2 + wr2;  // eta' + i w'
+    if constexpr (kShift) {
+      // The current's shift exp(-i k.U dt) = az(kz) ax(kx) (wave_field_current.cpp).
+      const float fr = shift_zr * xs[2 * i] - shift_zi * xs[2 * i + 1];
+      const float fi = shift_zr * xs[2 * i + 1] + shift_zi * xs[2 * i];
+      orow[2 * i] = outr * fr - outi * fi;
+      orow[2 * i + 1] = outr * fi + outi * fr;
+    } else {
+      orow[2 * i] = outr;
+      orow[2 * i + 1] = outi;
+    }
   }
 }
 }  // namespace
@@ -342,10 +353,20 @@ void detail::WaveFieldState::rotate_rows(size_t j_begin, size_t j_end, const flo
     const size_t off = j * static_cast<size_t>(n);
     const float* zrow = z + 2 * off;
     const float* mrow = z + 2 * jm * static_cast<size_t>(n);
-    if (press) {
-      rotate_row<true>(n, co, nn, equilibrium.data(), zrow, mrow, ps + 2 * off, o + 2 * off, off, rev.data());
+    const float* eq = equilibrium.data();
+    float* orow = o + 2 * off;
+    if (current_on) {
+      const float* xs = reinterpret_cast<const float*>(current_ax.data());
+      const float zr = current_az[j].real(), zi = current_az[j].imag();
+      if (press) {
+        rotate_row<true, true>(n, co, nn, eq, zrow, mrow, ps + 2 * off, orow, off, rev.data(), xs, zr, zi);
+      } else {
+        rotate_row<false, true>(n, co, nn, eq, zrow, mrow, zrow, orow, off, rev.data(), xs, zr, zi);
+      }
+    } else if (press) {
+      rotate_row<true, false>(n, co, nn, eq, zrow, mrow, ps + 2 * off, orow, off, rev.data(), nullptr, 0, 0);
     } else {
-      rotate_row<false>(n, co, nn, equilibrium.data(), zrow, mrow, zrow, o + 2 * off, off, rev.data());
+      rotate_row<false, false>(n, co, nn, eq, zrow, mrow, zrow, orow, off, rev.data(), nullptr, 0, 0);
     }
   }
 }
@@ -360,14 +381,16 @@ void detail::WaveFieldState::run_step() {
 
   // 2. The spectrum of the pressure head of this step (disturbances at
   // mid-step and the bodies' pressure sources).
+  // With a current, fill_pressure puts each source where the water is at
+  // mid-step (wave_field_current.cpp).
   const bool has_pressure = fill_pressure(t_mid);
-  if (has_pressure && current_on) shift_by_current(pressure_spec.data(), true);
   if (!spec_valid) {
     std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
     fft.forward(spec.data(), pool.get());
   }
 
-  // 3. Rotate every mode, one output per depth band.
+  // 3. Rotate every mode, one output per depth band; the current's shift
+  // of the step is applied to each output in the same pass.
   const size_t bands = coef.size();
   for (size_t b = 0; b < bands; ++b) {
     cf* out = b == 0 ? state.data() : band_out[b - 1].data();
@@ -375,11 +398,6 @@ void detail::WaveFieldState::run_step() {
     const cf* press = has_pressure ? pressure_spec.data() : nullptr;
     parallel_for(pool.get(), static_cast<size_t>(n),
                  [&](size_t jb, size_t je) { rotate_rows(jb, je, co, spec.data(), press, out); });
-  }
-  // The current carries every band's waves (wave_field_current.cpp).
-  if (current_on) {
-    shift_by_current(state.data(), false);
-    for (auto& b : band_out) shift_by_current(b.data(), false);
   }
   // Without a spatial pass the rotated spectrum is the next state's.
   if (spatial_identity) std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));

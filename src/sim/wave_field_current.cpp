@@ -11,7 +11,10 @@
 // frame moves by U dt, and the pressure head of mid-step is taken where the
 // water is at mid-step, i.e. shifted back by U dt / 2 before the rotation
 // and carried the whole U dt with the rest after it (a Strang splitting of
-// the rotation and the shift, exact for a uniform current).
+// the rotation and the shift, exact for a uniform current). The rotation
+// kernel (wave_field.cpp, rotate_row) multiplies each mode by the step's
+// shift as it writes it; fill_pressure (wave_field_sources.cpp) builds the
+// head's spectrum at the shifted positions.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -25,46 +28,19 @@ void detail::WaveFieldState::build_current_tables() {
   const size_t sn = static_cast<size_t>(n);
   current_ax.assign(sn, cf(1, 0));
   current_az.assign(sn, cf(1, 0));
-  current_half_ax.assign(sn, cf(1, 0));
-  current_half_az.assign(sn, cf(1, 0));
   const double dt = desc.time_step_s;
   for (int i = 0; i < n; ++i) {
     const double k = wavenumber(i);
-    const auto put = [&](std::vector<cf>& full, std::vector<cf>& half, double u) {
+    const auto put = [&](std::vector<cf>& full, double u) {
       const double ph = k * u * dt;
-      if (i == n / 2) {
-        // The Nyquist mode is its own partner: a real field keeps only the
-        // cosine of a sub-texel shift (cos(pi (x - s)) sampled at whole x).
-        full[static_cast<size_t>(i)] = cf(static_cast<float>(std::cos(ph)), 0.0f);
-        half[static_cast<size_t>(i)] = cf(static_cast<float>(std::cos(0.5 * ph)), 0.0f);
-      } else {
-        full[static_cast<size_t>(i)] = cf(static_cast<float>(std::cos(ph)), static_cast<float>(-std::sin(ph)));
-        half[static_cast<size_t>(i)] = cf(static_cast<float>(std::cos(0.5 * ph)), static_cast<float>(std::sin(0.5 * ph)));
-      }
+      // The Nyquist mode is its own partner: a real field keeps only the
+      // cosine of a sub-texel shift (cos(pi (x - s)) sampled at whole x).
+      full[static_cast<size_t>(i)] = i == n / 2 ? cf(static_cast<float>(std::cos(ph)), 0.0f)
+                                                : cf(static_cast<float>(std::cos(ph)), static_cast<float>(-std::sin(ph)));
     };
-    put(current_ax, current_half_ax, current_x);
-    put(current_az, current_half_az, current_z);
+    put(current_ax, current_x);
+    put(current_az, current_z);
   }
-}
-
-// spectrum(k) *= ax(kx) az(kz): the whole step's shift, or (half_back) the
-// half step back of the mid-step pressure head.
-void detail::WaveFieldState::shift_by_current(cf* spectrum, bool half_back) const {
-  const std::vector<cf>& ax = half_back ? current_half_ax : current_ax;
-  const std::vector<cf>& az = half_back ? current_half_az : current_az;
-  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
-    for (size_t j = jb; j < je; ++j) {
-      const float zr = az[j].real(), zi = az[j].imag();
-      float* row = reinterpret_cast<float*>(spectrum + j * static_cast<size_t>(n));
-      const float* xs = reinterpret_cast<const float*>(ax.data());
-      for (int i = 0; i < n; ++i) {
-        const float fr = zr * xs[2 * i] - zi * xs[2 * i + 1], fi = zr * xs[2 * i + 1] + zi * xs[2 * i];
-        const float ar = row[2 * i], ai = row[2 * i + 1];
-        row[2 * i] = ar * fr - ai * fi;
-        row[2 * i + 1] = ar * fi + ai * fr;
-      }
-    }
-  });
 }
 
 Result<void> WaveField::set_current(double ux, double uz) {

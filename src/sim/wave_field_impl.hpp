@@ -76,14 +76,13 @@ struct detail::WaveFieldState {
 
   WaveFields fields;
 
-  // The uniform current (wave_field_current.cpp): per-step phase factors,
-  // separable in kx and kz (n each): shift = exp(-i k.U dt), half_back =
-  // exp(+i k.U dt / 2) (the pressure head in the water's frame at mid-step).
+  // The uniform current (wave_field_current.cpp): the per-step phase
+  // factor exp(-i k.U dt) = az(kz) ax(kx), separable (n each), applied by
+  // the rotation kernel.
   double current_x = 0, current_z = 0;
   bool current_on = false;
-  std::vector<cf> current_ax, current_az, current_half_ax, current_half_az;
+  std::vector<cf> current_ax, current_az;
   void build_current_tables();
-  void shift_by_current(cf* spectrum, bool half_back) const;
 
   WaveWindow window() const;
   double wavenumber(int i) const;

@@ -135,29 +135,44 @@ bool detail::WaveFieldState::fill_pressure(double t) {
   const WaveWindow win = window();
   std::vector<cf>& ax = pressure_ax;
   std::vector<cf>& az = pressure_az;
+  // With a current the head of mid-step is taken where the water is then:
+  // shifted back by U dt / 2 (the Strang splitting of
+  // wave_field_current.cpp); a Gaussian's spectrum is separable, so the
+  // shift is only a change of the phase ramps below.
+  const double back_x = current_on ? 0.5 * desc.time_step_s * current_x : 0.0;
+  const double back_z = current_on ? 0.5 * desc.time_step_s * current_z : 0.0;
   const auto add = [&](double x, double z, double radius, double amp) {
     const double cx = x - win.origin_x_m, cz = z - win.origin_z_m;
     if (!(cx >= 0 && cx < desc.size_m && cz >= 0 && cz < desc.size_m) || amp == 0) return;
-    if (!any) {
-      std::fill(pressure_spec.begin(), pressure_spec.end(), cf(0, 0));
-      any = true;
-    }
+    const double px = cx - back_x, pz = cz - back_z;
     for (int i = 0; i < n; ++i) {
       const double k = wavenumber(i);
       const double g = i == n / 2 ? 0.0 : std::exp(-0.25 * k * k * radius * radius);
-      ax[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * cx)), static_cast<float>(-g * std::sin(k * cx)));
-      az[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * cz)), static_cast<float>(-g * std::sin(k * cz)));
+      ax[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * px)), static_cast<float>(-g * std::sin(k * px)));
+      az[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * pz)), static_cast<float>(-g * std::sin(k * pz)));
     }
     const float a = static_cast<float>(amp * kWavePi * radius * radius / (texel * texel));
+    // The first source writes the spectrum, the others add to it (no clear
+    // of the n^2 buffer first).
+    const bool first = !any;
+    any = true;
     parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
       for (size_t j = jb; j < je; ++j) {
         const float zr = a * az[j].real(), zi = a * az[j].imag();
         float* row = reinterpret_cast<float*>(pressure_spec.data() + j * static_cast<size_t>(n));
         const float* xs = reinterpret_cast<const float*>(ax.data());
-        for (int i = 0; i < n; ++i) {
-          const float xr = xs[2 * i], xi = xs[2 * i + 1];
-          row[2 * i] += zr * xr - zi * xi;
-          row[2 * i + 1] += zr * xi + zi * xr;
+        if (first) {
+          for (int i = 0; i < n; ++i) {
+            const float xr = xs[2 * i], xi = xs[2 * i + 1];
+            row[2 * i] = zr * xr - zi * xi;
+            row[2 * i + 1] = zr * xi + zi * xr;
+          }
+        } else {
+          for (int i = 0; i < n; ++i) {
+            const float xr = xs[2 * i], xi = xs[2 * i + 1];
+            row[2 * i] += zr * xr - zi * xi;
+            row[2 * i + 1] += zr * xi + zi * xr;
+          }
         }
       }
     });

@@ -219,6 +219,12 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
     const uint64_t base = detail::stream_key(desc_.seed, 0x67757374ull);
     const double inv_r2 = 1.0 / (radius_m_ * radius_m_);
     const double reach = kReach * radius_m_;
+    // The blob's Gaussian is separable, exp(-(dx^2 + dz^2) / R^2) =
+    // exp(-dx^2 / R^2) exp(-dz^2 / R^2): one exp per column and per row of
+    // its square instead of one per texel (the cut at 3 R stays a test of
+    // r^2 per texel). `ex` is reused by every blob.
+    std::vector<double> ex(static_cast<size_t>(n));
+    const double inv_cut = 1.0 / (1.0 - kE9);
     for (int64_t it = ct - 1; it <= ct; ++it)
       for (int64_t iz = cz0; iz <= cz1; ++iz)
         for (int64_t ix = cx0; ix <= cx1; ++ix)
@@ -234,26 +240,37 @@ Result<void> GustField::fill_texture(const GustGrid& grid, double t_s, std::vect
             const int i1 = std::min(n - 1, texel(std::floor((bx + reach) / hx - 0.5)));
             const int j0 = std::max(0, texel(std::ceil((bz - reach) / hz - 0.5)));
             const int j1 = std::min(n - 1, texel(std::floor((bz + reach) / hz - 0.5)));
+            for (int i = i0; i <= i1; ++i) {
+              const double dx = (i + 0.5) * hx - bx;
+              ex[static_cast<size_t>(i)] = std::exp(-dx * dx * inv_r2);
+            }
+            const double an = a * inv_cut;
             for (int j = j0; j <= j1; ++j) {
               const double dz = (j + 0.5) * hz - bz;
+              const double dz2 = dz * dz * inv_r2, ez = std::exp(-dz2);
+              double* row = p.data() + static_cast<size_t>(j) * static_cast<size_t>(n);
               for (int i = i0; i <= i1; ++i) {
                 const double dx = (i + 0.5) * hx - bx;
-                p[static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i)] +=
-                    a * blob((dx * dx + dz * dz) * inv_r2);
+                // blob(r^2 / R^2): (e^(-r^2/R^2) - e^-9) / (1 - e^-9) inside 3 R.
+                if (dx * dx * inv_r2 + dz2 < kReach * kReach) row[i] += an * (ex[static_cast<size_t>(i)] * ez - kE9);
               }
             }
           });
   }
-  // Channels: F, mss ratio, mss excess, P.
+  // Channels: F, mss ratio, mss excess, P. Cox & Munk's mss is affine in
+  // U10 (0.003 + 5.12e-3 U12.5, U12.5 proportional to U10 by the log
+  // profile), so mss(U F) - mss(U) = (d mss / dU) U (F - 1): no logarithm
+  // per texel.
   rgba.resize(4 * nn);
   const double u = desc_.wind_speed_mps;
   const double mss0 = cox_munk_mean_square_slope(u);
+  const double mss_per_mps = cox_munk_mean_square_slope(1.0) - cox_munk_mean_square_slope(0.0);
   for (size_t k = 0; k < nn; ++k) {
     const double f = 1.0 + desc_.strength * p[k];
-    const double mss1 = cox_munk_mean_square_slope(u * f);
+    const double excess = mss_per_mps * u * (desc_.strength * p[k]);
     rgba[4 * k + 0] = static_cast<float>(f);
-    rgba[4 * k + 1] = static_cast<float>(mss1 / mss0);
-    rgba[4 * k + 2] = static_cast<float>(mss1 - mss0);
+    rgba[4 * k + 1] = static_cast<float>((mss0 + excess) / mss0);
+    rgba[4 * k + 2] = static_cast<float>(excess);
     rgba[4 * k + 3] = static_cast<float>(p[k]);
   }
   return {};

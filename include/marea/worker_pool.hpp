@@ -14,8 +14,11 @@
 // most one, the same for the same count and size (so results never depend
 // on scheduling). The caller runs chunk 0, worker i chunk i.
 //
-// Idle workers sleep on a condition variable (no spinning); the threads
-// live as long as the pool.
+// After a loop each thread watches for the next one (or the caller for
+// the workers' chunks) for up to 100 us, yielding its core to any thread
+// that waits for one, and then sleeps on a condition variable: a step's
+// loops, microseconds apart, skip the wake-up, and an idle pool does not
+// spin. The threads live as long as the pool.
 //
 // Errors: an exception thrown by `body` in any chunk is rethrown to the
 // caller of parallel_for after all chunks have finished (the caller's own

@@ -1,32 +1,95 @@
-// Worker pool: persistent threads that sleep on a condition variable between
-// loops (no busy spinning when idle) and split each loop into the same
+// Worker pool: persistent threads that split each loop into the same
 // contiguous chunks every time, so results never depend on scheduling.
+//
+// Waking a thread through a condition variable costs tens of microseconds
+// on a virtual machine (measured: a 256^2 FFT of 85 us took 153 us on two
+// threads, two loops of ~40 us of work each), more than many of the loops
+// of a simulation step hold. So both sides first spin for a short while:
+// a worker that finished a loop watches for the next one for up to
+// kSpinUs before it sleeps on the condition variable (a step's loops come
+// microseconds apart), and the caller watches for the workers' chunks the
+// same way before it sleeps. Spinning is bounded: an idle pool sleeps.
+//
+// The handshake, without the mutex on the fast path: the caller publishes
+// the loop (body, count, chunks) and then bumps the atomic `generation`;
+// a worker that sees a new generation reads the loop, runs its chunk (or
+// none) and decrements `pending`. Every worker acknowledges every loop,
+// chunk or not, so no worker can still be reading a loop when the caller,
+// having seen pending reach 0, publishes the next. Sleeping uses the
+// Dekker pattern on sequentially consistent atomics: the sleeper counts
+// itself in `sleepers` and re-checks the condition under the mutex; the
+// waker changes the condition first and then, if anyone counts as asleep,
+// notifies under the mutex. Either the sleeper sees the change or the
+// waker sees the sleeper.
 #include "marea/worker_pool.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace marea {
+namespace {
+
+// How long a thread spins for the other side before it sleeps, us.
+constexpr double kSpinUs = 100.0;
+
+void cpu_relax() {
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+  _mm_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+// Spins until done() holds or kSpinUs have passed; returns done().
+template <class Done>
+bool spin_until(Done&& done) {
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + std::chrono::duration<double, std::micro>(kSpinUs);
+  for (;;) {
+    for (int k = 0; k < 32; ++k) {
+      if (done()) return true;
+      cpu_relax();
+    }
+    if (clock::now() >= deadline) return done();
+    // Let another thread have this core if one waits for it (on a machine
+    // with more threads than cores the one we wait for may be that one);
+    // on an idle core this returns at once.
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 struct detail::WorkerPoolState {
   unsigned size = 1;  // threads in all, the caller included
   std::vector<std::thread> threads;
 
-  std::mutex mutex;
-  std::condition_variable work_ready;  // workers wait here for a new loop
-  std::condition_variable work_done;   // the caller waits here for the end
-  // State of the loop in flight, guarded by `mutex`.
+  // The loop in flight: written by the caller before it bumps `generation`,
+  // read by the workers after they see the new generation.
   const std::function<void(size_t, size_t)>* body = nullptr;
   size_t count = 0;
-  unsigned chunks = 0;           // chunks of this loop (<= size)
-  unsigned long generation = 0;  // bumped once per loop
-  unsigned pending = 0;          // worker chunks not finished yet
-  bool stopping = false;
-  std::exception_ptr error;  // first exception thrown by a worker's chunk
+  unsigned chunks = 0;  // chunks of this loop (<= size)
+
+  std::atomic<unsigned long> generation{0};  // bumped once per loop
+  std::atomic<unsigned> pending{0};          // workers that have not finished this loop
+  std::atomic<bool> stopping{false};
+  std::atomic<unsigned> sleepers{0};         // workers asleep (or about to be) on work_ready
+  std::atomic<bool> caller_asleep{false};    // the caller asleep (or about to be) on work_done
+
+  std::mutex mutex;
+  std::condition_variable work_ready;  // workers sleep here for a new loop
+  std::condition_variable work_done;   // the caller sleeps here for the end
+  std::exception_ptr error;            // first exception thrown by a worker's chunk, under `mutex`
 
   // Chunk i of `chunks` over [0, count): contiguous, sizes differ by <= 1.
   static void chunk_range(size_t count, unsigned chunks, unsigned i, size_t* begin, size_t* end) {
@@ -37,31 +100,29 @@ struct detail::WorkerPoolState {
   void worker_main(unsigned index) {
     unsigned long seen = 0;
     for (;;) {
-      const std::function<void(size_t, size_t)>* job = nullptr;
-      size_t job_count = 0;
-      unsigned job_chunks = 0;
-      {
+      const auto ready = [&] { return stopping.load() || generation.load() != seen; };
+      if (!spin_until(ready)) {
         std::unique_lock lock(mutex);
-        work_ready.wait(lock, [&] { return stopping || generation != seen; });
-        if (stopping) return;
-        seen = generation;
-        job = body;
-        job_count = count;
-        job_chunks = chunks;
+        sleepers.fetch_add(1);
+        work_ready.wait(lock, ready);
+        sleepers.fetch_sub(1);
       }
+      if (stopping.load()) return;
+      seen = generation.load();
       // Worker `index` (1..size-1) owns chunk `index`; chunk 0 is the caller's.
-      if (index < job_chunks) {
+      if (index < chunks) {
         size_t begin = 0, end = 0;
-        chunk_range(job_count, job_chunks, index, &begin, &end);
-        std::exception_ptr caught;
+        chunk_range(count, chunks, index, &begin, &end);
         try {
-          (*job)(begin, end);
+          (*body)(begin, end);
         } catch (...) {
-          caught = std::current_exception();
+          std::lock_guard lock(mutex);
+          if (!error) error = std::current_exception();
         }
+      }
+      if (pending.fetch_sub(1) == 1 && caller_asleep.load()) {
         std::lock_guard lock(mutex);
-        if (caught && !error) error = caught;
-        if (--pending == 0) work_done.notify_one();
+        work_done.notify_one();
       }
     }
   }
@@ -75,11 +136,11 @@ WorkerPool::WorkerPool(unsigned threads) : impl_(std::make_unique<detail::Worker
 }
 
 WorkerPool::~WorkerPool() {
+  impl_->stopping.store(true);
   {
     std::lock_guard lock(impl_->mutex);
-    impl_->stopping = true;
+    impl_->work_ready.notify_all();
   }
-  impl_->work_ready.notify_all();
   for (auto& t : impl_->threads) t.join();
 }
 
@@ -93,16 +154,17 @@ void WorkerPool::parallel_for(size_t count, const std::function<void(size_t begi
     body(0, count);
     return;
   }
-  {
-    std::lock_guard lock(impl_->mutex);
-    impl_->body = &body;
-    impl_->count = count;
-    impl_->chunks = chunks;
-    impl_->pending = chunks - 1;
-    impl_->error = nullptr;
-    ++impl_->generation;
+  detail::WorkerPoolState& m = *impl_;
+  // Publish the loop, then wake whoever sleeps.
+  m.body = &body;
+  m.count = count;
+  m.chunks = chunks;
+  m.pending.store(m.size - 1);
+  m.generation.fetch_add(1);
+  if (m.sleepers.load() > 0) {
+    std::lock_guard lock(m.mutex);
+    m.work_ready.notify_all();
   }
-  impl_->work_ready.notify_all();
 
   // The caller runs chunk 0 while the workers run theirs.
   size_t begin = 0, end = 0;
@@ -114,12 +176,19 @@ void WorkerPool::parallel_for(size_t count, const std::function<void(size_t begi
     caught = std::current_exception();
   }
 
-  std::unique_lock lock(impl_->mutex);
-  impl_->work_done.wait(lock, [&] { return impl_->pending == 0; });
-  impl_->body = nullptr;
-  if (!caught) caught = impl_->error;
-  impl_->error = nullptr;
-  lock.unlock();
+  const auto done = [&] { return m.pending.load() == 0; };
+  if (!spin_until(done)) {
+    std::unique_lock lock(m.mutex);
+    m.caller_asleep.store(true);
+    m.work_done.wait(lock, done);
+    m.caller_asleep.store(false);
+  }
+  {
+    std::lock_guard lock(m.mutex);
+    if (!caught) caught = m.error;
+    m.error = nullptr;
+  }
+  m.body = nullptr;
   if (caught) std::rethrow_exception(caught);
 }
 

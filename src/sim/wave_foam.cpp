@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "logged_error.hpp"
@@ -76,7 +77,9 @@ Result<void> wave_steepness(const WaveField& field, std::span<float> out, const 
     return {};
   }
   if (!f.slope_x.empty()) {
-    for (size_t p = 0; p < out.size(); ++p) out[p] = std::hypot(f.slope_x[p], f.slope_z[p]);
+    // sqrt, not hypot: slopes neither overflow nor underflow here, and
+    // hypot is several times slower.
+    for (size_t p = 0; p < out.size(); ++p) out[p] = std::sqrt(f.slope_x[p] * f.slope_x[p] + f.slope_z[p] * f.slope_z[p]);
     return {};
   }
   const float inv_h = static_cast<float>(1.0 / w.texel_m);
@@ -110,27 +113,56 @@ Result<void> wave_foam_rate_on(const WaveField& field, const WaveWindow& target,
   const int n = w.resolution;
   std::vector<float> rate(static_cast<size_t>(n) * static_cast<size_t>(n));
   if (auto ok = wave_foam_rate(field, desc, rate, log); !ok) return ok;
-  // Bilinear in the field's texels, 0 beyond its last texel centre.
-  const auto bil = [&](double x, double z) {
-    const double u = (x - w.origin_x_m) / w.texel_m, v = (z - w.origin_z_m) / w.texel_m;
-    if (!(u >= 0 && v >= 0 && u <= n - 1 && v <= n - 1)) return 0.0;
-    const int i0 = std::min(static_cast<int>(u), n - 2), j0 = std::min(static_cast<int>(v), n - 2);
-    const double fu = u - i0, fv = v - j0;
-    const auto r = [&](int i, int j) { return static_cast<double>(rate[static_cast<size_t>(j) * n + i]); };
-    return (r(i0, j0) * (1 - fu) + r(i0 + 1, j0) * fu) * (1 - fv) + (r(i0, j0 + 1) * (1 - fu) + r(i0 + 1, j0 + 1) * fu) * fv;
-  };
+  // Each target texel: the mean of m x m bilinear samples of the rate (in
+  // the field's texels, 0 beyond its last texel centre). A bilinear sample
+  // is a product of a weight along x and one along z, and so is the box of
+  // them: per target column the field columns it reads with their summed
+  // weights (at most 2m, found once), the same per target row, and each
+  // target texel is the double sum of weight x weight x rate.
   const int tn = target.resolution;
   const int m = std::max(1, static_cast<int>(std::ceil(target.texel_m / w.texel_m - 1e-9)));
-  for (int j = 0; j < tn; ++j)
-    for (int i = 0; i < tn; ++i) {
-      const double cx = target.origin_x_m + i * target.texel_m, cz = target.origin_z_m + j * target.texel_m;
-      double sum = 0;
-      for (int b = 0; b < m; ++b)
-        for (int a = 0; a < m; ++a)
-          sum += bil(cx + ((a + 0.5) / m - 0.5) * target.texel_m, cz + ((b + 0.5) / m - 0.5) * target.texel_m);
-      out[static_cast<size_t>(j) * static_cast<size_t>(tn) + static_cast<size_t>(i)] =
-          static_cast<float>(sum / (m * m));
+  struct Taps {
+    int first = 0, count = 0;  // field indices first .. first + count - 1
+    std::vector<double> weight;
+  };
+  std::vector<std::pair<int, double>> pts;  // (field index, weight) of the samples
+  const auto taps = [&](double centre, double origin) {
+    Taps t;
+    t.weight.assign(static_cast<size_t>(2 * m + 1), 0.0);
+    pts.clear();
+    for (int a = 0; a < m; ++a) {
+      const double u = (centre + ((a + 0.5) / m - 0.5) * target.texel_m - origin) / w.texel_m;
+      if (!(u >= 0 && u <= n - 1)) continue;
+      const int i0 = std::min(static_cast<int>(u), n - 2);
+      const double fu = u - i0;
+      pts.emplace_back(i0, (1 - fu) / m);
+      pts.emplace_back(i0 + 1, fu / m);
     }
+    if (pts.empty()) return t;
+    // The samples lie within one target texel, m field texels at most: the
+    // indices span at most m + 1.
+    t.first = pts.front().first;
+    t.count = pts.back().first - t.first + 1;
+    for (const auto& [i, wt] : pts) t.weight[static_cast<size_t>(i - t.first)] += wt;
+    return t;
+  };
+  std::vector<Taps> cols(static_cast<size_t>(tn));
+  for (int i = 0; i < tn; ++i) cols[static_cast<size_t>(i)] = taps(target.origin_x_m + i * target.texel_m, w.origin_x_m);
+  for (int j = 0; j < tn; ++j) {
+    const Taps r = taps(target.origin_z_m + j * target.texel_m, w.origin_z_m);
+    float* orow = out.data() + static_cast<size_t>(j) * static_cast<size_t>(tn);
+    for (int i = 0; i < tn; ++i) {
+      const Taps& c = cols[static_cast<size_t>(i)];
+      double sum = 0;
+      for (int b = 0; b < r.count; ++b) {
+        const float* rrow = rate.data() + static_cast<size_t>(r.first + b) * static_cast<size_t>(n) + c.first;
+        double sx = 0;
+        for (int a = 0; a < c.count; ++a) sx += c.weight[static_cast<size_t>(a)] * static_cast<double>(rrow[a]);
+        sum += r.weight[static_cast<size_t>(b)] * sx;
+      }
+      orow[i] = static_cast<float>(sum);
+    }
+  }
   return {};
 }
 

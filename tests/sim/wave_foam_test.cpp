@@ -184,6 +184,48 @@ TEST(WaveFoam, ResampledOntoACoarserWindowKeepsTheCrest) {
   EXPECT_EQ(*std::max_element(coarse.begin(), coarse.end()), 0.0f);
 }
 
+// The resampling is computed separably; it must still be what its header
+// says: each target texel the mean of m x m bilinear samples of the field's
+// rate, 0 outside the field. Checked against that definition written out,
+// on a target overhanging the field, with a texel of 2.3 field texels (m = 3).
+TEST(WaveFoam, ResampledIsTheMeanOfBilinearSamples) {
+  WaveField f = plane_wave(0.5, 1.0);
+  const marea::WaveWindow w = f.window();
+  const int n = w.resolution;
+  std::vector<float> rate(nn(f));
+  ASSERT_TRUE(marea::wave_foam_rate(f, {}, rate).ok());
+  const auto bil = [&](double x, double z) {
+    const double u = (x - w.origin_x_m) / w.texel_m, v = (z - w.origin_z_m) / w.texel_m;
+    if (!(u >= 0 && v >= 0 && u <= n - 1 && v <= n - 1)) return 0.0;
+    const int i0 = std::min(static_cast<int>(u), n - 2), j0 = std::min(static_cast<int>(v), n - 2);
+    const double fu = u - i0, fv = v - j0;
+    const auto r = [&](int i, int j) { return static_cast<double>(rate[static_cast<size_t>(j) * n + i]); };
+    return (r(i0, j0) * (1 - fu) + r(i0 + 1, j0) * fu) * (1 - fv) + (r(i0, j0 + 1) * (1 - fu) + r(i0 + 1, j0 + 1) * fu) * fv;
+  };
+  const int tn = 24, m = 3;
+  const marea::WaveWindow target{.origin_x_m = w.origin_x_m - 7.1, .origin_z_m = w.origin_z_m + 3.3,
+                                 .texel_m = 2.3 * w.texel_m, .size_m = 24 * 2.3 * w.texel_m, .resolution = tn};
+  std::vector<float> out(static_cast<size_t>(tn * tn));
+  ASSERT_TRUE(marea::wave_foam_rate_on(f, target, {}, out).ok());
+  double worst = 0, peak = 0;
+  int zeros = 0;
+  for (int j = 0; j < tn; ++j)
+    for (int i = 0; i < tn; ++i) {
+      const double cx = target.origin_x_m + i * target.texel_m, cz = target.origin_z_m + j * target.texel_m;
+      double sum = 0;
+      for (int b = 0; b < m; ++b)
+        for (int a = 0; a < m; ++a)
+          sum += bil(cx + ((a + 0.5) / m - 0.5) * target.texel_m, cz + ((b + 0.5) / m - 0.5) * target.texel_m);
+      const double want = sum / (m * m), got = out[static_cast<size_t>(j * tn + i)];
+      worst = std::max(worst, std::abs(got - want));
+      peak = std::max(peak, want);
+      zeros += want == 0 && got == 0;
+    }
+  EXPECT_GT(peak, 0.1);
+  EXPECT_GT(zeros, 0);  // some target texels are outside the field
+  EXPECT_LE(worst, 1e-6 * peak);
+}
+
 TEST(WaveFoam, ScenarioRunnerFeedsItToTheFlow) {
   // The same splash foam (add_foam at the impulse) for both stones; only the
   // steep one's crests add the waves' own foam.

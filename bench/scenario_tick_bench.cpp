@@ -15,9 +15,16 @@
 //                     much less, so on one thread it is the steadier figure;
 //                     on two it counts the work of both cores (the pool's
 //                     waiting included), not the wall time.
+//                     `coupling_cpu_ratio`: the same for the coupling ticks
+//                     alone (every 15th: the one that starts at a multiple
+//                     of kScenarioCouplingS, where the flow's mean becomes
+//                     the waves' current and the waves' breaking foam is
+//                     resampled for the flow), the dearest tick.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <complex>
 #include <ctime>
 #include <memory>
@@ -57,8 +64,11 @@ void BM_tick60(benchmark::State& state) {
   (void)run->advance_to(2.0);  // the wake and its foam exist
   std::vector<float> foam(256 * 256), gust_rgba(128 * 128 * 4);
   std::vector<std::complex<float>> z(256 * 256, {0.5f, -0.25f});
-  double t = run->field().time_s(), t_tick = 0, t_fft = 0, c_tick = 0, c_fft = 0;
+  double t = run->field().time_s(), t_tick = 0, t_fft = 0, c_tick = 0, c_fft = 0, c_couple = 0;
+  const int64_t couple = std::llround(marea::kScenarioCouplingS / run->field().desc().time_step_s);
+  int64_t couplings = 0;
   for (auto _ : state) {
+    const bool coupling = run->field().steps() % couple == 0;
     const double c0 = process_cpu_s();
     const auto t0 = clock_type::now();
     t += 1.0 / 60.0;
@@ -75,6 +85,10 @@ void BM_tick60(benchmark::State& state) {
     const auto t2 = clock_type::now();
     const double c2 = process_cpu_s();
     c_tick += c1 - c0;
+    if (coupling) {
+      c_couple += c1 - c0;
+      ++couplings;
+    }
     c_fft += c2 - c1;
     benchmark::DoNotOptimize(foam.data());
     benchmark::DoNotOptimize(gust_rgba.data());
@@ -86,6 +100,8 @@ void BM_tick60(benchmark::State& state) {
   state.counters["ifft_us"] = 1e6 * t_fft / it;
   state.counters["ratio"] = t_fft > 0 ? t_tick / t_fft : 0;
   state.counters["cpu_ratio"] = c_fft > 0 ? c_tick / c_fft : 0;
+  state.counters["coupling_cpu_ratio"] =
+      c_fft > 0 && couplings > 0 ? (c_couple / static_cast<double>(couplings)) / (c_fft / it) : 0;
 }
 
 }  // namespace

@@ -94,9 +94,6 @@ Result<WaveField> WaveField::create(const WaveFieldDesc& desc_in, const Logger& 
   const size_t nn = static_cast<size_t>(n) * n;
   m.state.assign(nn, {});
   m.spec.assign(nn, {});
-  m.pressure_spec.assign(nn, {});
-  m.pressure_ax.assign(static_cast<size_t>(n), {});
-  m.pressure_az.assign(static_cast<size_t>(n), {});
   m.pending_height.assign(nn, 0.0f);
   m.rate.assign(nn, 0.0f);
   m.scratch_a.assign(nn, {});
@@ -341,32 +338,58 @@ MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const floa
 }
 }  // namespace
 
-void detail::WaveFieldState::rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press,
-                                  cf* out) const {
+// Rows [j_begin, j_end) of every band. The pressure head's spectrum is a
+// sum of separable Gaussians (fill_pressure): its row j is built here into
+// a row buffer, once for all bands, instead of an n^2 spectrum written
+// before the rotation and read back by it.
+void detail::WaveFieldState::rotate_rows(size_t j_begin, size_t j_end, bool has_pressure) {
   const size_t nn = static_cast<size_t>(n) * n;
-  const float* z = reinterpret_cast<const float*>(in);
-  const float* ps = reinterpret_cast<const float*>(press);
-  float* o = reinterpret_cast<float*>(out);
-  std::vector<float> rev(2 * static_cast<size_t>(n));
+  const size_t sn = static_cast<size_t>(n);
+  const float* z = reinterpret_cast<const float*>(spec.data());
+  std::vector<float> rev(2 * sn), prow(has_pressure ? 2 * sn : 0);
+  const float* eq = equilibrium.data();
   for (size_t j = j_begin; j < j_end; ++j) {
-    const size_t jm = (static_cast<size_t>(n) - j) % static_cast<size_t>(n);
-    const size_t off = j * static_cast<size_t>(n);
+    const size_t jm = (sn - j) % sn;
+    const size_t off = j * sn;
     const float* zrow = z + 2 * off;
-    const float* mrow = z + 2 * jm * static_cast<size_t>(n);
-    const float* eq = equilibrium.data();
-    float* orow = o + 2 * off;
-    if (current_on) {
-      const float* xs = reinterpret_cast<const float*>(current_ax.data());
-      const float zr = current_az[j].real(), zi = current_az[j].imag();
-      if (press) {
-        rotate_row<true, true>(n, co, nn, eq, zrow, mrow, ps + 2 * off, orow, off, rev.data(), xs, zr, zi);
-      } else {
-        rotate_row<false, true>(n, co, nn, eq, zrow, mrow, zrow, orow, off, rev.data(), xs, zr, zi);
+    const float* mrow = z + 2 * jm * sn;
+    if (has_pressure) {
+      // sum over sources s of (a_s az_s(kz)) ax_s(kx), in the order added.
+      float* __restrict pr = prow.data();
+      for (size_t src = 0; src < pressure_count; ++src) {
+        const float* __restrict xs = reinterpret_cast<const float*>(pressure_x.data() + src * sn);
+        const cf zc = pressure_z[src * sn + j];
+        const float zr = zc.real(), zi = zc.imag();
+        if (src == 0) {
+          for (size_t i = 0; i < sn; ++i) {
+            pr[2 * i] = zr * xs[2 * i] - zi * xs[2 * i + 1];
+            pr[2 * i + 1] = zr * xs[2 * i + 1] + zi * xs[2 * i];
+          }
+        } else {
+          for (size_t i = 0; i < sn; ++i) {
+            pr[2 * i] += zr * xs[2 * i] - zi * xs[2 * i + 1];
+            pr[2 * i + 1] += zr * xs[2 * i + 1] + zi * xs[2 * i];
+          }
+        }
       }
-    } else if (press) {
-      rotate_row<true, false>(n, co, nn, eq, zrow, mrow, ps + 2 * off, orow, off, rev.data(), nullptr, 0, 0);
-    } else {
-      rotate_row<false, false>(n, co, nn, eq, zrow, mrow, zrow, orow, off, rev.data(), nullptr, 0, 0);
+    }
+    const float* ps = has_pressure ? prow.data() : zrow;
+    for (size_t b = 0; b < coef.size(); ++b) {
+      const float* co = coef[b].data();
+      float* orow = reinterpret_cast<float*>(b == 0 ? state.data() : band_out[b - 1].data()) + 2 * off;
+      if (current_on) {
+        const float* xs = reinterpret_cast<const float*>(current_ax.data());
+        const float zr = current_az[j].real(), zi = current_az[j].imag();
+        if (has_pressure) {
+          rotate_row<true, true>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), xs, zr, zi);
+        } else {
+          rotate_row<false, true>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), xs, zr, zi);
+        }
+      } else if (has_pressure) {
+        rotate_row<true, false>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), nullptr, 0, 0);
+      } else {
+        rotate_row<false, false>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), nullptr, 0, 0);
+      }
     }
   }
 }
@@ -380,9 +403,9 @@ void detail::WaveFieldState::run_step() {
   if (apply_due_sources(t0)) spec_valid = false;
 
   // 2. The spectrum of the pressure head of this step (disturbances at
-  // mid-step and the bodies' pressure sources).
-  // With a current, fill_pressure puts each source where the water is at
-  // mid-step (wave_field_current.cpp).
+  // mid-step and the bodies' pressure sources), as separable factors per
+  // source. With a current, fill_pressure puts each source where the water
+  // is at mid-step (wave_field_current.cpp).
   const bool has_pressure = fill_pressure(t_mid);
   if (!spec_valid) {
     std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
@@ -392,13 +415,7 @@ void detail::WaveFieldState::run_step() {
   // 3. Rotate every mode, one output per depth band; the current's shift
   // of the step is applied to each output in the same pass.
   const size_t bands = coef.size();
-  for (size_t b = 0; b < bands; ++b) {
-    cf* out = b == 0 ? state.data() : band_out[b - 1].data();
-    const float* co = coef[b].data();
-    const cf* press = has_pressure ? pressure_spec.data() : nullptr;
-    parallel_for(pool.get(), static_cast<size_t>(n),
-                 [&](size_t jb, size_t je) { rotate_rows(jb, je, co, spec.data(), press, out); });
-  }
+  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) { rotate_rows(jb, je, has_pressure); });
   // Without a spatial pass the rotated spectrum is the next state's.
   if (spatial_identity) std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
   spec_valid = spatial_identity;

@@ -5,8 +5,10 @@
 // Buffers (n*n elements each unless said otherwise, row-major [j * n + i]):
 //   state           complex eta + i w in space, m and m/s
 //   spec            FFT(state), unscaled; valid only while spec_valid
-//   pressure_spec   FFT(s) of the pressure head s of the current step (s in m),
-//                   built analytically (pressure_ax/az: n each, separable factors)
+//   pressure_x/z    FFT(s) of the pressure head s of the current step (s in m),
+//                   built analytically: per source, separable factors along
+//                   kx and kz (n each; the amplitude in z), summed per row by
+//                   the rotation (pressure_count sources)
 //   pending_height  volume queued for the next step, as height, m
 //   rate            height rate of the current frame's sources, m/s
 //   band_out[b]     the state evolved at depth band b + 1 (band 0 is state)
@@ -46,9 +48,10 @@ struct detail::WaveFieldState {
   int64_t steps = 0;
   double caller_time_s = 0;  // sum of advance() dts (less any dropped time)
 
-  std::vector<cf> state, spec, pressure_spec, scratch_a, scratch_b;
+  std::vector<cf> state, spec, scratch_a, scratch_b;
   std::vector<std::vector<cf>> band_out;
-  std::vector<cf> pressure_ax, pressure_az;
+  std::vector<cf> pressure_x, pressure_z;
+  size_t pressure_count = 0;
   std::vector<float> pending_height, rate;
   bool spec_valid = false;
   bool pending_nonzero = false, rate_nonzero = false;
@@ -90,7 +93,7 @@ struct detail::WaveFieldState {
   void build_sponge();
   void update_attenuation();
   void update_world_texels(int i0, int j0, int i1, int j1);
-  void rotate_rows(size_t j_begin, size_t j_end, const float* co, const cf* in, const cf* press, cf* out) const;
+  void rotate_rows(size_t j_begin, size_t j_end, bool has_pressure);  // every band, from spec
   void run_step();
   void refresh();
   void finite_difference_slopes();  // fields.slope_* from fields.height

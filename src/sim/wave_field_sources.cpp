@@ -131,51 +131,37 @@ bool detail::WaveFieldState::apply_due_sources(double t0) {
 // margin). The Nyquist row and column are left out (their modes have no
 // Hermitian partner). Returns whether there is any pressure.
 bool detail::WaveFieldState::fill_pressure(double t) {
-  bool any = false;
   const WaveWindow win = window();
-  std::vector<cf>& ax = pressure_ax;
-  std::vector<cf>& az = pressure_az;
+  const size_t sn = static_cast<size_t>(n);
+  pressure_count = 0;
   // With a current the head of mid-step is taken where the water is then:
   // shifted back by U dt / 2 (the Strang splitting of
   // wave_field_current.cpp); a Gaussian's spectrum is separable, so the
   // shift is only a change of the phase ramps below.
   const double back_x = current_on ? 0.5 * desc.time_step_s * current_x : 0.0;
   const double back_z = current_on ? 0.5 * desc.time_step_s * current_z : 0.0;
+  // The spectrum of amp exp(-r^2 / R^2) at (cx, cz): a (gx e^{-i kx cx})
+  // (gz e^{-i kz cz}), g = exp(-k^2 R^2 / 4), a = amp pi R^2 / h^2; the
+  // rotation sums the sources' products row by row.
   const auto add = [&](double x, double z, double radius, double amp) {
     const double cx = x - win.origin_x_m, cz = z - win.origin_z_m;
     if (!(cx >= 0 && cx < desc.size_m && cz >= 0 && cz < desc.size_m) || amp == 0) return;
     const double px = cx - back_x, pz = cz - back_z;
+    const size_t base = pressure_count * sn;
+    if (pressure_x.size() < base + sn) {
+      pressure_x.resize(base + sn);
+      pressure_z.resize(base + sn);
+    }
+    const float a = static_cast<float>(amp * kWavePi * radius * radius / (texel * texel));
     for (int i = 0; i < n; ++i) {
       const double k = wavenumber(i);
       const double g = i == n / 2 ? 0.0 : std::exp(-0.25 * k * k * radius * radius);
-      ax[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * px)), static_cast<float>(-g * std::sin(k * px)));
-      az[static_cast<size_t>(i)] = cf(static_cast<float>(g * std::cos(k * pz)), static_cast<float>(-g * std::sin(k * pz)));
+      pressure_x[base + static_cast<size_t>(i)] =
+          cf(static_cast<float>(g * std::cos(k * px)), static_cast<float>(-g * std::sin(k * px)));
+      const cf zc(static_cast<float>(g * std::cos(k * pz)), static_cast<float>(-g * std::sin(k * pz)));
+      pressure_z[base + static_cast<size_t>(i)] = cf(a * zc.real(), a * zc.imag());
     }
-    const float a = static_cast<float>(amp * kWavePi * radius * radius / (texel * texel));
-    // The first source writes the spectrum, the others add to it (no clear
-    // of the n^2 buffer first).
-    const bool first = !any;
-    any = true;
-    parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
-      for (size_t j = jb; j < je; ++j) {
-        const float zr = a * az[j].real(), zi = a * az[j].imag();
-        float* row = reinterpret_cast<float*>(pressure_spec.data() + j * static_cast<size_t>(n));
-        const float* xs = reinterpret_cast<const float*>(ax.data());
-        if (first) {
-          for (int i = 0; i < n; ++i) {
-            const float xr = xs[2 * i], xi = xs[2 * i + 1];
-            row[2 * i] = zr * xr - zi * xi;
-            row[2 * i + 1] = zr * xi + zi * xr;
-          }
-        } else {
-          for (int i = 0; i < n; ++i) {
-            const float xr = xs[2 * i], xi = xs[2 * i + 1];
-            row[2 * i] += zr * xr - zi * xi;
-            row[2 * i + 1] += zr * xi + zi * xr;
-          }
-        }
-      }
-    });
+    ++pressure_count;
   };
   for (const Disturbance& e : disturbances) {
     const WaveDisturbance& d = e.d;
@@ -184,7 +170,7 @@ bool detail::WaveFieldState::fill_pressure(double t) {
         d.strength_m);
   }
   for (const WavePointSource& s : pressure_sources) add(s.x_m, s.z_m, s.radius_m, s.value);
-  return any;
+  return pressure_count > 0;
 }
 
 // The frame's height rates count for dt_s of caller time.

@@ -215,6 +215,52 @@ Result<void> SurfaceFlow::set_wind(double speed_mps, double direction_deg) {
 // column are zeroed: their wavenumber has no sign, so the projection there
 // has no Hermitian partner (a filter of the shortest resolved wave).
 // project_only: the projection alone (set_state).
+namespace {
+// Header step 3 on row j of the spectrum Z = FFT(u + i w), every column
+// (the caller clears the Nyquist column and restores the mean): with Zm =
+// conj(Z(-k)), u^ = (Z + Zm) / 2, w^ = (Z - Zm) / (2 i); the divergence part
+// k (k.u^) / k^2 is removed and the viscosity factor d applied (d null: 1),
+// and U' + i W' written. The partner row is reversed into `rev` first so the
+// loop reads forward, has no branch and vectorises (an AVX2 clone where the
+// CPU has it, the same IEEE operations in the same order as the default:
+// no FMA contraction in ISO C++ mode).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void project_row(int n, const float* zrow_in, const float* mrow_in, const float* kx_in, float kz, const float* visc_in,
+                 const float* inv_k2_in, float* orow_in, float* rev) {
+  const float* __restrict z = zrow_in;
+  const float* __restrict kx = kx_in;
+  const float* __restrict ik2 = inv_k2_in;
+  float* __restrict o = orow_in;
+  float* __restrict m = rev;
+  m[0] = mrow_in[0];
+  m[1] = mrow_in[1];
+  for (int i = 1; i < n; ++i) {
+    m[2 * i] = mrow_in[2 * (n - i)];
+    m[2 * i + 1] = mrow_in[2 * (n - i) + 1];
+  }
+  const auto body = [&](int i, float d) {
+    const float zr = z[2 * i], zi = z[2 * i + 1];
+    const float mr = m[2 * i], mi = -m[2 * i + 1];  // conj(Z(-k))
+    const float ur = 0.5f * (zr + mr), ui = 0.5f * (zi + mi);
+    const float wr = 0.5f * (zi - mi), wi = -0.5f * (zr - mr);
+    const float kxi = kx[i];
+    const float dr = (kxi * ur + kz * wr) * ik2[i], di = (kxi * ui + kz * wi) * ik2[i];
+    const float pur = d * (ur - kxi * dr), pui = d * (ui - kxi * di);
+    const float pwr = d * (wr - kz * dr), pwi = d * (wi - kz * di);
+    o[2 * i] = pur - pwi;  // U' + i W'
+    o[2 * i + 1] = pui + pwr;
+  };
+  if (visc_in) {
+    const float* __restrict visc = visc_in;
+    for (int i = 0; i < n; ++i) body(i, visc[i]);
+  } else {
+    for (int i = 0; i < n; ++i) body(i, 1.0f);
+  }
+}
+}  // namespace
+
 void detail::SurfaceFlowState::spectral_update(bool project_only) {
   const size_t nn = static_cast<size_t>(n) * n;
   float* uu = fields.velocity_x.data();
@@ -223,36 +269,20 @@ void detail::SurfaceFlowState::spectral_update(bool project_only) {
   fft.forward(spec.data(), pool.get());
   const double dt = desc.time_step_s;
   parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) {
+    std::vector<float> rev(2 * static_cast<size_t>(n));
     for (size_t j = jb; j < je; ++j) {
       const size_t jm = (static_cast<size_t>(n) - j) % static_cast<size_t>(n);
-      const cf* zrow = spec.data() + j * static_cast<size_t>(n);
-      const cf* mrow = spec.data() + jm * static_cast<size_t>(n);
       cf* orow = spec_out.data() + j * static_cast<size_t>(n);
-      const float kz = kx[j];
       if (j == static_cast<size_t>(n / 2)) {
         std::fill(orow, orow + n, cf(0, 0));
         continue;
       }
-      for (int i = 0; i < n; ++i) {
-        if (i == n / 2) {
-          orow[i] = cf(0, 0);
-          continue;
-        }
-        const cf z = zrow[i], zm = std::conj(mrow[(n - i) % n]);
-        const float ur = 0.5f * (z.real() + zm.real()), ui = 0.5f * (z.imag() + zm.imag());
-        const float wr = 0.5f * (z.imag() - zm.imag()), wi = -0.5f * (z.real() - zm.real());
-        const float kxi = kx[static_cast<size_t>(i)];
-        const size_t p = j * static_cast<size_t>(n) + static_cast<size_t>(i);
-        if (i == 0 && j == 0) {
-          orow[i] = z;  // the mean: handled below in double
-          continue;
-        }
-        const float d = project_only ? 1.0f : visc[p], ik2 = inv_k2[p];
-        const float dr = (kxi * ur + kz * wr) * ik2, di = (kxi * ui + kz * wi) * ik2;
-        const float pur = d * (ur - kxi * dr), pui = d * (ui - kxi * di);
-        const float pwr = d * (wr - kz * dr), pwi = d * (wi - kz * di);
-        orow[i] = cf(pur - pwi, pui + pwr);  // U' + i W'
-      }
+      const size_t off = j * static_cast<size_t>(n);
+      const float* d = project_only ? nullptr : visc.data() + off;
+      project_row(n, reinterpret_cast<const float*>(spec.data() + off), reinterpret_cast<const float*>(spec.data() + jm * static_cast<size_t>(n)),
+                  kx.data(), kx[j], d, inv_k2.data() + off, reinterpret_cast<float*>(orow), rev.data());
+      orow[n / 2] = cf(0, 0);
+      if (j == 0) orow[0] = spec[0];  // the mean: handled below in double
     }
   });
   // The mean: relax toward the drift (spec holds sum = n^2 mean).

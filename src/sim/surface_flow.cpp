@@ -118,8 +118,6 @@ Result<SurfaceFlow> SurfaceFlow::create(const SurfaceFlowDesc& desc_in, const Lo
   m.fields.velocity_x.assign(nn, static_cast<float>(m.drift_x));
   m.fields.velocity_z.assign(nn, static_cast<float>(m.drift_z));
   m.fields.foam.assign(nn, 0.0f);
-  m.u0.assign(nn, 0.0f);
-  m.w0.assign(nn, 0.0f);
   m.foam_tmp.assign(nn, 0.0f);
   m.spec.assign(nn, {});
   m.spec_out.assign(nn, {});

@@ -36,34 +36,34 @@ inline float face_flux(float c, float qm1, float q0, float q1, float q2) {
 
 namespace {
 
-// One row of header step 2 (see advect_velocity) on the padded copies pu,
-// pw (stride P, the window's texel (i, j) at [(j + G) P + i + G], periodic
-// ghosts G texels wide), so no index wraps and no branch is needed: every
-// coordinate is positive and truncation is the floor. This is the portable
-// path; advect_row_avx2 below does the same IEEE operations in the same
-// order eight texels at a time (no FMA: ISO C++ mode does not contract), so
-// results do not depend on the CPU (tested).
-void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const float* pw_in,
-                float* ur_in, float* wr_in, int i_begin = 0) {
-  const float* __restrict pu = pu_in;
-  const float* __restrict pw = pw_in;
+// One row of header step 2 (see advect_velocity) on the padded copy uw
+// (u and w interleaved: the window's texel (i, j) at 2 [(j + G) P + i + G],
+// its w next to its u; periodic ghosts G texels wide), so no index wraps and
+// no branch is needed: every coordinate is positive and truncation is the
+// floor. This is the portable path; advect_row_avx2 below does the same IEEE
+// operations in the same order eight texels at a time (no FMA: ISO C++ mode
+// does not contract), so results do not depend on the CPU (tested).
+void advect_row(int n, int G, int P, int j, float c, const float* uw_in, float* ur_in, float* wr_in,
+                int i_begin = 0) {
+  const float* __restrict uw = uw_in;
   float* __restrict ur = ur_in;
   float* __restrict wr = wr_in;
+  const auto pu = [uw](int q) { return uw[2 * q]; };
+  const auto pw = [uw](int q) { return uw[2 * q + 1]; };
   const float lim = static_cast<float>(G - 3);  // the farthest departure the ghosts hold
   const float yj = static_cast<float>(j + G);
-  const float* __restrict cu = pu_in + (j + G) * P + G;
-  const float* __restrict cw = pw_in + (j + G) * P + G;
+  const int centre = (j + G) * P + G;
   for (int i = i_begin; i < n; ++i) {
     const float xi = static_cast<float>(i + G);
-    const float u_c = cu[i], w_c = cw[i];
+    const float u_c = pu(centre + i), w_c = pw(centre + i);
     // Midpoint of the backtrace, bilinear.
     const float mx = xi - std::min(lim, std::max(-lim, 0.5f * c * u_c));
     const float my = yj - std::min(lim, std::max(-lim, 0.5f * c * w_c));
     const int bx = static_cast<int>(mx), by = static_cast<int>(my);
     const float tx = mx - static_cast<float>(bx), ty = my - static_cast<float>(by);
     const int q = by * P + bx;
-    const float um = (pu[q] * (1 - tx) + pu[q + 1] * tx) * (1 - ty) + (pu[q + P] * (1 - tx) + pu[q + P + 1] * tx) * ty;
-    const float wm = (pw[q] * (1 - tx) + pw[q + 1] * tx) * (1 - ty) + (pw[q + P] * (1 - tx) + pw[q + P + 1] * tx) * ty;
+    const float um = (pu(q) * (1 - tx) + pu(q + 1) * tx) * (1 - ty) + (pu(q + P) * (1 - tx) + pu(q + P + 1) * tx) * ty;
+    const float wm = (pw(q) * (1 - tx) + pw(q + 1) * tx) * (1 - ty) + (pw(q + P) * (1 - tx) + pw(q + P + 1) * tx) * ty;
     // Departure point, Catmull-Rom.
     const float x = xi - std::min(lim, std::max(-lim, c * um));
     const float y = yj - std::min(lim, std::max(-lim, c * wm));
@@ -75,31 +75,50 @@ void advect_row(int n, int G, int P, int j, float c, const float* pu_in, const f
     const float ay0 = 0.5f * (-fy3 + 2 * fy2 - fy), ay1 = 0.5f * (3 * fy3 - 5 * fy2 + 2);
     const float ay2 = 0.5f * (-3 * fy3 + 4 * fy2 + fy), ay3 = 0.5f * (fy3 - fy2);
     const int r0 = (iy - 1) * P + ix - 1, r1 = r0 + P, r2 = r1 + P, r3 = r2 + P;
-    ur[i] = ay0 * (ax0 * pu[r0] + ax1 * pu[r0 + 1] + ax2 * pu[r0 + 2] + ax3 * pu[r0 + 3]) +
-            ay1 * (ax0 * pu[r1] + ax1 * pu[r1 + 1] + ax2 * pu[r1 + 2] + ax3 * pu[r1 + 3]) +
-            ay2 * (ax0 * pu[r2] + ax1 * pu[r2 + 1] + ax2 * pu[r2 + 2] + ax3 * pu[r2 + 3]) +
-            ay3 * (ax0 * pu[r3] + ax1 * pu[r3 + 1] + ax2 * pu[r3 + 2] + ax3 * pu[r3 + 3]);
-    wr[i] = ay0 * (ax0 * pw[r0] + ax1 * pw[r0 + 1] + ax2 * pw[r0 + 2] + ax3 * pw[r0 + 3]) +
-            ay1 * (ax0 * pw[r1] + ax1 * pw[r1 + 1] + ax2 * pw[r1 + 2] + ax3 * pw[r1 + 3]) +
-            ay2 * (ax0 * pw[r2] + ax1 * pw[r2 + 1] + ax2 * pw[r2 + 2] + ax3 * pw[r2 + 3]) +
-            ay3 * (ax0 * pw[r3] + ax1 * pw[r3 + 1] + ax2 * pw[r3 + 2] + ax3 * pw[r3 + 3]);
+    ur[i] = ay0 * (ax0 * pu(r0) + ax1 * pu(r0 + 1) + ax2 * pu(r0 + 2) + ax3 * pu(r0 + 3)) +
+            ay1 * (ax0 * pu(r1) + ax1 * pu(r1 + 1) + ax2 * pu(r1 + 2) + ax3 * pu(r1 + 3)) +
+            ay2 * (ax0 * pu(r2) + ax1 * pu(r2 + 1) + ax2 * pu(r2 + 2) + ax3 * pu(r2 + 3)) +
+            ay3 * (ax0 * pu(r3) + ax1 * pu(r3 + 1) + ax2 * pu(r3 + 2) + ax3 * pu(r3 + 3));
+    wr[i] = ay0 * (ax0 * pw(r0) + ax1 * pw(r0 + 1) + ax2 * pw(r0 + 2) + ax3 * pw(r0 + 3)) +
+            ay1 * (ax0 * pw(r1) + ax1 * pw(r1 + 1) + ax2 * pw(r1 + 2) + ax3 * pw(r1 + 3)) +
+            ay2 * (ax0 * pw(r2) + ax1 * pw(r2 + 1) + ax2 * pw(r2 + 2) + ax3 * pw(r2 + 3)) +
+            ay3 * (ax0 * pw(r3) + ax1 * pw(r3 + 1) + ax2 * pw(r3 + 2) + ax3 * pw(r3 + 3));
   }
 }
 
 
 #if MAREA_FLOW_AVX2
-// advect_row, eight texels per iteration with AVX2 gathers; every operation
-// mirrors the portable line it stands for.
+// advect_row, eight texels per iteration with AVX2; every operation
+// mirrors the portable line it stands for. The taps are not gathered
+// element by element: u and w sit side by side in the copy, so the two
+// neighbours along x of both components are one 4-float load per texel
+// (u_a w_a u_b w_b), and eight such loads -- texels t and t + 4 in the two
+// halves of a register -- transposed in registers give u_a, w_a, u_b, w_b
+// of the eight texels (a quarter of the loads of gathers, and no gather:
+// they are slow on AMD's cores).
 #define MAREA_AVX2 __attribute__((target("avx2"), always_inline)) inline
 MAREA_AVX2 __m256 clamp8(__m256 v, __m256 lim, __m256 nlim) { return _mm256_min_ps(lim, _mm256_max_ps(nlim, v)); }
 
-// Bilinear: (f[q](1 - tx) + f[q+1] tx)(1 - ty) + (f[q+P](1 - tx) + f[q+P+1] tx) ty.
-MAREA_AVX2 __m256 lerp8(const float* f, __m256i q, __m256i vP, __m256 tx, __m256 ty) {
+// For the eight texels t with float offsets off[t] (2 q): out[0..3] = u(q),
+// w(q), u(q + 1), w(q + 1), texel t in lane t.
+MAREA_AVX2 __m256 load2x4(const float* lo, const float* hi) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+}
+MAREA_AVX2 void pairs8(const float* uw, const int* off, __m256 out[4]) {
+  const __m256 r0 = load2x4(uw + off[0], uw + off[4]), r1 = load2x4(uw + off[1], uw + off[5]);
+  const __m256 r2 = load2x4(uw + off[2], uw + off[6]), r3 = load2x4(uw + off[3], uw + off[7]);
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+  out[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+  out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+  out[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
+
+// Bilinear: (f[q](1 - tx) + f[q+1] tx)(1 - ty) + (f[q+P](1 - tx) + f[q+P+1] tx) ty,
+// for u and w; a, b, d0, d1 = f[q], f[q+1], f[q+P], f[q+P+1].
+MAREA_AVX2 __m256 lerp8(__m256 a, __m256 b, __m256 d0, __m256 d1, __m256 tx, __m256 ty) {
   const __m256 one = _mm256_set1_ps(1.0f);
-  const __m256i one_i = _mm256_set1_epi32(1);
-  const __m256 a = _mm256_i32gather_ps(f, q, 4), b = _mm256_i32gather_ps(f, _mm256_add_epi32(q, one_i), 4);
-  const __m256i qp = _mm256_add_epi32(q, vP);
-  const __m256 d0 = _mm256_i32gather_ps(f, qp, 4), d1 = _mm256_i32gather_ps(f, _mm256_add_epi32(qp, one_i), 4);
   const __m256 omx = _mm256_sub_ps(one, tx);
   const __m256 top = _mm256_add_ps(_mm256_mul_ps(a, omx), _mm256_mul_ps(b, tx));
   const __m256 bot = _mm256_add_ps(_mm256_mul_ps(d0, omx), _mm256_mul_ps(d1, tx));
@@ -117,39 +136,50 @@ MAREA_AVX2 void weights8(__m256 f, __m256 w[4]) {
   w[3] = _mm256_mul_ps(half, _mm256_sub_ps(f3, f2));
 }
 
-MAREA_AVX2 __m256 row8(const float* f, __m256i r, const __m256 ax[4]) {
-  __m256 s = _mm256_mul_ps(ax[0], _mm256_i32gather_ps(f, r, 4));
-  s = _mm256_add_ps(s, _mm256_mul_ps(ax[1], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(1)), 4)));
-  s = _mm256_add_ps(s, _mm256_mul_ps(ax[2], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(2)), 4)));
-  return _mm256_add_ps(s, _mm256_mul_ps(ax[3], _mm256_i32gather_ps(f, _mm256_add_epi32(r, _mm256_set1_epi32(3)), 4)));
+// One row of the cubic for u and w: ax0 f[r] + ax1 f[r+1] + ax2 f[r+2] + ax3
+// f[r+3], summed left to right as the portable line is.
+MAREA_AVX2 void row8(const float* uw, const int* off, const __m256 ax[4], __m256* su, __m256* sw) {
+  __m256 lo[4], hi[4];
+  pairs8(uw, off, lo);  // u, w at r and r + 1
+  int off2[8];
+  for (int t = 0; t < 8; ++t) off2[t] = off[t] + 4;
+  pairs8(uw, off2, hi);  // u, w at r + 2 and r + 3
+  __m256 u = _mm256_mul_ps(ax[0], lo[0]), w = _mm256_mul_ps(ax[0], lo[1]);
+  u = _mm256_add_ps(u, _mm256_mul_ps(ax[1], lo[2]));
+  w = _mm256_add_ps(w, _mm256_mul_ps(ax[1], lo[3]));
+  u = _mm256_add_ps(u, _mm256_mul_ps(ax[2], hi[0]));
+  w = _mm256_add_ps(w, _mm256_mul_ps(ax[2], hi[1]));
+  *su = _mm256_add_ps(u, _mm256_mul_ps(ax[3], hi[2]));
+  *sw = _mm256_add_ps(w, _mm256_mul_ps(ax[3], hi[3]));
 }
 
-MAREA_AVX2 __m256 cubic8(const float* f, __m256i r0, __m256i vP, const __m256 ax[4], const __m256 ay[4]) {
-  const __m256i r1 = _mm256_add_epi32(r0, vP), r2 = _mm256_add_epi32(r1, vP), r3 = _mm256_add_epi32(r2, vP);
-  __m256 s = _mm256_mul_ps(ay[0], row8(f, r0, ax));
-  s = _mm256_add_ps(s, _mm256_mul_ps(ay[1], row8(f, r1, ax)));
-  s = _mm256_add_ps(s, _mm256_mul_ps(ay[2], row8(f, r2, ax)));
-  return _mm256_add_ps(s, _mm256_mul_ps(ay[3], row8(f, r3, ax)));
-}
-
-__attribute__((target("avx2"))) void advect_row_avx2(int n, int G, int P, int j, float c, const float* pu,
-                                                     const float* pw, float* ur, float* wr) {
+__attribute__((target("avx2"))) void advect_row_avx2(int n, int G, int P, int j, float c, const float* uw,
+                                                     float* ur, float* wr) {
   const __m256 lim = _mm256_set1_ps(static_cast<float>(G - 3)), nlim = _mm256_set1_ps(-static_cast<float>(G - 3));
   const __m256 yj = _mm256_set1_ps(static_cast<float>(j + G));
   const __m256 half_c = _mm256_set1_ps(0.5f * c), cc = _mm256_set1_ps(c);
   const __m256i vP = _mm256_set1_epi32(P), one_i = _mm256_set1_epi32(1);
-  const float* cu = pu + (j + G) * P + G;
-  const float* cw = pw + (j + G) * P + G;
+  const int centre = (j + G) * P + G;
+  alignas(32) int off[8];
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     const __m256 xi = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(i + G)));
-    const __m256 u_c = _mm256_loadu_ps(cu + i), w_c = _mm256_loadu_ps(cw + i);
+    // u and w of the eight texels themselves: deinterleave two loads.
+    const __m256 c0 = _mm256_loadu_ps(uw + 2 * (centre + i)), c1 = _mm256_loadu_ps(uw + 2 * (centre + i) + 8);
+    const __m256 ev = _mm256_shuffle_ps(c0, c1, 0x88), od = _mm256_shuffle_ps(c0, c1, 0xDD);  // lanes 0 1 4 5 | 2 3 6 7
+    const __m256 u_c = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(ev), 0xD8));
+    const __m256 w_c = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(od), 0xD8));
     const __m256 mx = _mm256_sub_ps(xi, clamp8(_mm256_mul_ps(half_c, u_c), lim, nlim));
     const __m256 my = _mm256_sub_ps(yj, clamp8(_mm256_mul_ps(half_c, w_c), lim, nlim));
     const __m256i bx = _mm256_cvttps_epi32(mx), by = _mm256_cvttps_epi32(my);
     const __m256 tx = _mm256_sub_ps(mx, _mm256_cvtepi32_ps(bx)), ty = _mm256_sub_ps(my, _mm256_cvtepi32_ps(by));
     const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(by, vP), bx);
-    const __m256 um = lerp8(pu, q, vP, tx, ty), wm = lerp8(pw, q, vP, tx, ty);
+    __m256 top[4], bot[4];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(off), _mm256_add_epi32(q, q));
+    pairs8(uw, off, top);  // u, w at q and q + 1
+    _mm256_store_si256(reinterpret_cast<__m256i*>(off), _mm256_add_epi32(_mm256_add_epi32(q, q), _mm256_add_epi32(vP, vP)));
+    pairs8(uw, off, bot);  // at q + P and q + P + 1
+    const __m256 um = lerp8(top[0], top[2], bot[0], bot[2], tx, ty), wm = lerp8(top[1], top[3], bot[1], bot[3], tx, ty);
     const __m256 x = _mm256_sub_ps(xi, clamp8(_mm256_mul_ps(cc, um), lim, nlim));
     const __m256 y = _mm256_sub_ps(yj, clamp8(_mm256_mul_ps(cc, wm), lim, nlim));
     const __m256i ix = _mm256_cvttps_epi32(x), iy = _mm256_cvttps_epi32(y);
@@ -157,10 +187,25 @@ __attribute__((target("avx2"))) void advect_row_avx2(int n, int G, int P, int j,
     weights8(_mm256_sub_ps(x, _mm256_cvtepi32_ps(ix)), ax);
     weights8(_mm256_sub_ps(y, _mm256_cvtepi32_ps(iy)), ay);
     const __m256i r0 = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(iy, one_i), vP), _mm256_sub_epi32(ix, one_i));
-    _mm256_storeu_ps(ur + i, cubic8(pu, r0, vP, ax, ay));
-    _mm256_storeu_ps(wr + i, cubic8(pw, r0, vP, ax, ay));
+    // sum_rows ay_r * row_r, left to right as cubic8 did.
+    __m256 su, sw, ru, rw;
+    __m256i rr = _mm256_add_epi32(r0, r0);
+    const __m256i step = _mm256_add_epi32(vP, vP);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(off), rr);
+    row8(uw, off, ax, &ru, &rw);
+    su = _mm256_mul_ps(ay[0], ru);
+    sw = _mm256_mul_ps(ay[0], rw);
+    for (int r = 1; r < 4; ++r) {
+      rr = _mm256_add_epi32(rr, step);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(off), rr);
+      row8(uw, off, ax, &ru, &rw);
+      su = _mm256_add_ps(su, _mm256_mul_ps(ay[r], ru));
+      sw = _mm256_add_ps(sw, _mm256_mul_ps(ay[r], rw));
+    }
+    _mm256_storeu_ps(ur + i, su);
+    _mm256_storeu_ps(wr + i, sw);
   }
-  if (i < n) advect_row(n, G, P, j, c, pu, pw, ur, wr, i);
+  if (i < n) advect_row(n, G, P, j, c, uw, ur, wr, i);
 }
 #undef MAREA_AVX2
 #endif
@@ -184,16 +229,17 @@ bool detail::flow_use_avx2 = false;
 void detail::SurfaceFlowState::advect_velocity() {
   const int G = n / 4 + 3, P = n + 2 * G;
   const size_t sP = static_cast<size_t>(P);
-  u0.resize(sP * sP);
-  w0.resize(sP * sP);
+  // 8 floats of slack: the last texel's 4-float loads stay inside.
+  uw0.resize(2 * sP * sP + 8);
   const int mask = n - 1;
   parallel_for(pool.get(), sP, [&](size_t jb, size_t je) {
     for (size_t jj = jb; jj < je; ++jj) {
       const size_t src = static_cast<size_t>((static_cast<int>(jj) - G) & mask) * static_cast<size_t>(n);
+      float* dst = uw0.data() + 2 * jj * sP;
       for (int ii = 0; ii < P; ++ii) {
         const size_t s = src + static_cast<size_t>((ii - G) & mask);
-        u0[jj * sP + static_cast<size_t>(ii)] = fields.velocity_x[s];
-        w0[jj * sP + static_cast<size_t>(ii)] = fields.velocity_z[s];
+        dst[2 * ii] = fields.velocity_x[s];
+        dst[2 * ii + 1] = fields.velocity_z[s];
       }
     }
   });
@@ -204,11 +250,11 @@ void detail::SurfaceFlowState::advect_velocity() {
       float* wr = fields.velocity_z.data() + j * static_cast<size_t>(n);
 #if MAREA_FLOW_AVX2
       if (detail::flow_use_avx2) {
-        advect_row_avx2(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(), ur, wr);
+        advect_row_avx2(n, G, P, static_cast<int>(j), c, uw0.data(), ur, wr);
         continue;
       }
 #endif
-      advect_row(n, G, P, static_cast<int>(j), c, u0.data(), w0.data(), ur, wr);
+      advect_row(n, G, P, static_cast<int>(j), c, uw0.data(), ur, wr);
     }
   });
 }

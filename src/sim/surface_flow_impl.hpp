@@ -6,8 +6,8 @@
 //
 // Buffers (n*n elements each, row-major [j * n + i]):
 //   u, w            velocity along x and z, m/s (also fields().velocity_*)
-//   u0, w0          the velocity before advection, with periodic ghosts
-//                   (surface_flow_advect.cpp), (n + 2G)^2
+//   uw0             the velocity before advection, u and w interleaved, with
+//                   periodic ghosts (surface_flow_advect.cpp), 2 (n + 2G)^2 + 8
 //   foam            coverage (fields().foam); foam_tmp the sweep's scratch
 //   spec, spec_out  FFT(u + i w) before and after the spectral update
 //   force_u/w       accelerations of this frame's add_force, m/s^2
@@ -60,7 +60,7 @@ struct detail::SurfaceFlowState {
   double bg_x = 0, bg_z = 0;
 
   FlowFields fields;  // u = fields.velocity_x, w = fields.velocity_z, foam
-  std::vector<float> u0, w0, foam_tmp;
+  std::vector<float> uw0, foam_tmp;
   std::vector<cf> spec, spec_out;
   std::vector<float> force_u, force_w, inc_u, inc_w, foam_queue, foam_rate;
   bool force_nonzero = false, inc_nonzero = false, foam_queue_nonzero = false, foam_rate_nonzero = false;
@@ -86,7 +86,7 @@ struct detail::SurfaceFlowState {
   // surface_flow.cpp: step 3 (spectral), on fields.velocity_*.
   void spectral_update(bool project_only);
   // surface_flow_advect.cpp
-  void advect_velocity();  // step 2: u0/w0 <- u/w, then u/w <- advected
+  void advect_velocity();  // step 2: uw0 <- u/w, then u/w <- advected
   void advect_foam();      // step 4, flux form
   void move_debris();      // step 5
   void velocity_at(double x_m, double z_m, double& ux, double& uz) const;  // bilinear, periodic

@@ -164,13 +164,18 @@ double detail::WaveFieldState::wavenumber(int i) const {
 // and the equilibrium factor of the pressure head, g / (g + sigma/rho k^2)
 // (1 without capillarity): a static pressure head s depresses mode k by
 // s g / (g + sigma k^2 / rho).
+// The tables depend on |k| only, and k_z of row j and of row n - j differ in
+// sign only (wavenumber() negates exactly), so the coefficient planes and
+// the equilibrium factor hold rows 0 .. n/2 alone (coef_rows()); row j
+// reads row min(j, n - j).
 void detail::WaveFieldState::build_mode_tables() {
   const size_t nn = static_cast<size_t>(n) * n;
+  const size_t nh = coef_rows() * static_cast<size_t>(n);
   const double dt = desc.time_step_s;
   const size_t bands = desc.depth_bands_m.size();
   coef.assign(bands, {});
-  for (auto& b : coef) b.assign(nn * 3, 0.0f);  // planes: c, sw, ws
-  equilibrium.assign(nn, 1.0f);
+  for (auto& b : coef) b.assign(nh * 3, 0.0f);  // planes: c, sw, ws
+  equilibrium.assign(nh, 1.0f);
   kx_table.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) kx_table[static_cast<size_t>(i)] = static_cast<float>(wavenumber(i));
   inv_k_table.assign(nn, 0.0f);
@@ -181,6 +186,7 @@ void detail::WaveFieldState::build_mode_tables() {
       const double k = std::sqrt(kx * kx + kz * kz);
       const size_t p = static_cast<size_t>(j) * n + i;
       if (k > 0) inv_k_table[p] = static_cast<float>(1.0 / k);
+      if (static_cast<size_t>(j) >= coef_rows()) continue;
       const double damp = std::exp(-(2 * desc.viscosity_m2ps * k * k + desc.extra_damping_per_s) * dt);
       if (desc.capillary) equilibrium[p] = static_cast<float>(kGravity / (kGravity + kWaveCapillaryCoeff * k * k));
       for (size_t b = 0; b < bands; ++b) {
@@ -188,8 +194,8 @@ void detail::WaveFieldState::build_mode_tables() {
         const double c = std::cos(w * dt), s = std::sin(w * dt);
         const double sw = w > 0 ? s / w : dt;  // sin(w dt)/w -> dt as w -> 0
         coef[b][p] = static_cast<float>(damp * c);
-        coef[b][nn + p] = static_cast<float>(damp * sw);
-        coef[b][2 * nn + p] = static_cast<float>(damp * w * s);
+        coef[b][nh + p] = static_cast<float>(damp * sw);
+        coef[b][2 * nh + p] = static_cast<float>(damp * w * s);
       }
     }
   }
@@ -277,8 +283,10 @@ void detail::WaveFieldState::update_world_texels(int i0, int j0, int i1, int j1)
 //   eta^ = (Z + Zm) / 2,  w^ = (Z - Zm) / (2 i);
 // the rotated pair is written as Z'(k) = eta' + i w'. Each k reads its
 // partner -k (row n - j, column n - i: a reversed row) and writes only
-// itself, so the loop has no scatter and vectorises. `press` is FFT(s) or
-// null; co holds the planes c, sw, ws of one band (n*n each).
+// itself, so the loop has no scatter and vectorises. `prow` is row j of
+// FFT(s) (read only with kPressure); co holds the planes c, sw, ws of one
+// band (nn apart), row_offset picks the table row; with kShift each output
+// is multiplied by the current's shift (az_j given, ax per column).
 // Vectorised at run time like cascade_evolve.cpp: an AVX2 clone where the
 // CPU has it; both clones do the same IEEE operations in the same order (no
 // FMA contraction in ISO C++ mode), so results do not depend on the CPU.
@@ -338,57 +346,67 @@ MAREA_WAVES_CLONES void rotate_row(int n, const float* co, size_t nn, const floa
 }
 }  // namespace
 
-// Rows [j_begin, j_end) of every band. The pressure head's spectrum is a
-// sum of separable Gaussians (fill_pressure): its row j is built here into
-// a row buffer, once for all bands, instead of an n^2 spectrum written
-// before the rotation and read back by it.
-void detail::WaveFieldState::rotate_rows(size_t j_begin, size_t j_end, bool has_pressure) {
-  const size_t nn = static_cast<size_t>(n) * n;
+// Rows p and n - p for p in [p_begin, p_end) (p = 0 and n/2 are their own
+// partners) of every band: each row reads its partner, so the pair is
+// done together while both are in cache, and both read the same row of
+// the coefficient tables (build_mode_tables). The pressure head's
+// spectrum is a sum of separable Gaussians (fill_pressure): its row j is
+// built here into a row buffer, once for all bands, instead of an n^2
+// spectrum written before the rotation and read back by it. Every element
+// is computed as it would be row by row, so the order does not change a bit.
+void detail::WaveFieldState::rotate_rows(size_t p_begin, size_t p_end, bool has_pressure) {
   const size_t sn = static_cast<size_t>(n);
+  const size_t nh = coef_rows() * sn;
   const float* z = reinterpret_cast<const float*>(spec.data());
   std::vector<float> rev(2 * sn), prow(has_pressure ? 2 * sn : 0);
   const float* eq = equilibrium.data();
-  for (size_t j = j_begin; j < j_end; ++j) {
-    const size_t jm = (sn - j) % sn;
-    const size_t off = j * sn;
-    const float* zrow = z + 2 * off;
-    const float* mrow = z + 2 * jm * sn;
-    if (has_pressure) {
-      // sum over sources s of (a_s az_s(kz)) ax_s(kx), in the order added.
-      float* __restrict pr = prow.data();
-      for (size_t src = 0; src < pressure_count; ++src) {
-        const float* __restrict xs = reinterpret_cast<const float*>(pressure_x.data() + src * sn);
-        const cf zc = pressure_z[src * sn + j];
-        const float zr = zc.real(), zi = zc.imag();
-        if (src == 0) {
-          for (size_t i = 0; i < sn; ++i) {
-            pr[2 * i] = zr * xs[2 * i] - zi * xs[2 * i + 1];
-            pr[2 * i + 1] = zr * xs[2 * i + 1] + zi * xs[2 * i];
-          }
-        } else {
-          for (size_t i = 0; i < sn; ++i) {
-            pr[2 * i] += zr * xs[2 * i] - zi * xs[2 * i + 1];
-            pr[2 * i + 1] += zr * xs[2 * i + 1] + zi * xs[2 * i];
+  for (size_t pr_index = p_begin; pr_index < p_end; ++pr_index) {
+    const size_t rows[2] = {pr_index, sn - pr_index};
+    const size_t count = pr_index == 0 || pr_index == sn / 2 ? 1 : 2;
+    const size_t coef_off = pr_index * sn;  // the shared row of the tables
+    for (size_t r = 0; r < count; ++r) {
+      const size_t j = rows[r];
+      const size_t jm = (sn - j) % sn;
+      const size_t off = j * sn;
+      const float* zrow = z + 2 * off;
+      const float* mrow = z + 2 * jm * sn;
+      if (has_pressure) {
+        // sum over sources s of (a_s az_s(kz)) ax_s(kx), in the order added.
+        float* __restrict pr = prow.data();
+        for (size_t src = 0; src < pressure_count; ++src) {
+          const float* __restrict xs = reinterpret_cast<const float*>(pressure_x.data() + src * sn);
+          const cf zc = pressure_z[src * sn + j];
+          const float zr = zc.real(), zi = zc.imag();
+          if (src == 0) {
+            for (size_t i = 0; i < sn; ++i) {
+              pr[2 * i] = zr * xs[2 * i] - zi * xs[2 * i + 1];
+              pr[2 * i + 1] = zr * xs[2 * i + 1] + zi * xs[2 * i];
+            }
+          } else {
+            for (size_t i = 0; i < sn; ++i) {
+              pr[2 * i] += zr * xs[2 * i] - zi * xs[2 * i + 1];
+              pr[2 * i + 1] += zr * xs[2 * i + 1] + zi * xs[2 * i];
+            }
           }
         }
       }
-    }
-    const float* ps = has_pressure ? prow.data() : zrow;
-    for (size_t b = 0; b < coef.size(); ++b) {
-      const float* co = coef[b].data();
-      float* orow = reinterpret_cast<float*>(b == 0 ? state.data() : band_out[b - 1].data()) + 2 * off;
-      if (current_on) {
-        const float* xs = reinterpret_cast<const float*>(current_ax.data());
-        const float zr = current_az[j].real(), zi = current_az[j].imag();
-        if (has_pressure) {
-          rotate_row<true, true>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), xs, zr, zi);
+      const float* ps = has_pressure ? prow.data() : zrow;
+      for (size_t b = 0; b < coef.size(); ++b) {
+        const float* co = coef[b].data();
+        float* orow = reinterpret_cast<float*>(b == 0 ? state.data() : band_out[b - 1].data()) + 2 * off;
+        if (current_on) {
+          const float* xs = reinterpret_cast<const float*>(current_ax.data());
+          const float zr = current_az[j].real(), zi = current_az[j].imag();
+          if (has_pressure) {
+            rotate_row<true, true>(n, co, nh, eq, zrow, mrow, ps, orow, coef_off, rev.data(), xs, zr, zi);
+          } else {
+            rotate_row<false, true>(n, co, nh, eq, zrow, mrow, ps, orow, coef_off, rev.data(), xs, zr, zi);
+          }
+        } else if (has_pressure) {
+          rotate_row<true, false>(n, co, nh, eq, zrow, mrow, ps, orow, coef_off, rev.data(), nullptr, 0, 0);
         } else {
-          rotate_row<false, true>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), xs, zr, zi);
+          rotate_row<false, false>(n, co, nh, eq, zrow, mrow, ps, orow, coef_off, rev.data(), nullptr, 0, 0);
         }
-      } else if (has_pressure) {
-        rotate_row<true, false>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), nullptr, 0, 0);
-      } else {
-        rotate_row<false, false>(n, co, nn, eq, zrow, mrow, ps, orow, off, rev.data(), nullptr, 0, 0);
       }
     }
   }
@@ -415,7 +433,7 @@ void detail::WaveFieldState::run_step() {
   // 3. Rotate every mode, one output per depth band; the current's shift
   // of the step is applied to each output in the same pass.
   const size_t bands = coef.size();
-  parallel_for(pool.get(), static_cast<size_t>(n), [&](size_t jb, size_t je) { rotate_rows(jb, je, has_pressure); });
+  parallel_for(pool.get(), coef_rows(), [&](size_t pb, size_t pe) { rotate_rows(pb, pe, has_pressure); });
   // Without a spatial pass the rotated spectrum is the next state's.
   if (spatial_identity) std::memcpy(static_cast<void*>(spec.data()), state.data(), sizeof(cf) * static_cast<size_t>(nn));
   spec_valid = spatial_identity;

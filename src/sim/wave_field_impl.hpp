@@ -12,7 +12,8 @@
 //   pending_height  volume queued for the next step, as height, m
 //   rate            height rate of the current frame's sources, m/s
 //   band_out[b]     the state evolved at depth band b + 1 (band 0 is state)
-//   coef[b]         3 planes of n*n: D cos, D sin / omega, D omega sin
+//   coef[b]         3 planes of (n/2 + 1) * n: D cos, D sin / omega, D omega sin
+//                   (rows 0 .. n/2: row j of the spectrum uses row min(j, n - j))
 //   atten           per-step factor: mask x exp(-sigma dt) of the margin
 #pragma once
 
@@ -57,7 +58,8 @@ struct detail::WaveFieldState {
   bool pending_nonzero = false, rate_nonzero = false;
 
   std::vector<std::vector<float>> coef;
-  std::vector<float> equilibrium;
+  std::vector<float> equilibrium;  // (n/2 + 1) * n, as coef
+  size_t coef_rows() const { return static_cast<size_t>(n) / 2 + 1; }
   std::vector<float> kx_table;     // wavenumber of FFT index i, rad/m (n; the same for z)
   std::vector<float> inv_k_table;  // 1 / |k| (0 at k = 0), n*n
   bool heights_current = true;     // fields.height / vertical_velocity hold the state
@@ -93,7 +95,7 @@ struct detail::WaveFieldState {
   void build_sponge();
   void update_attenuation();
   void update_world_texels(int i0, int j0, int i1, int j1);
-  void rotate_rows(size_t j_begin, size_t j_end, bool has_pressure);  // every band, from spec
+  void rotate_rows(size_t p_begin, size_t p_end, bool has_pressure);  // row pairs (p, n - p), every band, from spec
   void run_step();
   void refresh();
   void finite_difference_slopes();  // fields.slope_* from fields.height

@@ -20,7 +20,12 @@ namespace {
 
 // van Leer's limited slope from the upwind difference a and the local b:
 // phi(a / b) b with phi(theta) = (theta + |theta|) / (1 + |theta|).
-inline float van_leer(float a, float b) { return a * b > 0 ? 2 * a * b / (a + b) : 0.0f; }
+// Written so both arms are computed and one selected (a + b = 0 only where
+// a b <= 0, whose quotient is discarded): the loops that call it vectorise.
+inline float van_leer(float a, float b) {
+  const float q = 2 * a * b / (a + b);
+  return a * b > 0 ? q : 0.0f;
+}
 
 // The high-resolution flux through a face, in Courant units (flux dt / h):
 // F = c q_up + |c| (1 - |c|) / 2 * limited(dq) (LeVeque 2002, Eq. 6.39 and
@@ -28,8 +33,9 @@ inline float van_leer(float a, float b) { return a * b > 0 ? 2 * a * b / (a + b)
 // qm1, q0 | q1, q2 straddle the face between q0 and q1.
 inline float face_flux(float c, float qm1, float q0, float q1, float q2) {
   const float d = q1 - q0;
-  if (c >= 0) return c * q0 + 0.5f * c * (1 - c) * van_leer(q0 - qm1, d);
-  return c * q1 - 0.5f * c * (1 + c) * van_leer(q2 - q1, d);
+  const float pos = c * q0 + 0.5f * c * (1 - c) * van_leer(q0 - qm1, d);
+  const float neg = c * q1 - 0.5f * c * (1 + c) * van_leer(q2 - q1, d);
+  return c >= 0 ? pos : neg;
 }
 
 }  // namespace
@@ -291,10 +297,17 @@ void detail::SurfaceFlowState::advect_foam() {
         const float* r = q + j * sn;
         const float* ur = uu + j * sn;
         float* fr = flux.data() + j * sn;
-        for (int i = 0; i < n; ++i) {
+        // The interior without wrapped indices (so it vectorises), then
+        // the three faces whose stencil wraps.
+        for (int i = 1; i + 2 < n; ++i) fr[i] = face_flux(c * 0.5f * (ur[i] + ur[i + 1]), r[i - 1], r[i], r[i + 1], r[i + 2]);
+        for (int i : {0, n - 2, n - 1}) {
           const int im = (i - 1) & (n - 1), i1 = (i + 1) & (n - 1), i2 = (i + 2) & (n - 1);
           fr[i] = face_flux(c * 0.5f * (ur[i] + ur[i1]), r[im], r[i], r[i1], r[i2]);
-          if (!open.empty()) fr[i] *= open[j * sn + static_cast<size_t>(i)] * open[j * sn + static_cast<size_t>(i1)];
+        }
+        if (!open.empty()) {
+          const float* o = open.data() + j * sn;
+          for (int i = 0; i + 1 < n; ++i) fr[i] *= o[i] * o[i + 1];
+          fr[n - 1] *= o[n - 1] * o[0];
         }
       }
     });
@@ -302,7 +315,8 @@ void detail::SurfaceFlowState::advect_foam() {
       for (size_t j = jb; j < je; ++j) {
         float* r = q + j * sn;
         const float* fr = flux.data() + j * sn;
-        for (int i = 0; i < n; ++i) r[i] -= fr[i] - fr[(i - 1) & (n - 1)];
+        r[0] -= fr[0] - fr[n - 1];
+        for (int i = 1; i < n; ++i) r[i] -= fr[i] - fr[i - 1];
       }
     });
   };

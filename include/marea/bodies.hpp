@@ -11,7 +11,10 @@
 //
 // The wind (BodyWorld::set_wind) drags on their emerged part.
 //
-// What it does NOT do (yet): no slamming, no collisions between bodies or with the terrain
+// A body that enters the water from the air is slowed by the entry impulse
+// (von Karman's added mass of its growing footprint, HydroCoefficients).
+//
+// What it does NOT do (yet): no slamming on hull panels, no collisions between bodies or with the terrain
 // (bodies interact only through the water; no collision engine is invented
 // here), no fluid flow around the hull beyond the drag terms below.
 //
@@ -103,6 +106,12 @@ struct HydroCoefficients {
   bool skin_friction = true;         // ITTC 1957 C_f
   double added_mass = 0.5;           // C_a in heave, [0, 5]
   double water_viscosity_m2ps = 1.0e-6;
+  // The water-entry impulse (BodyWorld only; docs/bodies.md, "Stones: the
+  // entry impulse"): while a body that was dry enters the water, the
+  // added mass of the water its growing footprint sets moving,
+  // m_e = (4/3) rho c^3 (von Karman 1929; c = sqrt(footprint / pi)),
+  // shares the body's vertical momentum: (m + m_e) (v_y - w) is kept.
+  bool entry_impulse = true;
 };
 
 // What the water does to a body now.
@@ -117,6 +126,14 @@ struct WaterForces {
   double emerged_area_m2 = 0;         // area of the emerged triangle parts (counted with a wind only)
   double submerged_volume_m3 = 0;     // buoyancy_N.y / (rho g): the displaced volume
   double wetted_area_m2 = 0;          // area of the submerged triangle parts
+  // Horizontal projection of the submerged parts that face down, sum of
+  // max(0, -A n_y): the wetted footprint (pi c^2 for a sphere's cap).
+  double footprint_m2 = 0;
+  // BodyWorld only: the water-entry impulse of the last step as a mean
+  // force over it, N (vertical; HydroCoefficients::entry_impulse), and
+  // the entry added mass (4/3) rho c^3 it shared the momentum with, kg.
+  double entry_N = 0;
+  double entry_added_mass_kg = 0;
   double waterline_height_m = 0;      // mean surface height under the body's vertices
   double draft_m = 0;                 // surface height at the centre minus the body's lowest point
   // BodyWorld only (water_forces leaves them zero): a boat's thrust and its

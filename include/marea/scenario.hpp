@@ -63,6 +63,7 @@
 #include "marea/ocean.hpp"
 #include "marea/result.hpp"
 #include "marea/spectrum.hpp"
+#include "marea/spray.hpp"
 #include "marea/surface_flow.hpp"
 #include "marea/terrain.hpp"
 #include "marea/waves.hpp"
@@ -241,6 +242,10 @@ class ScenarioRunner {
   // volume 0, then > 0) falling faster than kSplashSpeed_mps; each put foam
   // on flow() at its point (docs/bodies.md, "Stones: splashes").
   const std::vector<ScenarioSplash>& splashes() const { return splashes_; }
+  // The splashes' spray (marea/spray.hpp): droplets launched at each
+  // splash, flown with the bodies' steps, gone when they fall back; nullptr
+  // when the scenario has no bodies.
+  const Spray* spray() const { return spray_ ? &*spray_ : nullptr; }
 
  private:
   ScenarioRunner(Scenario s, WaveField f, SurfaceFlow flow, Logger log)
@@ -260,6 +265,7 @@ class ScenarioRunner {
   std::optional<Ocean> ocean_ = {};
   std::map<BodyId, double> last_submerged_ = {};  // m^3, after the last step
   std::vector<ScenarioSplash> splashes_ = {};
+  std::optional<Spray> spray_ = {};
   // The waves' own foam (marea/wave_foam.hpp) on the flow's texels, 1/s:
   // computed from the field at each coupling time, held for the flow's
   // steps until the next one (fixed times: independent of the chunking).

@@ -40,7 +40,57 @@ struct Body {
   BodyState state;
   WaterForces forces;
   double radiation_damping_kgps = 0;  // BodyWorld::set_radiation_damping
+  // Water entry (entry_impulse): dry at the last step; entering the water
+  // (from the first wet step after a dry one while the footprint grows);
+  // the entry added mass the momentum is shared with so far, kg.
+  bool dry = false;
+  bool entering = false;
+  double entry_mass_kg = 0;
 };
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The water-entry impulse (von Karman 1929, "The impact on seaplane floats
+// during landing", NACA TN 321; for a body of revolution Shiffman & Spencer
+// 1945): the water a body entering from the air sets moving is the added
+// mass of the disk of its wetted footprint, m_e = (4/3) rho c^3 (half the
+// 8/3 rho c^3 of a disk broadside in unbounded fluid, Lamb 1932 sec. 108),
+// c = sqrt(footprint / pi) -- c^2 = 2 R h for a sphere (von Karman's
+// geometric wetting; Wagner's 1932 pile-up, c^2 = 3 R h, would give 1.84x
+// the added mass). The slamming force is d(m_e V)/dt: over a step the
+// vertical momentum (m + m_e)(v_y - w) is kept while m_e grows, so the
+// body loses the speed the water gains. Applied at the centre of mass
+// (no torque), only while entering: from the first wet step after a dry
+// one while the footprint grows and the body moves down into the water.
+// A sphere ends its entry with m_e = (4/3) rho R^3 and its speed reduced
+// by m / (m + m_e). Bodies placed in the water never enter.
+void water_entry(Body& b, double rho, double dt) {
+  BodyState& s = b.state;
+  WaterForces& f = b.forces;
+  if (!(f.submerged_volume_m3 > 0)) {
+    b.dry = true;
+    b.entering = false;
+    b.entry_mass_kg = 0;
+    return;
+  }
+  if (b.dry) b.entering = true;
+  b.dry = false;
+  f.entry_added_mass_kg = b.entry_mass_kg;
+  if (!b.entering) return;
+  const double c = std::sqrt(std::max(f.footprint_m2, 0.0) / kPi);
+  const double me = 4.0 / 3.0 * rho * c * c * c;
+  const double vrel = s.velocity_mps[1] - f.water_velocity_mps[1];
+  if (!(me > b.entry_mass_kg && vrel < 0)) {
+    b.entering = false;
+    return;
+  }
+  const double m = b.mass.mass_kg;
+  const double dv = vrel * (b.entry_mass_kg - me) / (m + me);  // > 0: slows the descent
+  s.velocity_mps[1] += dv;
+  f.entry_N = m * dv / dt;
+  b.entry_mass_kg = me;
+  f.entry_added_mass_kg = me;
+}
 
 }  // namespace
 
@@ -84,6 +134,7 @@ void BodyWorldState::step(const WaterSurface& water) {
       b.forces.force_N = add(b.forces.force_N, add(c.thrust_N, c.rudder_N));
       b.forces.torque_Nm = add(b.forces.torque_Nm, c.torque_Nm);
     }
+    if (b.hydro.entry_impulse) water_entry(b, rho, dt);
     if (b.radiation_damping_kgps > 0) {
       b.forces.radiation_N = -b.radiation_damping_kgps * (s.velocity_mps[1] - b.forces.water_velocity_mps[1]);
       b.forces.force_N[1] += b.forces.radiation_N;

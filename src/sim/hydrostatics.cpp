@@ -61,6 +61,7 @@ struct Integrator {
     out.buoyancy_N = add(out.buoyancy_N, f);
     out.torque_Nm = add(out.torque_Nm, cross(sub(cp, s.position_m), f));
     out.wetted_area_m2 += area;
+    out.footprint_m2 += std::max(0.0, -area_vec[1]);
     // Drag at the centroid, against the water's velocity.
     const Vec3d centroid = scale(add(add(a.p, b.p), c.p), 1.0 / 3.0);
     const Vec3d r = sub(centroid, s.position_m);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <regex>
 
 #include "bake_formats.hpp"
@@ -185,6 +186,10 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
     if (s.water.scene == ScenarioScene::lake)
       if (auto ok = radiated->set_obstacles(scenario_lake_obstacles()); !ok) return ok.error();
     runner.radiated_ = std::move(*radiated);
+    // The splashes' spray (marea/spray.hpp): default model, a fixed seed.
+    auto spray = Spray::create({.seed = 7}, log);
+    if (!spray) return spray.error();
+    runner.spray_ = std::move(*spray);
     if (const std::optional<OceanDesc> od = scenario_ocean_desc(s, 256, 4, 7, threads)) {
       auto ocean = Ocean::create(*od, log);
       if (!ocean) return detail::logged_error(log, "scenario.invalid", s.source + ": water.sea: " + ocean.error().message);
@@ -219,6 +224,16 @@ void ScenarioRunner::splash_on_impact() {
                           .time_s = field_.time_s()});
     splashes_.push_back({.t_s = field_.time_s(), .body = id, .x_m = st.position_m[0], .z_m = st.position_m[2],
                          .radius_m = radius, .speed_mps = -st.velocity_mps[1]});
+    // Its spray, from the rim of its footprint (valid by construction: the
+    // body's mass and the world's density are checked where they are made).
+    const WaterForces f = *bodies_->forces(id);
+    (void)spray_->launch({.x_m = st.position_m[0],
+                          .y_m = f.waterline_height_m,
+                          .z_m = st.position_m[2],
+                          .radius_m = std::clamp(std::sqrt(f.footprint_m2 / std::numbers::pi), 0.01, radius),
+                          .speed_mps = -st.velocity_mps[1],
+                          .mass_kg = bodies_->mass(id)->mass_kg,
+                          .water_density_kgm3 = bodies_->desc().water_density_kgm3});
   }
   last_submerged_ = std::move(now);
 }
@@ -276,6 +291,7 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
           {.ocean = ocean_ ? &*ocean_ : nullptr, .waves = &field_, .waves_excluded = &*radiated_, .log = log_});
       if (auto ok = bodies_->advance(dt, felt); !ok) return ok;
       splash_on_impact();
+      if (auto ok = spray_->advance(dt, felt); !ok) return ok;
       // The bodies' displaced water enters the next step (two-way coupling).
       if (auto ok = coupling_.update(*bodies_, field_, felt, dt, &*radiated_); !ok) return ok;
     }

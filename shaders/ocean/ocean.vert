@@ -6,6 +6,7 @@
 // Per-frame constants (u_view_proj_rel, u_half2, u_skirt_scale, the
 // cascades) come from the OceanFrame block, u_eye from ScenePass.
 #include "surface.glsl"
+#include "catmull_rom.glsl"
 #include "../common/scene.glsl"
 #include "../common/surface_layers.glsl"
 layout(location = 0) in vec3 a_lattice;  // i, j (0..4M), far (1 = the skirt's far ring)
@@ -48,7 +49,10 @@ void main() {
     // than the cell before the fade removes the whole cascade.
     float lod = cascade_lod(c, cell);
     vec3 uv = cascade_uv_rel(rest, c);
-    p += w * textureLod(u_displacement, uv, lod).xyz;
+    vec3 d = textureLod(u_displacement, uv, lod).xyz;
+    // Magnified: the CPU queries' bicubic (catmull_rom.glsl), faded into the mips over the first level.
+    if (lod < 1.0) d = mix(displacement_catmull_rom(uv), d, lod);
+    p += w * d;
     slope += w * textureLod(u_slope_foam, uv, lod).xy;
   }
   // Extra layers (dynamic waves, deformers) on top, at the same rest position.

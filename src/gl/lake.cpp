@@ -14,6 +14,7 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "gust_binding.hpp"
+#include "lake_layer_patch.hpp"
 #include "scene_refraction.hpp"
 #include "surface_layers.hpp"
 #include "uniform_buffer.hpp"
@@ -23,6 +24,9 @@ namespace marea::gl {
 struct detail::LakeSurfaceState {
   GlObject vbo, ibo, vao;
   GLsizei indices = 0;
+  int n = 2;      // vertices per side
+  float e = 1;    // half extent, m
+  detail::LakeLayerPatch patch;  // the grid refined under the first layer
   // One program per reflection module linked in (switching techniques back
   // and forth compiles each once); `current` is the one draw() uses.
   std::map<std::string, Program> programs;
@@ -62,6 +66,8 @@ LakeSurface::LakeSurface(const ShaderLibrary& shaders, const Logger& log, const 
                             -e + 2 * e * static_cast<float>(j) / static_cast<float>(n - 1));
   const std::vector<uint32_t> idx = detail::grid_triangle_indices(n);
   s.indices = static_cast<GLsizei>(idx.size());
+  s.n = n;
+  s.e = e;
   s.vbo = detail::make_buffer(vertices);
   s.ibo = detail::make_buffer(idx);
   s.vao = detail::make_vertex_array();
@@ -107,9 +113,7 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glBlendEquation(GL_FUNC_ADD);
-  glBindVertexArray(s.vao.id());
-  glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
-  glBindVertexArray(0);
+  s.patch.draw(p.layers, s.vbo.id(), s.vao.id(), s.indices, s.n, s.e);
 }
 
 bool LakeSurface::reload_if_changed() {

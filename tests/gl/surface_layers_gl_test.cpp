@@ -181,19 +181,20 @@ TEST_F(SurfaceLayersGLTest, AMoundLayerRaisesAndShadesTheLake) {
   EXPECT_EQ(stats.surface_layers, 1);
   target.save_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/surface_layer_lake.png");
   // The lake's grid is coarse (96 vertices over 1.7 lake radii each way,
-  // about 2 m here): what is drawn at the centre is the mound sampled at
-  // the four grid vertices around it, interpolated.
-  const gl::LakeSceneDesc desc = small_lake_scene();
-  const double e = 1.7 * static_cast<double>(desc.lake_radius_m), cell = 2 * e / 95;
-  const double x0 = -e + std::floor(e / cell) * cell, f = (0.0 - x0) / cell;
+  // about 2.7 m here), but under its first layer it is refined to the
+  // layer's texel (src/gl/lake_layer_patch.hpp): what is drawn at the
+  // centre is the mound as its texture holds it -- bilinear between the
+  // texel centres at +-t/2 (t = 0.375 m), the patch's cells no wider than t.
+  // (On the coarse grid alone it read 1.637 m, the mound at its four grid
+  // vertices.)
+  const double t = 2.0 * static_cast<double>(kHalf) / kTexels;
   auto mound_at = [](double x, double z) {
     const double a = kAmplitude, sigma = kSigma;
     return a * std::exp(-(x * x + z * z) / (2.0 * sigma * sigma));
   };
-  const double expected = (1 - f) * (1 - f) * mound_at(x0, x0) + 2 * f * (1 - f) * mound_at(x0 + cell, x0) +
-                          f * f * mound_at(x0 + cell, x0 + cell);
+  const double expected = mound_at(0.5 * t, 0.5 * t);
   EXPECT_NEAR(height_at_centre(plain_depth, target), 0.0f, 0.05f);
-  EXPECT_NEAR(static_cast<double>(height_at_centre(mounded_depth, target)), expected, 0.1) << "grid cell " << cell << " m";
+  EXPECT_NEAR(static_cast<double>(height_at_centre(mounded_depth, target)), expected, 0.02) << "texel " << t << " m";
   const Diff d = region_diff(plain, mounded, target);
   EXPECT_GT(d.inside, 1e-3);
   // Outside, only float rounding: with layers the Fresnel term is computed

@@ -78,12 +78,17 @@ Result<void> validate(const WaveFoamDesc& desc);
 // as above: from the Jacobian when its choppiness > 0, else the slope
 // magnitude (the field's slope fields, or central differences of the height
 // when it keeps none). @errors "wave_foam.bad_span".
-Result<void> wave_steepness(const WaveField& field, std::span<float> out, const Logger& log = {});
+// `excluded` (a field of the same window, stepped with it): its waves are
+// taken out of `field`'s first -- a floating body's own radiated waves
+// (marea::BodyWaveCoupling), which are no breakers (docs/bodies.md, "The
+// foam halo"); also "wave_foam.bad_span" when its window differs.
+Result<void> wave_steepness(const WaveField& field, std::span<float> out, const Logger& log = {},
+                            const WaveField* excluded = nullptr);
 
 // The foam production rate per texel of `field` (n*n, coverage per second).
 // @errors "wave_foam.bad_desc", "wave_foam.bad_span".
 Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, std::span<float> out,
-                            const Logger& log = {});
+                            const Logger& log = {}, const WaveField* excluded = nullptr);
 
 // The same rate on another window's texels (a SurfaceFlow's, for
 // add_foam_rate): each target texel the mean of m x m bilinear samples of the
@@ -92,6 +97,6 @@ Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, st
 // bilinear when it is finer), 0 outside the field's window. `out` holds
 // target.resolution^2 floats. @errors "wave_foam.bad_desc", "wave_foam.bad_span".
 Result<void> wave_foam_rate_on(const WaveField& field, const WaveWindow& target, const WaveFoamDesc& desc,
-                               std::span<float> out, const Logger& log = {});
+                               std::span<float> out, const Logger& log = {}, const WaveField* excluded = nullptr);
 
 }  // namespace marea

@@ -275,7 +275,11 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
         if (auto ok = radiated_->set_current(mean[0], mean[1]); !ok) return ok;
       const size_t fn = static_cast<size_t>(flow_.window().resolution);
       wave_foam_rate_.resize(fn * fn);
-      if (auto ok = wave_foam_rate_on(field_, flow_.window(), {}, wave_foam_rate_, log_); !ok) return ok;
+      // The bodies' own radiated waves are no breakers (docs/bodies.md, "The
+      // foam halo"): the crests are read from the waves without them.
+      if (auto ok = wave_foam_rate_on(field_, flow_.window(), {}, wave_foam_rate_, log_, radiated_ ? &*radiated_ : nullptr);
+          !ok)
+        return ok;
       wave_foam_nonzero_ = std::any_of(wave_foam_rate_.begin(), wave_foam_rate_.end(), [](float r) { return r > 0; });
     }
     const int64_t next_couple = (field_.steps() / couple + 1) * couple;

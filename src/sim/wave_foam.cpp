@@ -57,11 +57,38 @@ Result<void> validate(const WaveFoamDesc& d) {
   return {};
 }
 
-Result<void> wave_steepness(const WaveField& field, std::span<float> out, const Logger& log) {
+namespace {
+// `field`'s fields less `excluded`'s (the same window and desc), texel by
+// texel: the waves without those of `excluded` (all the steepness rules
+// below are linear in the fields but for the Jacobian's cross term).
+WaveFields fields_without(const WaveField& field, const WaveField* excluded) {
+  WaveFields f = field.fields();
+  if (!excluded) return f;
+  const WaveFields& x = excluded->fields();
+  const auto less = [](std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return;
+    for (size_t i = 0; i < a.size(); ++i) a[i] -= b[i];
+  };
+  less(f.height, x.height);
+  less(f.slope_x, x.slope_x);
+  less(f.slope_z, x.slope_z);
+  less(f.displacement_x, x.displacement_x);
+  less(f.displacement_z, x.displacement_z);
+  return f;
+}
+}  // namespace
+
+Result<void> wave_steepness(const WaveField& field, std::span<float> out, const Logger& log,
+                            const WaveField* excluded) {
   const WaveWindow w = field.window();
   const int n = w.resolution;
   if (auto ok = check_span(log, "wave_steepness", out.size(), n); !ok) return ok;
-  const WaveFields& f = field.fields();
+  if (excluded && !(excluded->window().resolution == n && excluded->window().origin_x_m == w.origin_x_m &&
+                    excluded->window().origin_z_m == w.origin_z_m && excluded->window().texel_m == w.texel_m))
+    return logged_error(log, "wave_foam.bad_span", "wave_steepness: the excluded field's window differs from the field's");
+  WaveFields without;  // only with `excluded` (no copy otherwise)
+  if (excluded) without = fields_without(field, excluded);
+  const WaveFields& f = excluded ? without : field.fields();
   const double lambda = field.desc().choppiness;
   const auto at = [n](int i, int j) { return static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i); };
   if (lambda > 0 && !f.displacement_x.empty()) {
@@ -90,9 +117,9 @@ Result<void> wave_steepness(const WaveField& field, std::span<float> out, const 
 }
 
 Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, std::span<float> out,
-                            const Logger& log) {
+                            const Logger& log, const WaveField* excluded) {
   if (auto ok = validate(desc); !ok) return logged_error(log, ok.error().id.c_str(), ok.error().message);
-  if (auto ok = wave_steepness(field, out, log); !ok) return ok;
+  if (auto ok = wave_steepness(field, out, log, excluded); !ok) return ok;
   const std::vector<float>& mask = field.fields().mask;
   const float s0 = static_cast<float>(desc.breaking_steepness), inv_soft = static_cast<float>(1.0 / desc.softness);
   const float rate = static_cast<float>(desc.rate_per_s);
@@ -104,7 +131,7 @@ Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, st
 }
 
 Result<void> wave_foam_rate_on(const WaveField& field, const WaveWindow& target, const WaveFoamDesc& desc,
-                               std::span<float> out, const Logger& log) {
+                               std::span<float> out, const Logger& log, const WaveField* excluded) {
   if (auto ok = check_span(log, "wave_foam_rate_on", out.size(), target.resolution); !ok) return ok;
   if (!(std::isfinite(target.texel_m) && target.texel_m > 0))
     return logged_error(log, "wave_foam.bad_span", "wave_foam_rate_on: target texel_m = " + num(target.texel_m) +
@@ -112,7 +139,7 @@ Result<void> wave_foam_rate_on(const WaveField& field, const WaveWindow& target,
   const WaveWindow w = field.window();
   const int n = w.resolution;
   std::vector<float> rate(static_cast<size_t>(n) * static_cast<size_t>(n));
-  if (auto ok = wave_foam_rate(field, desc, rate, log); !ok) return ok;
+  if (auto ok = wave_foam_rate(field, desc, rate, log, excluded); !ok) return ok;
   // Each target texel: the mean of m x m bilinear samples of the rate (in
   // the field's texels, 0 beyond its last texel centre). A bilinear sample
   // is a product of a weight along x and one along z, and so is the box of

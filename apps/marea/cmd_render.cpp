@@ -89,6 +89,7 @@ struct ScenarioFrame {
   std::span<const float> foam = {};  // the surface flow's wake and splash foam on the waves' texels
   const GustField* gusts = nullptr;
   const BodyWorld* bodies = nullptr;
+  const Spray* spray = nullptr;  // the splashes' droplets in flight
 };
 
 // The default camera of a scenario render: above and south (+z) of the
@@ -172,6 +173,7 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
     o.foam = scenario.foam;
     o.gusts = scenario.gusts;
     o.bodies = scenario.bodies;
+    o.spray = scenario.spray;
     o.scenario = sc->source;
     if (sc->water.sea == ScenarioSeaKind::still) o.sim_path = "flat";  // no FFT waves
     o.sea_label = sc->water.sea == ScenarioSeaKind::still    ? "(still sea)"
@@ -248,7 +250,7 @@ int run_render_scenario(const RenderArgs& a, const CLI::App& cmd) {
               a.scenario.c_str(), waves.time_s(), static_cast<long long>(waves.steps()), waves.desc().time_step_s,
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &waves, .foam = foam, .gusts = runner->gusts(),
-                                   .bodies = runner->bodies()});
+                                   .bodies = runner->bodies(), .spray = runner->spray()});
 }
 
 int run_render(const RenderArgs& a, const CLI::App& cmd) {
@@ -359,7 +361,10 @@ int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFra
 
   gl::BodyMeshes bodies(session->shaders(), log);  // the scenario's floating bodies, in view and reflected
   if (scenario.bodies != nullptr) {
-    bodies.update(*scenario.bodies);
+    if (scenario.spray != nullptr)
+      bodies.update(*scenario.bodies, scenario.spray->droplets(), scenario.spray->desc().droplet_radius_m);
+    else
+      bodies.update(*scenario.bodies);
     renderer.set_scene_hook([&bodies](const gl::ScenePassRequest& r) { bodies.draw(r); },
                             gl::SceneHookPasses::captures_and_main);
   }

@@ -112,7 +112,10 @@ int render_ocean(const OceanRenderArgs& a) {
   // water's reflection.
   gl::BodyMeshes bodies(shaders, log);
   if (a.bodies != nullptr) {
-    bodies.update(*a.bodies);
+    if (a.spray != nullptr)
+      bodies.update(*a.bodies, a.spray->droplets(), a.spray->desc().droplet_radius_m);
+    else
+      bodies.update(*a.bodies);
     renderer.set_scene_hook([&bodies](const gl::ScenePassRequest& r) { bodies.draw(r); },
                             gl::SceneHookPasses::captures_and_main);
   }

@@ -10,6 +10,7 @@
 #include "marea/output_file.hpp"
 #include "marea/ocean.hpp"
 #include "marea/bodies.hpp"
+#include "marea/spray.hpp"
 #include "marea/gusts.hpp"
 #include "marea/waves.hpp"
 #include "render_outputs.hpp"
@@ -59,6 +60,7 @@ struct OceanRenderArgs {
   std::span<const float> foam = {};    // the flow's foam on the waves' texels (WaveLayer::upload)
   const GustField* gusts = nullptr;    // the scenario's gusts, drawn over the waves' window and around
   const BodyWorld* bodies = nullptr;   // the scenario's floating bodies, drawn (and reflected)
+  const Spray* spray = nullptr;        // their splashes' droplets in flight (drawn with them)
   std::optional<OceanDesc> ocean = {};  // the scenario's sea (scenario_ocean_desc) instead of the preset's
   std::string scenario = {};
   std::string sea_label = {};  // the summary's "preset" when a scenario chose the sea

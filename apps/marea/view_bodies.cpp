@@ -5,9 +5,13 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
+
+#include "marea/scenario.hpp"
 
 namespace marea::app {
 namespace {
@@ -18,6 +22,8 @@ ViewBodies::ViewBodies(const Logger& log, double water_density_kgm3) : log_(log)
   auto w = BodyWorld::create({.water_density_kgm3 = density_, .floor_y_m = -20.0}, log_);
   if (w) world_ = std::move(*w);
   else last_error_ = w.error().message;
+  auto spray = Spray::create({.seed = 7}, log_);
+  if (spray) spray_ = std::move(*spray);
 }
 
 void ViewBodies::reset_field(const WaveFieldDesc& desc) {
@@ -120,6 +126,7 @@ void ViewBodies::step(WaveField& field, const Ocean* ocean, double fx, double fz
   if (boat_) (void)world_->set_controls(*boat_, {.thrust_N = thrust_N, .rudder_deg = rudder_deg});
   const WaterSurface felt({.ocean = ocean, .waves = &field, .waves_excluded = &*radiated_, .log = log_});
   if (auto ok = world_->advance(dt, felt); !ok) last_error_ = ok.error().message;
+  splash(felt, dt);
   if (auto ok = coupling_.update(*world_, field, felt, dt, &*radiated_); !ok) last_error_ = ok.error().message;
   // Sunk or gone: stones on the floor, bodies left outside the window.
   const WaveWindow w = field.window();
@@ -134,6 +141,33 @@ void ViewBodies::step(WaveField& field, const Ocean* ocean, double fx, double fz
       changed_ = true;
     }
   }
+}
+
+// A body that was dry at the last frame and is wet now, falling faster
+// than kSplashSpeed_mps, throws spray from its footprint's rim (as the
+// scenario runner's splashes); the droplets in flight fly on.
+void ViewBodies::splash(const WaterSurface& felt, double dt) {
+  if (!spray_) return;
+  std::map<BodyId, double> now;
+  for (BodyId id : world_->bodies()) {
+    const auto f = world_->forces(id);
+    const auto st = world_->state(id);
+    if (!f || !st) continue;
+    now[id] = f->submerged_volume_m3;
+    const auto before = last_submerged_.find(id);
+    if (before == last_submerged_.end() || before->second > 0 || !(f->submerged_volume_m3 > 0)) continue;
+    if (!(-st->velocity_mps[1] > kSplashSpeed_mps)) continue;
+    const double radius = std::max(0.01, std::sqrt(f->footprint_m2 / std::numbers::pi));
+    (void)spray_->launch({.x_m = st->position_m[0],
+                          .y_m = f->waterline_height_m,
+                          .z_m = st->position_m[2],
+                          .radius_m = std::min(radius, 1e3),
+                          .speed_mps = -st->velocity_mps[1],
+                          .mass_kg = world_->mass(id)->mass_kg,
+                          .water_density_kgm3 = density_});
+  }
+  last_submerged_ = std::move(now);
+  (void)spray_->advance(dt, felt);
 }
 
 std::optional<BodyState> ViewBodies::boat_state() const {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "marea/camera.hpp"
 #include "marea/log.hpp"
 #include "marea/ocean.hpp"
+#include "marea/spray.hpp"
 #include "marea/waves.hpp"
 
 namespace marea::app {
@@ -51,6 +53,11 @@ class ViewBodies {
   // After the field advanced: the bodies' own field catches up.
   void after_field_step(const WaveField& field);
   const BodyWorld* world() const { return world_ ? &*world_ : nullptr; }
+  // The splashes' spray (a body entering the water from the air faster
+  // than kSplashSpeed_mps, as in scenarios), flown with the bodies.
+  const Spray* spray() const { return spray_ ? &*spray_ : nullptr; }
+  // The bodies' own waves (null while there are none): not breakers.
+  const WaveField* radiated() const { return radiated_ ? &*radiated_ : nullptr; }
   bool changed() const { return changed_; }  // bodies were added or removed since the last call
   void clear_changed() { changed_ = false; }
   // Behind and above the boat, looking where it goes (the panel's checkbox).
@@ -60,6 +67,7 @@ class ViewBodies {
   std::string summary() const;
 
  private:
+  void splash(const WaterSurface& felt, double dt);
   Logger log_;
   double density_;
   std::optional<BodyWorld> world_;
@@ -73,6 +81,8 @@ class ViewBodies {
   bool changed_ = false;
   int next_name_ = 1;
   std::string last_error_;
+  std::optional<Spray> spray_;
+  std::map<BodyId, double> last_submerged_;  // m^3, after the last step (splash detection)
 };
 
 }  // namespace marea::app

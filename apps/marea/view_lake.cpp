@@ -52,7 +52,8 @@ class LakeView final : public ViewScene {
   void render(const Camera& fly_camera, double time_s, int width, int height) override {
     const Camera camera = waves_.chase_camera(fly_camera).value_or(fly_camera);
     waves_.update(camera, time_s);
-    if (const BodyWorld* b = waves_.bodies()) body_meshes_.update(*b);
+    if (const BodyWorld* b = waves_.bodies())
+      body_meshes_.update(*b, waves_.spray() ? waves_.spray()->droplets() : std::span<const SprayDroplet>{});
     gusts_.update(camera, time_s);
     lake_.set_gusts(gusts_.gusts());
     const auto layer = waves_.layer();

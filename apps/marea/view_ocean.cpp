@@ -62,7 +62,8 @@ class OceanView final : public ViewScene {
     sim_.update(time_s);
     // The bodies ride the sea that is drawn (the CPU core at the simulation's time).
     waves_.update(camera, time_s, sim_.ocean());
-    if (const BodyWorld* b = waves_.bodies()) body_meshes_.update(*b);
+    if (const BodyWorld* b = waves_.bodies())
+      body_meshes_.update(*b, waves_.spray() ? waves_.spray()->droplets() : std::span<const SprayDroplet>{});
     gusts_.set_wind(desc_.ocean.spectrum.wind_speed_mps, desc_.ocean.spectrum.wind_direction_deg);
     gusts_.update(camera, time_s);
     renderer_.set_gusts(gusts_.gusts());

@@ -206,7 +206,13 @@ void ViewWaves::update(const Camera& camera, double time_s, const Ocean* ocean) 
     else (void)flow_->set_bodies({});
     const auto t_rate = Clock::now();
     double resample_ms = 0;
-    if (wave_foam_rate_on(*field_, flow_->window(), {}, wave_foam_rate_, log_)) {
+    // The bodies' own radiated waves are no breakers (docs/bodies.md, "The foam halo").
+    const WaveField* own = bodies_.radiated();
+    const WaveWindow fw = field_->window();
+    if (own && !(own->window().origin_x_m == fw.origin_x_m && own->window().origin_z_m == fw.origin_z_m &&
+                 own->window().resolution == fw.resolution && own->window().texel_m == fw.texel_m))
+      own = nullptr;
+    if (wave_foam_rate_on(*field_, flow_->window(), {}, wave_foam_rate_, log_, own)) {
       resample_ms += ms_since(t_rate);
       (void)flow_->add_foam_rate(wave_foam_rate_);
     }

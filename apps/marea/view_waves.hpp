@@ -56,6 +56,7 @@ class ViewWaves {
   void update(const Camera& camera, double time_s, const Ocean* ocean = nullptr);
   // The floating bodies (to draw), and the chase camera when it is on.
   const BodyWorld* bodies() const { return bodies_.world(); }
+  const Spray* spray() const { return bodies_.spray(); }  // the splashes' droplets in flight
   std::optional<Camera> chase_camera(const Camera& current) const { return bodies_.chase_camera(current); }
   std::string bodies_summary() const { return bodies_.summary(); }
   // The layer to draw, if the waves are on and uploaded.

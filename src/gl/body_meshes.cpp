@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 
 #include <cstddef>
+#include <utility>
 
 #include "frame_constants.hpp"
 #include "gl_util.hpp"
@@ -46,7 +47,7 @@ BodyMeshes::~BodyMeshes() = default;
 BodyMeshes::BodyMeshes(BodyMeshes&&) noexcept = default;
 BodyMeshes& BodyMeshes::operator=(BodyMeshes&&) noexcept = default;
 
-void BodyMeshes::update(const BodyWorld& world) {
+void BodyMeshes::update(const BodyWorld& world, std::span<const SprayDroplet> spray, double droplet_radius_m) {
   detail::BodyMeshesState& s = *impl_;
   s.staging.clear();
   size_t k = 0;
@@ -67,6 +68,25 @@ void BodyMeshes::update(const BodyWorld& world) {
       if (!(len > 0.0f)) continue;
       for (const glm::vec3& q : p) s.staging.push_back({q, n / len, albedo});
     }
+  }
+  // The spray: an octahedron per droplet (8 faces, outward normals), white.
+  const float r = static_cast<float>(droplet_radius_m);
+  const glm::vec3 axes[6] = {{r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
+  for (const SprayDroplet& d : spray) {
+    const glm::vec3 c = to_vec(d.position_m);
+    for (int sx = 0; sx < 2; ++sx)
+      for (int sy = 2; sy < 4; ++sy)
+        for (int sz = 4; sz < 6; ++sz) {
+          glm::vec3 p[3] = {c + axes[sx], c + axes[sy], c + axes[sz]};
+          glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+          if (glm::dot(n, axes[sx] + axes[sy] + axes[sz]) < 0.0f) {
+            std::swap(p[1], p[2]);
+            n = -n;
+          }
+          const float len = glm::length(n);
+          if (!(len > 0.0f)) continue;
+          for (const glm::vec3& q : p) s.staging.push_back({q, n / len, glm::vec3(0.9f)});
+        }
   }
   s.vertices = static_cast<int>(s.staging.size());
   if (s.staging.size() > s.capacity || !s.vao) {

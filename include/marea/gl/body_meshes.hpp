@@ -7,8 +7,11 @@
 // water composes over them depth-tested (hidden below the surface, seen
 // through it where the refraction reads the caller's scene).
 //
+// A splash's spray droplets (marea/spray.hpp) are drawn with them, as small
+// white octahedra.
+//
 // What it does NOT do: no simulation (update() reads the BodyWorld's
-// poses), no textures, no shadows, no splashes or spray.
+// poses and the droplets' positions), no textures, no shadows.
 //
 // Usage (the GL thread, context current):
 //   marea::gl::BodyMeshes bodies(shaders, log);
@@ -29,12 +32,14 @@
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "marea/bodies.hpp"
 #include "marea/gl/program.hpp"
 #include "marea/gl/scene_hook.hpp"
 #include "marea/log.hpp"
+#include "marea/spray.hpp"
 
 namespace marea::gl {
 
@@ -52,7 +57,9 @@ class BodyMeshes {
   // Places every body of `world` at its pose (world-space triangles, flat
   // normals), each with its albedo: body k takes palette colour k mod 6
   // (linear sRGB: white, red, yellow, blue, green, brown).
-  void update(const BodyWorld& world);
+  // With `spray` (marea/spray.hpp), each droplet too, as a white
+  // octahedron of the droplet radius `droplet_radius_m` at its position.
+  void update(const BodyWorld& world, std::span<const SprayDroplet> spray = {}, double droplet_radius_m = 0.01);
   // Draws them for a scene pass (the request's view, projection, clip
   // plane, light, depth convention and output encoding).
   void draw(const ScenePassRequest& pass) const;

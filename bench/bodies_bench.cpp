@@ -8,14 +8,26 @@
 //   waves/step256         one internal step of a 256^2 WaveField with its
 //                         fields, measured in the same loop as world32:
 //                         the counter `ratio` = tick / wave step
+//   bodies/tick32x500     issue 9's speed case: a ScenarioRunner with 32
+//                         hulls of ~500 triangles (the boat at detail 3,
+//                         from an OBJ) on still sea water in a 256^2, 64 m
+//                         window with its 128^2 flow, one 60 Hz tick
+//                         (2 wave steps, 4 body steps, the coupling, the
+//                         bodies' own field, the flow); measured in the same
+//                         loop as the window alone (a 256^2 WaveField's two
+//                         steps of that tick): `ratio` = tick / window
 // Items per second count hull triangles (forces_*).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "marea/bodies.hpp"
 #include "marea/ocean.hpp"
+#include "marea/scenario.hpp"
 #include "marea/waves.hpp"
 
 namespace {
@@ -79,8 +91,66 @@ void BM_world32(benchmark::State& state) {
   state.counters["ratio"] = t_wave > 0 ? t_tick / t_wave : 0;
 }
 
+// The boat hull at detail 3 as an OBJ in the temp directory (a scenario's
+// "mesh" body); returns its path and triangle count.
+std::pair<std::string, size_t> hull_obj() {
+  const marea::TriangleMesh m = *marea::make_body_mesh({.shape = marea::BodyShape::boat, .length_m = 6, .detail = 3});
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "marea_bodies_bench";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "hull.obj").string();
+  if (FILE* f = std::fopen(path.c_str(), "w")) {
+    for (const marea::Vec3d& v : m.vertices) std::fprintf(f, "v %.9g %.9g %.9g\n", v[0], v[1], v[2]);
+    for (const auto& t : m.triangles) std::fprintf(f, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    std::fclose(f);
+  }
+  return {path, m.triangles.size()};
+}
+
+void BM_tick32(benchmark::State& state) {
+  const auto [obj, triangles] = hull_obj();
+  std::string bodies;
+  for (int i = 0; i < 32; ++i)
+    bodies += std::string(i ? "," : "") + R"({"name": "h)" + std::to_string(i) +
+              R"(", "shape": "mesh", "mesh": "hull.obj", "mass_kg": 900, "position_m": [)" +
+              std::to_string(-24.0 + 7.0 * (i % 8)) + ", 0.0, " + std::to_string(-14.0 + 8.0 * (i / 8)) + "]}";
+  const std::string json = R"({"water": {"scene": "ocean", "sea": "still", "density_kgm3": 1025},
+    "waves": {"window_m": 64, "resolution": 256}, "bodies": [)" + bodies + "]}";
+  auto sc = marea::parse_scenario(json, (std::filesystem::path(obj).parent_path() / "tick.json").string());
+  if (!sc) {
+    state.SkipWithError(sc.error().message.c_str());
+    return;
+  }
+  auto run = marea::ScenarioRunner::create(*sc);
+  auto window = marea::WaveField::create({.size_m = 64, .resolution = 256});
+  if (!run || !window) {
+    state.SkipWithError("scenario or field");
+    return;
+  }
+  (void)window->add_impulse({.x_m = 1, .z_m = 1, .radius_m = 0.5, .strength_m = 0.05});
+  (void)run->advance_to(1.0);  // the bodies settled, their fields running
+  double t = 1.0, t_tick = 0, t_window = 0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = clock::now();
+    t += 1.0 / 60.0;
+    (void)run->advance_to(t);
+    const auto t1 = clock::now();
+    window->step();
+    window->step();
+    const auto t2 = clock::now();
+    t_tick += std::chrono::duration<double>(t1 - t0).count();
+    t_window += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.counters["triangles_per_hull"] = static_cast<double>(triangles);
+  state.counters["tick_ms"] = 1e3 * t_tick / it;
+  state.counters["window_ms"] = 1e3 * t_window / it;
+  state.counters["ratio"] = t_window > 0 ? t_tick / t_window : 0;
+}
+
 }  // namespace
 
 BENCHMARK(BM_forces_still)->Name("bodies/forces_still")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_forces_ocean)->Name("bodies/forces_ocean")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_world32)->Name("bodies/world32")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_tick32)->Name("bodies/tick32x500")->Unit(benchmark::kMillisecond)->UseRealTime();

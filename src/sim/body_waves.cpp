@@ -97,11 +97,20 @@ namespace {
 // The height of `field` averaged over a source's Gaussian exp(-r^2/R^2)
 // (7 x 7 samples over +-2 R).
 double gaussian_mean_height(const WaveField& field, const WavePointSource& q) {
+  // The weights on the 7 x 7 samples depend only on (i, j) in units of R:
+  // computed once (they were 49 exp() per source per step, most of a tick).
+  static const std::array<double, 49> kWeight = [] {
+    std::array<double, 49> w{};
+    for (int j = -3; j <= 3; ++j)
+      for (int i = -3; i <= 3; ++i)
+        w[static_cast<size_t>((j + 3) * 7 + i + 3)] = std::exp(-(4.0 / 9.0) * static_cast<double>(i * i + j * j));
+    return w;
+  }();
   double sum = 0, weight = 0;
   for (int j = -3; j <= 3; ++j)
     for (int i = -3; i <= 3; ++i) {
       const double dx = i * (2.0 / 3.0) * q.radius_m, dz = j * (2.0 / 3.0) * q.radius_m;
-      const double g = std::exp(-(dx * dx + dz * dz) / (q.radius_m * q.radius_m));
+      const double g = kWeight[static_cast<size_t>((j + 3) * 7 + i + 3)];
       const WaveSample s = field.sample(q.x_m + dx, q.z_m + dz);
       if (!s.inside) continue;
       sum += g * s.height_m;

@@ -109,6 +109,40 @@ TEST(StoneEntry, AFlatBottomHittingLevelTakesItsImpulseAtOnce) {
   EXPECT_NEAR(v_after / v_before, 2000.0 / (2000.0 + me_closed), 0.02);
 }
 
+// The impulse keeps a momentum, so it is stable at any step: the same
+// stone at internal steps of 1/30 ... 1/240 s loses the same share of its
+// speed (the entry takes 1 to 7 steps).
+TEST(StoneEntry, TheSpeedLossDoesNotDependOnTheTimeStep) {
+  const double r = 0.1;
+  for (const double dt : {1.0 / 30, 1.0 / 60, 1.0 / 120, 1.0 / 240}) {
+    double ratio[2] = {0, 0};
+    for (int with = 0; with < 2; ++with) {
+      auto w = marea::BodyWorld::create({.water_density_kgm3 = kRho, .time_step_s = dt});
+      ASSERT_TRUE(w.ok());
+      ASSERT_TRUE(w->add_body({.name = "stone",
+                               .shape = {.shape = marea::BodyShape::sphere, .radius_m = r},
+                               .density_kgm3 = 2600,
+                               .position_m = {0, 1.0, 0},
+                               .hydro = no_drag(with == 1)})
+                      .ok());
+      const marea::WaterSurface still;
+      // Until the stone's centre is 2 R under the surface: its entry is over.
+      const marea::BodyId id = w->bodies()[0];
+      double v = 0;
+      for (int k = 0; k < 10000 && w->state(id)->position_m[1] > -2 * r; ++k) {
+        ASSERT_TRUE(w->advance(dt, still).ok());
+        v = w->state(id)->velocity_mps[1];
+        ASSERT_TRUE(std::isfinite(v));
+      }
+      ratio[with] = v;
+    }
+    const double m = 2600 * 4.0 / 3.0 * std::numbers::pi * r * r * r, me = 4.0 / 3.0 * kRho * r * r * r;
+    std::printf("dt 1/%.0f s: speed 2 R down with / without the impulse %.4f (model %.4f)\n", 1 / dt,
+                ratio[1] / ratio[0], m / (m + me));
+    EXPECT_NEAR(ratio[1] / ratio[0], m / (m + me), 0.25 * me / (m + me)) << "dt " << dt;
+  }
+}
+
 TEST(StoneEntry, ABodyPlacedAfloatNeverEnters) {
   const marea::BodyDesc box{.name = "box",
                             .shape = {.shape = marea::BodyShape::box, .size_m = {2, 1, 2}},

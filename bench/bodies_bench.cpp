@@ -114,7 +114,8 @@ void BM_tick32(benchmark::State& state) {
               R"(", "shape": "mesh", "mesh": "hull.obj", "mass_kg": 900, "position_m": [)" +
               std::to_string(-24.0 + 7.0 * (i % 8)) + ", 0.0, " + std::to_string(-14.0 + 8.0 * (i / 8)) + "]}";
   const std::string json = R"({"water": {"scene": "ocean", "sea": "still", "density_kgm3": 1025},
-    "waves": {"window_m": 64, "resolution": 256}, "bodies": [)" + bodies + "]}";
+    "waves": {"window_m": 64, "resolution": 256}, "bodies": [)" +
+                           bodies + "]}";
   auto sc = marea::parse_scenario(json, (std::filesystem::path(obj).parent_path() / "tick.json").string());
   if (!sc) {
     state.SkipWithError(sc.error().message.c_str());

@@ -249,8 +249,13 @@ int run_render_scenario(const RenderArgs& a, const CLI::App& cmd) {
   std::printf("marea render: simulated scenario %s to t=%.4f s (%lld steps of %.5f s) in %.0f ms\n",
               a.scenario.c_str(), waves.time_s(), static_cast<long long>(waves.steps()), waves.desc().time_step_s,
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  return run_render_scene(b, cmd, {.scenario = &*sc, .waves = &waves, .foam = foam, .gusts = runner->gusts(),
-                                   .bodies = runner->bodies(), .spray = runner->spray()});
+  return run_render_scene(b, cmd,
+                          {.scenario = &*sc,
+                           .waves = &waves,
+                           .foam = foam,
+                           .gusts = runner->gusts(),
+                           .bodies = runner->bodies(),
+                           .spray = runner->spray()});
 }
 
 int run_render(const RenderArgs& a, const CLI::App& cmd) {

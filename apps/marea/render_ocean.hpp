@@ -7,11 +7,11 @@
 
 #include <glm/vec3.hpp>
 
-#include "marea/output_file.hpp"
-#include "marea/ocean.hpp"
 #include "marea/bodies.hpp"
-#include "marea/spray.hpp"
 #include "marea/gusts.hpp"
+#include "marea/ocean.hpp"
+#include "marea/output_file.hpp"
+#include "marea/spray.hpp"
 #include "marea/waves.hpp"
 #include "render_outputs.hpp"
 

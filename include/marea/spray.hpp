@@ -22,9 +22,9 @@
 //
 // Usage:
 //   auto spray = marea::Spray::create({.seed = 7}, log);
-//   spray->launch({.x_m = x, .y_m = 0, .z_m = z, .radius_m = 0.1, .speed_mps = 6, .mass_kg = 11, .water_density_kgm3 = 1025});
-//   each step: spray->advance(dt, water);   // water: marea::WaterSurface
-//   for (const marea::SprayDroplet& d : spray->droplets()) ...
+//   spray->launch({.x_m = x, .y_m = 0, .z_m = z, .radius_m = 0.1, .speed_mps = 6, .mass_kg = 11, .water_density_kgm3 =
+//   1025}); each step: spray->advance(dt, water);   // water: marea::WaterSurface for (const marea::SprayDroplet& d :
+//   spray->droplets()) ...
 //
 // Errors: Result<> with "spray.bad_desc" (a parameter out of range, named),
 // "spray.bad_splash", "spray.bad_time". Deterministic: the droplets of
@@ -45,15 +45,15 @@ namespace marea {
 
 struct SprayDesc {
   uint64_t seed = 1;
-  double droplet_radius_m = 0.01;      // [1e-4, 0.1] m
-  double energy_fraction = 0.02;       // eps, [0, 1]
-  double speed_min = 0.3;              // of the impact speed, [0, speed_max]
-  double speed_max = 0.8;              // [speed_min, 5]
-  double elevation_deg = 60;           // launch elevation above the horizontal, (0, 90]
-  double elevation_spread_deg = 20;    // +- uniform, [0, 89]
-  int max_per_splash = 256;            // [0, 1e5]
-  int max_droplets = 4096;             // in flight at once, [0, 1e6]; older ones go first
-  double max_age_s = 20;               // a droplet older than this is removed, (0, 1e4]
+  double droplet_radius_m = 0.01;    // [1e-4, 0.1] m
+  double energy_fraction = 0.02;     // eps, [0, 1]
+  double speed_min = 0.3;            // of the impact speed, [0, speed_max]
+  double speed_max = 0.8;            // [speed_min, 5]
+  double elevation_deg = 60;         // launch elevation above the horizontal, (0, 90]
+  double elevation_spread_deg = 20;  // +- uniform, [0, 89]
+  int max_per_splash = 256;          // [0, 1e5]
+  int max_droplets = 4096;           // in flight at once, [0, 1e6]; older ones go first
+  double max_age_s = 20;             // a droplet older than this is removed, (0, 1e4]
 };
 
 struct SprayDroplet {

@@ -24,8 +24,8 @@ namespace marea::gl {
 struct detail::LakeSurfaceState {
   GlObject vbo, ibo, vao;
   GLsizei indices = 0;
-  int n = 2;      // vertices per side
-  float e = 1;    // half extent, m
+  int n = 2;                     // vertices per side
+  float e = 1;                   // half extent, m
   detail::LakeLayerPatch patch;  // the grid refined under the first layer
   // One program per reflection module linked in (switching techniques back
   // and forth compiles each once); `current` is the one draw() uses.

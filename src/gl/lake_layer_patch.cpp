@@ -22,8 +22,8 @@ GlObject vertex_array_of(GLuint vbo, GLuint ibo) {
 
 }  // namespace
 
-void LakeLayerPatch::draw(const std::vector<SurfaceLayer>& layers, GLuint grid_vbo, GLuint full_vao,
-                          GLsizei full_count, int n, float e) {
+void LakeLayerPatch::draw(const std::vector<SurfaceLayer>& layers, GLuint grid_vbo, GLuint full_vao, GLsizei full_count,
+                          int n, float e) {
   auto draw_full = [&] {
     fine_vertices_ = 0;
     glBindVertexArray(full_vao);

@@ -277,7 +277,8 @@ Result<void> ScenarioRunner::advance_to(double t_s, const std::function<bool(int
       wave_foam_rate_.resize(fn * fn);
       // The bodies' own radiated waves are no breakers (docs/bodies.md, "The
       // foam halo"): the crests are read from the waves without them.
-      if (auto ok = wave_foam_rate_on(field_, flow_.window(), {}, wave_foam_rate_, log_, radiated_ ? &*radiated_ : nullptr);
+      if (auto ok =
+              wave_foam_rate_on(field_, flow_.window(), {}, wave_foam_rate_, log_, radiated_ ? &*radiated_ : nullptr);
           !ok)
         return ok;
       wave_foam_nonzero_ = std::any_of(wave_foam_rate_.begin(), wave_foam_rate_.end(), [](float r) { return r > 0; });

@@ -42,7 +42,8 @@ Result<Spray> Spray::create(const SprayDesc& d, const Logger& log) {
     return bad("max_per_splash = " + std::to_string(d.max_per_splash) + ": must be in [0, 1e5]");
   if (d.max_droplets < 0 || d.max_droplets > 1000000)
     return bad("max_droplets = " + std::to_string(d.max_droplets) + ": must be in [0, 1e6]");
-  if (!(d.max_age_s > 0 && d.max_age_s <= 1e4)) return bad("max_age_s = " + num(d.max_age_s) + ": must be in (0, 1e4] s");
+  if (!(d.max_age_s > 0 && d.max_age_s <= 1e4))
+    return bad("max_age_s = " + num(d.max_age_s) + ": must be in (0, 1e4] s");
   return Spray(d, log);
 }
 
@@ -61,12 +62,14 @@ Result<int> Spray::launch(const SpraySplash& s) {
   if (!(finite(s.x_m, 1e7) && finite(s.y_m, 1e7) && finite(s.z_m, 1e7)))
     return detail::logged_error(log_, "spray.bad_splash", "launch: the impact point must be finite, |.| <= 1e7 m");
   if (!(s.radius_m > 0 && s.radius_m <= 1e3))
-    return detail::logged_error(log_, "spray.bad_splash", "launch: radius_m = " + num(s.radius_m) + ": must be in (0, 1e3] m");
+    return detail::logged_error(log_, "spray.bad_splash",
+                                "launch: radius_m = " + num(s.radius_m) + ": must be in (0, 1e3] m");
   if (!(s.speed_mps >= 0 && s.speed_mps <= 1e3))
     return detail::logged_error(log_, "spray.bad_splash",
                                 "launch: speed_mps = " + num(s.speed_mps) + ": must be in [0, 1e3] m/s");
   if (!(s.mass_kg >= 0 && s.mass_kg <= 1e9))
-    return detail::logged_error(log_, "spray.bad_splash", "launch: mass_kg = " + num(s.mass_kg) + ": must be in [0, 1e9] kg");
+    return detail::logged_error(log_, "spray.bad_splash",
+                                "launch: mass_kg = " + num(s.mass_kg) + ": must be in [0, 1e9] kg");
   if (!(s.water_density_kgm3 > 0 && s.water_density_kgm3 <= 1e5))
     return detail::logged_error(log_, "spray.bad_splash",
                                 "launch: water_density_kgm3 = " + num(s.water_density_kgm3) + ": must be in (0, 1e5]");
@@ -92,8 +95,9 @@ Result<int> Spray::launch(const SpraySplash& s) {
   }
   // At most max_droplets in flight: the oldest go first.
   if (droplets_.size() > static_cast<size_t>(desc_.max_droplets))
-    droplets_.erase(droplets_.begin(),
-                    droplets_.begin() + static_cast<std::ptrdiff_t>(droplets_.size() - static_cast<size_t>(desc_.max_droplets)));
+    droplets_.erase(
+        droplets_.begin(),
+        droplets_.begin() + static_cast<std::ptrdiff_t>(droplets_.size() - static_cast<size_t>(desc_.max_droplets)));
   return n;
 }
 

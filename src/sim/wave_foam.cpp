@@ -85,7 +85,8 @@ Result<void> wave_steepness(const WaveField& field, std::span<float> out, const 
   if (auto ok = check_span(log, "wave_steepness", out.size(), n); !ok) return ok;
   if (excluded && !(excluded->window().resolution == n && excluded->window().origin_x_m == w.origin_x_m &&
                     excluded->window().origin_z_m == w.origin_z_m && excluded->window().texel_m == w.texel_m))
-    return logged_error(log, "wave_foam.bad_span", "wave_steepness: the excluded field's window differs from the field's");
+    return logged_error(log, "wave_foam.bad_span",
+                        "wave_steepness: the excluded field's window differs from the field's");
   WaveFields without;  // only with `excluded` (no copy otherwise)
   if (excluded) without = fields_without(field, excluded);
   const WaveFields& f = excluded ? without : field.fields();
@@ -116,8 +117,8 @@ Result<void> wave_steepness(const WaveField& field, std::span<float> out, const 
   return {};
 }
 
-Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, std::span<float> out,
-                            const Logger& log, const WaveField* excluded) {
+Result<void> wave_foam_rate(const WaveField& field, const WaveFoamDesc& desc, std::span<float> out, const Logger& log,
+                            const WaveField* excluded) {
   if (auto ok = validate(desc); !ok) return logged_error(log, ok.error().id.c_str(), ok.error().message);
   if (auto ok = wave_steepness(field, out, log, excluded); !ok) return ok;
   const std::vector<float>& mask = field.fields().mask;

@@ -82,7 +82,8 @@ TEST(Spray, DropletsFallUnderGravityAndAreGoneWhenTheyLand) {
 }
 
 TEST(Spray, TheSameSeedGivesTheSameDroplets) {
-  auto a = marea::Spray::create({.seed = 5}), b = marea::Spray::create({.seed = 5}), c = marea::Spray::create({.seed = 6});
+  auto a = marea::Spray::create({.seed = 5}), b = marea::Spray::create({.seed = 5}),
+       c = marea::Spray::create({.seed = 6});
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
   ASSERT_TRUE(a->launch(stone_splash()).ok() && b->launch(stone_splash()).ok() && c->launch(stone_splash()).ok());
   ASSERT_EQ(a->droplets().size(), b->droplets().size());

@@ -63,9 +63,10 @@ TEST(StoneEntry, ASphereLosesTheSpeedItsEntryAddedMassTakes) {
     const double me = f.entry_added_mass_kg, me_closed = 4.0 / 3.0 * kRho * r * r * r;
     const double va = a.state(ia)->velocity_mps[1], vb = b.state(ib)->velocity_mps[1];
     const double expected = m / (m + me_closed);
-    std::printf("entry in %d steps from %.3f m/s: m_e %.4f kg (closed %.4f), speed ratio %.5f (model %.5f), "
-                "%.3f vs %.3f m/s\n",
-                entry_steps, v_contact, me, me_closed, va / vb, expected, va, vb);
+    std::printf(
+        "entry in %d steps from %.3f m/s: m_e %.4f kg (closed %.4f), speed ratio %.5f (model %.5f), "
+        "%.3f vs %.3f m/s\n",
+        entry_steps, v_contact, me, me_closed, va / vb, expected, va, vb);
     EXPECT_NEAR(me / me_closed, 1.0, 0.02) << "the icosphere's footprint at the end is pi R^2";
     EXPECT_NEAR(va / vb, expected, 0.1 * (1 - expected)) << "the speed loss within 10 % of m_e / (m + m_e)";
     EXPECT_GE(entry_steps, 3) << "a sphere's footprint grows over several steps";

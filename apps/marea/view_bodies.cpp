@@ -104,6 +104,9 @@ void ViewBodies::step(WaveField& field, const Ocean* ocean, double fx, double fz
     // field are then the world's.
     radiated_.reset();
     coupling_ = {};
+    // Droplets of a body already gone fly on and land (on the still level:
+    // there is no field to ask once the bodies are gone).
+    if (spray_) (void)spray_->advance(dt, WaterSurface{});
     return;
   }
   if (!radiated_) {

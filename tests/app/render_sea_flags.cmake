@@ -11,7 +11,7 @@ file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 
 function(render name)
-  execute_process(COMMAND ${MAREA} render --scene ocean --size 320x180 --resolution 128 --time 6
+  execute_process(COMMAND ${MAREA} render --scene ocean --size 320x180 --resolution 256 --time 0
                           --out ${OUT}/${name}.png ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/${name}.png)
@@ -48,9 +48,12 @@ if(NOT h_b4 STREQUAL h_same)
                       "flags not given did not keep the preset's values")
 endif()
 
-# Rougher at 12 m/s: brighter water (whitecaps; measured x1.19 here, x1.26
-# at t = 0 and 256^2) with more fine structure (high-frequency energy of the
-# luminance, measured x1.07 here, x1.32 at t = 0 and 256^2).
+# Rougher at 12 m/s: brighter water (whitecaps; measured x1.26) with more
+# fine structure (high-frequency energy of the luminance, measured x1.34).
+# At 128^2 and t = 6 s the fine structure read only x1.07 with the vertex
+# stage's bilinear cascades and x1.012 with its Catmull-Rom near the eye
+# (the facets of the bilinear near field were part of it): 256^2 at t = 0
+# resolves the wind's short waves.
 water_ratios(${OUT}/b4_w12.png ${OUT}/b4.png w12)
 expect_between("high-frequency energy, Beaufort 4 + --wind 12 / Beaufort 4" ${w12_hf_energy} 1.03 4.0)
 expect_between("mean luminance, Beaufort 4 + --wind 12 / Beaufort 4" ${w12_luma_mean} 1.08 3.0)

@@ -145,6 +145,7 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
   if (a.water_turbidity_opt->count()) o.water_turbidity = a.water_turbidity;
   o.fresnel = a.fresnel;
   o.dispersion = a.dispersion == "on";
+  o.caustics = a.caustics == "on";  // the bed's, where --depth <= 30 m
   if (!a.camera.empty()) {
     o.camera = parse_vec3(a.camera);
     if (!o.camera) {
@@ -266,7 +267,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
 int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFrame& scenario) {
   // Flags of the other scene are errors, not silently ignored.
   if (a.scene == "ocean") {
-    if (int rc = reject_flags_for_scene(cmd, a.scene, {"--env", "--ior", "--ripple", "--caustics"})) return rc;
+    if (int rc = reject_flags_for_scene(cmd, a.scene, {"--env", "--ior", "--ripple"})) return rc;
     // The ocean takes one technique by name: planar (its own is the sky, or
     // the scene's cube map with bodies).
     const CLI::Option* refl = cmd.get_option_no_throw("--reflection");
@@ -450,7 +451,7 @@ void register_render(CLI::App& root, int& exit_code) {
   cmd->add_option("--ripple", args->ripple, "Ripple strength, 0 (mirror)..4")
       ->check(CLI::Range(0.0f, 4.0f))
       ->capture_default_str();
-  cmd->add_option("--caustics", args->caustics, "Caustics on the lake bed (sunlight focused by the ripples)")
+  cmd->add_option("--caustics", args->caustics, "Caustics on the lake bed (sunlight focused by the ripples) and on a shallow sea's bed (--scene ocean, --depth <= 30)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   // The water's own optics, lake and ocean (docs/optics.md).

@@ -65,6 +65,10 @@ int render_ocean(const OceanRenderArgs& a) {
   s.wireframe = a.wireframe;
   s.dispersion = a.dispersion;
   if (a.water_turbidity) s.water_turbidity = *a.water_turbidity;
+  // A shallow sea shows its bed (OceanRenderSettings::bed_depth_m); deeper
+  // than the limit the water hides it.
+  if (ocean.spectrum.depth_m <= 30.0) s.bed_depth_m = static_cast<float>(ocean.spectrum.depth_m);
+  s.caustics = a.caustics;
 
   // Camera: 10 m up, looking 30 degrees to the right of the sun, slightly down.
   Camera camera;
@@ -149,6 +153,9 @@ int render_ocean(const OceanRenderArgs& a) {
       static_cast<double>(s.sun_azimuth_deg), gl::to_string(s.fresnel), gl::to_string(sim.path()),
       sim.path_reason().c_str(), ms, static_cast<unsigned long long>(st.vertices),
       static_cast<unsigned long long>(st.triangles), st.levels, st.finest_cell_m, st.outer_extent_m);
+  if (s.bed_depth_m > 0.0f)
+    std::printf("marea render: sea bed at %.1f m, caustics %s (GPU ms: caustics %.1f, bed %.1f)\n",
+                static_cast<double>(s.bed_depth_m), st.caustics ? "drawn" : "off", st.caustics_ms, st.bed_ms);
   for (const std::string& file : output_paths(a.outputs, a.out)) std::printf("marea render: wrote %s\n", file.c_str());
   if (!renderer.shaders_ok()) std::fprintf(stderr, "marea render: some shaders fell back (see the log above)\n");
   if (a.strict && session->warned()) {

@@ -33,6 +33,9 @@ struct OceanRenderArgs {
   std::string fresnel = "schlick";  // schlick, exact
   bool dispersion = false;          // refraction per RGB channel (OceanRenderSettings::dispersion)
   std::optional<float> water_turbidity;  // 0..10 (marea/water_optics.hpp); unset: OceanRenderSettings' default
+  // A sea no deeper than 30 m (--depth) has a sand bed at that depth, lit by
+  // the surface's caustics unless caustics is false (--caustics off).
+  bool caustics = true;
   // Camera: default 10 m above the sea looking 30 degrees beside the sun.
   std::optional<glm::vec3> camera;   // position, m
   std::optional<glm::vec3> look_at;  // point looked at, m

@@ -17,6 +17,7 @@
 #include "../common/underwater_surface.glsl"
 #include "../common/water_column.glsl"
 #include "../common/water_edge.glsl"
+#include "bed_light.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -137,6 +138,8 @@ void main() {
 
   // Light from the water body (what is refracted back out).
   vec3 l_body = on(4) ? u_body_radiance * (1.0 - fresnel) : vec3(0.0);
+  // A shallow sea's bed through the water (bed_light.glsl).
+  if (u_bed_on != 0) l_body = (1.0 - fresnel) * bed_seen_from_above(world, v, n, on(4) ? u_body_radiance : vec3(0.0));
   // The caller's scene under the surface (FrameTarget's scene textures):
   // seen through the water column in front of it (common/water_column.glsl).
   {

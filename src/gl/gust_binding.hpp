@@ -4,8 +4,9 @@
 // Texture units of the water programs (every sampler keeps a unit of its
 // own, used or not; marea/gl/frame.hpp saves and restores 0..kSavedUnits-1):
 //   ocean  0-2 its own (displacement, slopes and foam, sky), 3-6 surface
-//          layers, 7-8 the caller's scene, 9 gusts, 10.. the reflection
-//          technique (the built-in ones take at most 2: 10-11; planar 3: 10-12)
+//          layers, 7-8 the caller's scene, 9 gusts, 10 the bed's caustics
+//          (ocean_bed.hpp), 11.. the reflection technique (the built-in
+//          ones take at most 2: 11-12; planar 3: 11-13)
 //   lake   0 the terrain height map, 1-4 surface layers, 5-6 the caller's
 //          scene, 7 gusts, 8.. the reflection technique (8-9; planar 8-11)
 #pragma once

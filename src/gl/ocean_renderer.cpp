@@ -17,6 +17,7 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "gust_binding.hpp"
+#include "ocean_bed.hpp"
 #include "marea/gl/ocean_mesh.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
@@ -90,6 +91,7 @@ struct detail::OceanRendererState {
   detail::UniformBuffer<detail::ScenePassBlock> pass_block{detail::kScenePassBinding};
   detail::UniformBuffer<detail::DisplayBlock> display_block{detail::kDisplayBinding};
   detail::UniformBuffer<detail::SurfaceLayersBlock> layers_block{detail::kSurfaceLayersBinding};
+  detail::OceanBed bed;  // a shallow sea's bed and its caustics (ocean_bed.hpp)
 
   OceanRendererState(const ShaderLibrary& library, const Logger& l, const OceanSceneDesc& d)
       : log(l),
@@ -97,7 +99,8 @@ struct detail::OceanRendererState {
         sky(library, l, desc.sky_face_size),
         ocean_sky(library, l, desc.sky_face_size),
         mesh(desc.mesh),
-        shaders(library) {
+        shaders(library),
+        bed(library, l, desc) {
     program_for(StaticEnvironment::module_path());
   }
 
@@ -133,6 +136,7 @@ bool OceanRenderer::reload_shaders_if_changed() {
   if (any) impl_->ocean_sky.invalidate();
   if (impl_->ocean_sky.reload_if_changed()) any = true;
   for (auto& [module, program] : impl_->programs) any = program.reload_if_changed() || any;
+  any = impl_->bed.reload_if_changed() || any;
   if (any) {
     if (impl_->scene_reflection) impl_->scene_reflection->invalidate();
     if (impl_->injected) impl_->injected->invalidate();
@@ -165,7 +169,7 @@ const char* to_string(OceanAov a) {
 }
 
 bool OceanRenderer::shaders_ok() const {
-  return impl_->sky.ok() && impl_->ocean_sky.ok() &&
+  return impl_->sky.ok() && impl_->ocean_sky.ok() && impl_->bed.ok() &&
          std::all_of(impl_->programs.begin(), impl_->programs.end(), [](const auto& p) { return p.second.ok(); });
 }
 
@@ -309,6 +313,11 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   }
   s.last_technique = technique;
 
+  // A shallow sea's bed: the caustics of this frame's surface on it, before
+  // the main pass (ocean_bed.hpp).
+  const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
+  if (st.aov == OceanAov::none) s.bed.update(view, st, glm::vec3(light.sun_dir), sim, layers, stats);
+
   // Main pass into the caller's framebuffer and viewport, after its opaque
   // pass (the sky captures above restored the binding); clear only if asked.
   detail::begin_main_pass(keep, vp, target, view);
@@ -357,6 +366,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   s.pass_block.upload(k.pass);
   s.display_block.upload(detail::display_block(true, target.output, light.exposure));
   s.underwater.upload(detail::underwater_block(under));  // again: a caller's hook may have bound its own there
+  if (!aov) s.bed.draw(view, st, s.ocean_sky.cubemap());
   const Program& p = s.program_for(technique->fragment_module());
   p.use();
   p.set_texture("u_displacement", 0, GL_TEXTURE_2D_ARRAY, sim.displacement.id);
@@ -365,17 +375,18 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   // surface layers' maps from unit 3, the caller's scene textures, then the
   // reflection technique's.
   p.set_texture("u_sky", 2, s.ocean_sky.cubemap());
-  const std::vector<SurfaceLayer> layers = detail::usable_layers(surface.layers(), s.log, s.layers_logged);
   detail::bind_surface_layers(p, layers, 3, s.layers_block);
   stats.surface_layers = static_cast<int>(layers.size());
   constexpr int kSceneUnit = 3 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(p, target.scene_colour, target.scene_depth, view.projection * view.view, view.eye,
                                 view.depth, kSceneUnit, s.log, s.scene_logged);
-  // Gusts (gust_binding.hpp has the unit table), then the technique.
+  // Gusts (gust_binding.hpp has the unit table), the bed's caustics, then the technique.
   constexpr int kGustUnit = kSceneUnit + detail::kSceneRefractionUnits;
-  static_assert(kGustUnit + detail::kGustUnits + 2 <= detail::kSavedUnits, "the built-in techniques' 2 units are saved");
+  constexpr int kBedUnit = kGustUnit + detail::kGustUnits;
+  static_assert(kBedUnit + 1 + 2 <= detail::kSavedUnits, "the built-in techniques' 2 units are saved");
   detail::bind_gusts(p, s.gusts, kGustUnit);
-  technique->bind(p, kGustUnit + detail::kGustUnits);
+  s.bed.bind(p, kBedUnit, st);
+  technique->bind(p, kBedUnit + 1);
 
   // The eye reduced modulo each cascade's period, in double (surface.glsl).
   const double eye_x = static_cast<double>(eye.x), eye_z = static_cast<double>(eye.z);
@@ -423,6 +434,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   }
   glBindVertexArray(0);
 
+  s.bed.end_frame(stats);
   stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return stats;
 }

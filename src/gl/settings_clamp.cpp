@@ -22,7 +22,7 @@ constexpr std::array<SettingRange<LakeSettings, float>, 7> kLakeFloats{{
 constexpr std::array<SettingRange<LakeSettings, int>, 1> kLakeInts{{
     {"reflection_update_every", &LakeSettings::reflection_update_every, 1.0f, 1000.0f},
 }};
-constexpr std::array<SettingRange<OceanRenderSettings, float>, 13> kOceanFloats{{
+constexpr std::array<SettingRange<OceanRenderSettings, float>, 15> kOceanFloats{{
     {"sun_elevation_deg", &OceanRenderSettings::sun_elevation_deg, -10.0f, 90.0f},
     {"sun_azimuth_deg", &OceanRenderSettings::sun_azimuth_deg, -720.0f, 720.0f},
     {"turbidity", &OceanRenderSettings::turbidity, 1.7f, 10.0f},
@@ -32,6 +32,8 @@ constexpr std::array<SettingRange<OceanRenderSettings, float>, 13> kOceanFloats{
     {"ior", &OceanRenderSettings::ior, 1.0f, 3.0f},
     {"water_turbidity", &OceanRenderSettings::water_turbidity, 0.0f, 10.0f},
     {"subsurface", &OceanRenderSettings::subsurface, 0.0f, 4.0f},
+    {"bed_depth_m", &OceanRenderSettings::bed_depth_m, 0.0f, 30.0f},
+    {"bed_albedo", &OceanRenderSettings::bed_albedo, 0.0f, 1.0f},
     {"foam_intensity", &OceanRenderSettings::foam_intensity, 0.0f, 4.0f},
     {"foam_albedo", &OceanRenderSettings::foam_albedo, 0.0f, 1.0f},
     {"foam_jacobian_threshold", &OceanRenderSettings::foam_jacobian_threshold, -1.0f, 1.0f},

@@ -16,7 +16,14 @@
 // fine enough for them over the whole lake would cost too much; the terrain
 // fades to no caustics at the square's edges. No caustics on vertical faces
 // beyond the bed's pattern (objects sample the texture at their xz); no
-// dispersion; no ocean.
+// dispersion.
+//
+// The ocean (update_ocean): the same beams from the sea's displaced, choppy
+// surface (every cascade's displacement and slopes, filtered at the grid's
+// spacing, plus the extra layers) onto a flat bed at a given depth. There
+// each beam's flux is the one through its displaced facet (the flat beam
+// starts where the facet's shadow along the sun meets the mean level), so
+// crowded crests gather light and the mean over a period is still 1.
 //
 // Usage:
 //   marea::gl::Caustics caustics(shaders, log, {.grid = 256, .texture_size = 512});
@@ -62,6 +69,16 @@ struct CausticsParams {
   float bed_depth_hint_m = 2.0f;   // depth under the square's centre: where the surface grid is shifted toward the sun
 };
 
+// The sea's surface over a flat bed (OceanRenderer: bed_depth_m).
+struct OceanCausticsParams {
+  glm::vec4 rect{-8.0f, -8.0f, 16.0f, 16.0f};  // the bed's square, (x0, z0, side_x, side_z), m
+  float bed_depth_m = 10.0f;                   // > 0, below the mean level y = 0
+  float ior = 1.333f;
+  glm::vec3 sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
+  SurfaceCascades cascades;             // the simulation's textures and bands (none: a flat sea)
+  std::vector<SurfaceLayer> layers;     // usable ones (as the ocean draws)
+};
+
 namespace detail {
 struct CausticsState;  // src/gl/caustics.cpp
 }  // namespace detail
@@ -81,6 +98,12 @@ class Caustics {
   // lake renderer's GlStateScope does). Returns false (texture left as it was)
   // with the sun at or below the horizon or an empty rectangle.
   bool update(const CausticsParams& p);
+  // The same for the open sea over a flat bed (OceanCausticsParams; its
+  // program is built on the first call). Same state contract, texture units
+  // 0..1 and the layers' units from 2; false (texture left as it was) with
+  // the sun at or below the horizon, an empty rectangle or a bed depth that
+  // is not positive.
+  bool update_ocean(const OceanCausticsParams& p);
 
   // R32F, linear, clamped: irradiance on the bed relative to a flat surface.
   TextureRef texture() const;

@@ -16,7 +16,8 @@
 // view (the Camera convenience keeps the eye above the surface's mean
 // level; a caller's FrameView is drawn as given), no objects of its own (a
 // caller's scene appears in the reflection through set_scene_hook), no
-// refraction of the caller's scene, no shore. It owns GL
+// refraction of the caller's scene, no shore (a shallow sea's flat bed:
+// OceanRenderSettings::bed_depth_m). It owns GL
 // objects: construct and destroy it with the context current.
 //
 // Distance handling (docs/ocean_rendering.md):
@@ -116,6 +117,15 @@ struct OceanRenderSettings {
   // (above-surface Rrs ~ 0.0067 /sr in the blue, 0.001 in the green).
   float water_turbidity = 0.1f;  // 0..10
   float subsurface = 1.0f;       // 0..4, strength of the light through thin crests
+  // A shallow sea's bed: a flat sand floor this far below the mean level,
+  // seen through the water from above and drawn under it for an eye below
+  // the surface, its sunlight focused by the sea's own surface (caustics,
+  // marea/gl/caustics.hpp). 0 = no bed (deep water: the body colour).
+  // Deeper than 30 m the water hides a bed (at turbidity 0.1 its green is
+  // down to exp(-0.09 * 60) ~ 0.5 % down and up), so none is drawn.
+  float bed_depth_m = 0.0f;   // 0..30 m (the CLI: --depth when <= 30)
+  float bed_albedo = 0.35f;   // 0..1, the sand's Lambertian albedo (tinted 1, 0.92, 0.75)
+  bool caustics = true;       // the bed's caustics (with a bed)
   // Foam: crests breaking now plus the simulation's accumulated foam
   // channel (which builds and decays per its FoamDesc).
   float foam_intensity = 1.0f;  // 0..4, multiplies the foam coverage
@@ -144,6 +154,11 @@ struct OceanRenderSettings {
 struct OceanSceneDesc {
   OceanMeshDesc mesh = {};  // invalid fields are replaced by defaults ("ocean.bad_parameter" logged)
   int sky_face_size = 128;  // 16..1024, RGBA16F cube maps (Preetham and the ocean's sky)
+  // Caustics on the bed (OceanRenderSettings::bed_depth_m): the square of
+  // bed ahead of the camera they cover, the surface grid and the texture.
+  float caustics_extent_m = 16.0f;  // 1..500 (the grid's cell: ~8 cm at 10 m depth)
+  int caustics_grid = 256;          // 2..2048 vertices per side
+  int caustics_texture = 512;       // 16..4096 texels per side
 };
 
 struct OceanFrameStats {
@@ -159,6 +174,12 @@ struct OceanFrameStats {
   bool sky_updated = false;    // sky cube maps re-rendered (sun, air or overcast changed)
   int surface_layers = 0;      // extra displacement layers drawn
   uint64_t frame = 0;
+  bool caustics = false;       // the bed's caustics texture was drawn this frame
+  // The passes a bed adds, GPU milliseconds (GpuStageTimers: the most
+  // recent result; on software rasterisers glFinish and the CPU clock); -1
+  // until one is known, 0 for a pass not drawn that frame.
+  double caustics_ms = -1;  // the caustics texture
+  double bed_ms = -1;       // the bed itself (drawn for an eye under or near the water)
 };
 
 namespace detail {
@@ -228,7 +249,7 @@ class OceanRenderer {
   // reset with nullptr. Its update() is called every frame; draw_scene
   // draws the ocean's sky (no sun disc: the sun is the water's lobe) and
   // the scene hook. Its module is linked into the ocean's program the first
-  // time it is seen; its textures take units 10.. (src/gl/gust_binding.hpp has the table).
+  // time it is seen; its textures take units 11.. (src/gl/gust_binding.hpp has the table).
   // @thread_safety GL thread.
   void set_reflection_technique(std::shared_ptr<ReflectionTechnique> technique);
   // The technique the last render() used (nullptr before the first).

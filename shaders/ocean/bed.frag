@@ -1,0 +1,17 @@
+// A shallow sea's bed, fragment stage: the sand lit in air (bed_light.glsl)
+// times the share of the sunlight that entered the water, then the water
+// the sun's ray came down through and the view's path to the eye
+// (aerial_perspective -> common/underwater.glsl's fog).
+#include "ocean_frame.glsl"
+#include "../common/tonemap.glsl"
+#include "../common/lighting.glsl"
+#include "../common/water_column.glsl"
+#include "bed_light.glsl"
+in vec3 v_rel;
+layout(location = 0) out vec4 o_colour;
+
+void main() {
+  vec3 world = v_rel + u_eye;
+  vec3 l = bed_lit_in_air(world.xz, dFdx(world.xz), dFdy(world.xz)) * u_down_transmission;
+  o_colour = encode_output(aerial_perspective(l, world));
+}

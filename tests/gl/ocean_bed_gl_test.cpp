@@ -1,0 +1,121 @@
+// A shallow sea's bed (OceanRenderSettings::bed_depth_m): seen through the
+// water from above and drawn for an eye under it, lit by the caustics of
+// the sea's surface (Caustics::update_ocean), both passes timed in
+// OceanFrameStats. Measured on small renders (llvmpipe).
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gl/gl_test_support.hpp"
+#include "gl/ocean_render_support.hpp"
+
+namespace marea::test {
+namespace {
+
+constexpr int kW = 160, kH = 90;
+
+// Mean R - B and the luma's std / mean over rows [y0, y1).
+struct Region {
+  double red_minus_blue = 0, green_minus_blue = 0, luma = 0, contrast = 0;
+};
+Region region(const Rgba8Image& img, int y0, int y1) {
+  double rb = 0, gb = 0, l = 0, l2 = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < img.width; ++x, ++n) {
+      const uint8_t* p = &img.pixels[(static_cast<size_t>(y) * static_cast<size_t>(img.width) + static_cast<size_t>(x)) * 4];
+      rb += static_cast<double>(p[0]) - static_cast<double>(p[2]);
+      gb += static_cast<double>(p[1]) - static_cast<double>(p[2]);
+      const double v = luma(img, x, y);
+      l += v;
+      l2 += v * v;
+    }
+  Region r;
+  r.red_minus_blue = rb / n;
+  r.green_minus_blue = gb / n;
+  r.luma = l / n;
+  r.contrast = std::sqrt(std::max(l2 / n - r.luma * r.luma, 0.0)) / std::max(r.luma, 1e-9);
+  return r;
+}
+
+class OceanBedGLTest : public GLTest {};
+
+// From above: over 3 m of clear sea the sand shows through (the water's
+// pixels are brighter and redder than over deep water), the caustics pass
+// runs and is timed; with no bed (the default) nothing of it runs.
+TEST_F(OceanBedGLTest, AShallowBedShowsThroughTheWater) {
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer renderer(shaders, logger(), small_ocean_scene());
+  const gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::calm), shaders, logger());
+  Camera cam;
+  cam.position = {0.0f, 6.0f, 0.0f};
+  cam.pitch_deg = -60.0f;
+  cam.fov_y_deg = 50.0f;
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = 60.0f;
+  gl::OceanFrameStats deep_stats, bed_stats;
+  const Rgba8Image deep = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger(), &deep_stats);
+  s.bed_depth_m = 3.0f;
+  const Rgba8Image bed = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger(), &bed_stats);
+  ASSERT_FALSE(deep.pixels.empty());
+  const Region d = region(deep, kH / 3, kH), b = region(bed, kH / 3, kH);
+  std::printf("deep: luma %.1f, G-B %.1f; 3 m bed: luma %.1f, G-B %.1f, contrast %.3f (deep %.3f); caustics %.1f ms\n",
+              d.luma, d.green_minus_blue, b.luma, b.green_minus_blue, b.contrast, d.contrast, bed_stats.caustics_ms);
+  EXPECT_GT(b.luma, d.luma + 10.0) << "the sand is brighter than deep water";
+  EXPECT_GT(b.green_minus_blue, d.green_minus_blue + 10.0) << "the sand, seen through 3 m of water, is greener than the blue body";
+  write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/ocean_bed_above.png", bed);
+  EXPECT_FALSE(deep_stats.caustics);
+  EXPECT_TRUE(bed_stats.caustics);
+  EXPECT_GE(bed_stats.caustics_ms, 0.0);
+  EXPECT_GE(bed_stats.bed_ms, 0.0);
+  EXPECT_FALSE(captured.has("ocean.setting_clamped")) << captured.dump();
+  EXPECT_TRUE(renderer.shaders_ok()) << captured.dump();
+  // Deeper than 30 m the water hides a bed: clamped to 30, and said once.
+  s.bed_depth_m = 80.0f;
+  render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger());
+  EXPECT_TRUE(captured.has("ocean.setting_clamped", "bed_depth_m")) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+// From under the water: an eye 1.5 m down looking at a bed 4 m deep sees the
+// sand (warmer than the water's body it saw without a bed) and its
+// caustics: the bed's luma varies several times more with them than
+// without.
+TEST_F(OceanBedGLTest, TheBedIsDrawnUnderTheSeaWithItsCaustics) {
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer renderer(shaders, logger(), small_ocean_scene());
+  const gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::calm), shaders, logger());
+  Camera cam;
+  cam.position = {0.0f, -1.5f, 0.0f};
+  cam.pitch_deg = -70.0f;
+  cam.fov_y_deg = 50.0f;
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = 70.0f;
+  s.exposure = 2.0f;
+  const Rgba8Image none = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger());
+  s.bed_depth_m = 4.0f;
+  s.caustics = false;
+  gl::OceanFrameStats flat_stats, lit_stats;
+  const Rgba8Image flat = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger(), &flat_stats);
+  s.caustics = true;
+  const Rgba8Image lit = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger(), &lit_stats);
+  const Region n = region(none, 0, kH), f = region(flat, 0, kH), l = region(lit, 0, kH);
+  std::printf("under: no bed luma %.1f R-B %.1f; bed without caustics luma %.1f R-B %.1f contrast %.3f; with "
+              "caustics luma %.1f contrast %.3f; bed pass %.1f ms\n",
+              n.luma, n.red_minus_blue, f.luma, f.red_minus_blue, f.contrast, l.luma, l.contrast, lit_stats.bed_ms);
+  EXPECT_GT(f.red_minus_blue, n.red_minus_blue + 5.0) << "the sand, not the water's body";
+  write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/ocean_bed_under.png", lit);
+  EXPECT_FALSE(flat_stats.caustics);
+  EXPECT_TRUE(lit_stats.caustics);
+  EXPECT_GT(l.contrast, 3.0 * f.contrast + 0.02) << "caustic lines on the bed";
+  EXPECT_NEAR(l.luma, f.luma, 0.25 * f.luma) << "the caustics move light about, they add little";
+  EXPECT_GE(lit_stats.bed_ms, 0.0);
+  EXPECT_TRUE(renderer.shaders_ok()) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+}  // namespace
+}  // namespace marea::test

@@ -1,7 +1,8 @@
 // A shallow sea's bed, fragment stage: the sand lit in air (bed_light.glsl)
 // times the share of the sunlight that entered the water, then the water
 // the sun's ray came down through and the view's path to the eye
-// (aerial_perspective -> common/underwater.glsl's fog).
+// (common/underwater.glsl's fog). Not aerial_perspective: its air haze, the
+// sky's radiance over kilometres, does not reach a bed under the water.
 #include "ocean_frame.glsl"
 #include "../common/tonemap.glsl"
 #include "../common/lighting.glsl"
@@ -13,5 +14,5 @@ layout(location = 0) out vec4 o_colour;
 void main() {
   vec3 world = v_rel + u_eye;
   vec3 l = bed_lit_in_air(world.xz, dFdx(world.xz), dFdy(world.xz)) * u_down_transmission;
-  o_colour = encode_output(aerial_perspective(l, world));
+  o_colour = encode_output(underwater_fog(l, world));
 }

@@ -18,6 +18,7 @@
 #include "shore.glsl"
 #include "ripples.glsl"
 #include "common/underwater_surface.glsl"
+#include "common/underwater_mirror.glsl"
 in vec3 v_world;
 in vec2 v_rest;
 in vec3 v_incident;
@@ -117,7 +118,12 @@ void main() {
     l_reflect *= gust_masking_change(dot(-i, n), 0.0006 + gust_var_calm, 0.0006 + rough_var);
   vec3 l = mix(l_refract, l_reflect, fresnel) + glint;
   // From below: Snell's window, per channel with dispersion (common/underwater_surface.glsl).
-  if (!above) l = underwater_surface(v_world, normalize(v_world - u_eye), n, u_fresnel_exact);
+  // It mirrors the caller's scene under the water, else the deep body (common/underwater_mirror.glsl).
+  if (!above) {
+    vec3 i_eye = normalize(v_world - u_eye);
+    vec3 below = underwater_below(v_world - u_eye, reflect(i_eye, n), 0.0, vec3(0.0));
+    l = underwater_surface_over(v_world, i_eye, n, u_fresnel_exact, below);
+  }
 
   // Foam the layers bring (wake, splash): Lambertian whitewater (albedo
   // 0.8, as the ocean's default) lit by the sun and the sky the reflection

@@ -12,6 +12,7 @@ in vec3 v_rel;
 layout(location = 0) out vec4 o_colour;
 
 void main() {
+  if (u_bed_on == 0) discard;  // drawn only with a bed (ocean_bed.cpp); the uniform is the ocean's too
   vec3 world = v_rel + u_eye;
   vec3 l = bed_lit_in_air(world.xz, dFdx(world.xz), dFdy(world.xz)) * u_down_transmission;
   o_colour = encode_output(underwater_fog(l, world));

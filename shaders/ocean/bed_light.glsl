@@ -3,7 +3,8 @@
 // sea's surface (Caustics::update_ocean: E / E_flat on the bed). Included
 // by ocean.frag (the bed seen through the surface from above) and bed.frag
 // (the bed drawn for an eye under the water). Needs common/lighting.glsl
-// (shade_lambert) and common/water_column.glsl before it.
+// (shade_lambert), common/water_column.glsl and common/underwater.glsl
+// before it.
 uniform int u_bed_on;               // 1: there is a bed
 uniform float u_bed_depth;          // m below the mean level y = 0
 uniform vec3 u_bed_albedo;          // Lambertian albedo of the sand per channel
@@ -43,4 +44,18 @@ vec3 bed_seen_from_above(vec3 world, vec3 v, vec3 n, vec3 body) {
   float sin_s = sqrt(max(1.0 - u_sun_dir.y * u_sun_dir.y, 0.0)) / u_ior;
   float s_down = u_bed_depth / sqrt(max(1.0 - sin_s * sin_s, 0.05));
   return water_column(l_bed, s_up, s_down, u_absorption, body, u_down_transmission);
+}
+
+// Where the ray r (unit, downward) from the surface point `world` meets the
+// bed, for an eye under the water (the surface's reflection,
+// common/underwater_mirror.glsl): the path along r, m (0 without a bed or
+// for a ray that does not go down), and the sand's radiance there under the
+// water (the light that entered and came down to it). Call in uniform
+// control flow (derivatives).
+float bed_along(vec3 world, vec3 r, out vec3 radiance) {
+  float s = r.y < -1e-3 ? max(world.y + u_bed_depth, 0.0) / -r.y : 0.0;
+  vec3 b = world + s * r;
+  radiance = bed_lit_in_air(b.xz, dFdx(b.xz), dFdy(b.xz)) * u_down_transmission *
+             exp(-u_uw_extinction * u_bed_depth / u_uw_sun_cos_t);
+  return u_bed_on != 0 ? s : 0.0;
 }

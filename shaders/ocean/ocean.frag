@@ -18,6 +18,7 @@
 #include "../common/water_column.glsl"
 #include "../common/water_edge.glsl"
 #include "bed_light.glsl"
+#include "../common/underwater_mirror.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -98,7 +99,10 @@ void main() {
   // An eye under the sea sees the surface from below: Snell's window, then
   // the water between (common/underwater_surface.glsl).
   if (u_uw_on != 0 && u_uw_eye.y < u_uw_level) {
-    o_colour = encode_output(underwater_fog(underwater_surface(world, -v, -n, u_fresnel_exact), world));
+    // What the surface mirrors: the bed, the caller's scene, the deep water (common/underwater_mirror.glsl).
+    vec3 r = reflect(-v, -n), l_bed;
+    vec3 below = underwater_below(v_rel, r, bed_along(world, r, l_bed), l_bed);
+    o_colour = encode_output(underwater_fog(underwater_surface_over(world, -v, -n, u_fresnel_exact, below), world));
     return;
   }
   // A normal tilted away from the eye would show the back of a wave.

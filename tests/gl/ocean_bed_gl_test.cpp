@@ -117,5 +117,74 @@ TEST_F(OceanBedGLTest, TheBedIsDrawnUnderTheSeaWithItsCaustics) {
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
+// Total internal reflection mirrors the water below, not a body colour: an
+// eye 2 m under a still sea over a uniform bed 6 m down (no caustics)
+// looks level. A ray leaving the eye at elevation a (outside Snell's
+// window: a < 41.4 deg) is reflected at the surface down to the bed after
+// (e + D) / sin a of water; the bed seen directly at depression b lies
+// (D - e) / sin b away. The bed is lit the same everywhere, so where the
+// two paths are equal the pixels must match (F = 1 in total reflection):
+// measured at a = 12, 20 and 30 degrees against the row whose path is the
+// same, within 3 of 255 per channel, and each far brighter than the body
+// colour the surface used to mirror.
+TEST_F(OceanBedGLTest, TotalInternalReflectionMirrorsTheBedBelow) {
+  constexpr int kW2 = 64, kH2 = 360;
+  constexpr float kFov = 90.0f, kEye = 2.0f, kDepth = 6.0f;
+  gl::ShaderLibrary shaders(logger());
+  gl::OceanRenderer renderer(shaders, logger(), small_ocean_scene());
+  const gl::OceanSimulation sim = preset_simulation(sea_preset(SeaPresetId::still), shaders, logger());
+  Camera cam;
+  cam.position = {0.0f, -kEye, 0.0f};
+  cam.pitch_deg = 0.0f;
+  cam.yaw_deg = 90.0f;
+  cam.fov_y_deg = kFov;
+  gl::OceanRenderSettings s;
+  s.sun_elevation_deg = 60.0f;
+  s.fresnel = gl::FresnelModel::exact;
+  s.exposure = 3.0f;
+  s.bed_depth_m = kDepth;
+  s.caustics = false;
+  const Rgba8Image img = render_ocean_image(renderer, cam, s, sim, 20.0, kW2, kH2, logger());
+  ASSERT_FALSE(img.pixels.empty());
+  write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/ocean_tir_bed.png", img);
+  // Pixel row (from the top) of a ray at `elevation` (radians), and the
+  // mean colour of the two centre columns there (interpolated between rows).
+  const double tan_half = std::tan(glm::radians(static_cast<double>(kFov)) / 2.0);
+  const auto colour = [&](double elevation, int c) {
+    const double y = (1.0 - std::tan(elevation) / tan_half) * kH2 / 2.0 - 0.5;
+    const int y0 = static_cast<int>(std::floor(y));
+    const double f = y - y0;
+    double v = 0;
+    for (int x = kW2 / 2 - 1; x <= kW2 / 2; ++x)
+      for (int k = 0; k < 2; ++k) {
+        const size_t o = (static_cast<size_t>(y0 + k) * static_cast<size_t>(kW2) + static_cast<size_t>(x)) * 4;
+        v += (k == 0 ? 1.0 - f : f) * img.pixels[o + static_cast<size_t>(c)] / 2.0;
+      }
+    return v;
+  };
+  for (double a_deg : {12.0, 20.0, 30.0}) {
+    const double a = glm::radians(a_deg);
+    const double path = static_cast<double>(kEye + kDepth) / std::sin(a);
+    const double b = std::asin(static_cast<double>(kDepth - kEye) / path);
+    std::printf("elevation %.0f deg (path %.1f m) vs depression %.2f deg:", a_deg, path, glm::degrees(b));
+    for (int c = 0; c < 3; ++c) {
+      const double up = colour(a, c), down = colour(-b, c);
+      std::printf(" %c %.1f / %.1f", "RGB"[c], up, down);
+      EXPECT_NEAR(up, down, 3.0) << "channel " << c << " at " << a_deg << " deg";
+    }
+    std::printf("\n");
+  }
+  // The deep body the surface mirrored before: far darker than the bed's light.
+  s.bed_depth_m = 0.0f;
+  const Rgba8Image deep = render_ocean_image(renderer, cam, s, sim, 20.0, kW2, kH2, logger());
+  const double y_body = (1.0 - std::tan(glm::radians(20.0)) / tan_half) * kH2 / 2.0;
+  const double body_luma = luma(deep, kW2 / 2, static_cast<int>(y_body));
+  const double bed_luma = luma(img, kW2 / 2, static_cast<int>(y_body));
+  std::printf("the surface at 20 deg: mirroring the bed %.1f, the deep body %.1f\n", bed_luma, body_luma);
+  EXPECT_GT(bed_luma, body_luma + 20.0);
+  EXPECT_FALSE(captured.has("shader.unknown_uniform")) << captured.dump();
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
 }  // namespace
 }  // namespace marea::test

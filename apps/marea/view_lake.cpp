@@ -98,7 +98,10 @@ class LakeView final : public ViewScene {
       if (technique_ == Technique::planar) {
         float scale = planar_->desc().resolution_scale;
         if (ImGui::SliderFloat("resolution scale", &scale, 0.25f, 1.0f, "%.2f")) planar_->set_resolution_scale(scale);
-        ImGui::Text("capture %dx%d, every frame", planar_->size().x, planar_->size().y);
+        ImGui::Text("capture %dx%d", planar_->size().x, planar_->size().y);
+        // planar_update_every: the mirrored scene rendered every N frames.
+        int planar_every = planar_->desc().update_every;
+        if (ImGui::SliderInt("planar update every N frames", &planar_every, 1, 120)) planar_->set_update_every(planar_every);
       } else {
         ImGui::SliderInt("update every N frames", &settings_.reflection_update_every, 1, 120);
       }

@@ -73,7 +73,10 @@ PlanarReflection::PlanarReflection(const PlanarReflectionDesc& desc) : desc_(des
   desc_.near_m = finite_clamp(desc.near_m, 0.001f, 10.0f, d.near_m);
   desc_.far_m = finite_clamp(desc.far_m, 10.0f, 1e6f, d.far_m);
   desc_.far_m = std::max(desc_.far_m, 2.0f * desc_.near_m);
+  set_update_every(desc.update_every);
 }
+
+void PlanarReflection::set_update_every(int every) { desc_.update_every = std::clamp(every, 1, 1000); }
 
 void PlanarReflection::set_resolution_scale(float scale) {
   desc_.resolution_scale = finite_clamp(scale, 0.25f, 1.0f, PlanarReflectionDesc{}.resolution_scale);
@@ -98,9 +101,14 @@ bool PlanarReflection::update(const ReflectionContext& ctx) {
   // The capture covers the main viewport at resolution_scale per side.
   const glm::ivec2 want(std::max(16, static_cast<int>(std::lround(ctx.viewport.z * desc_.resolution_scale))),
                         std::max(16, static_cast<int>(std::lround(ctx.viewport.w * desc_.resolution_scale))));
-  if (want != size_ || !reflection_) allocate(want);
-  environment_ = ctx.environment;
+  // Between captures (update_every) the last ones stand, with the camera and
+  // plane they were taken with; a new size always captures.
+  environment_ = ctx.environment;  // the sky fallback is always the current one
   environment_scale_ = ctx.environment_scale;
+  const bool fresh = want != size_ || !reflection_;
+  if (!fresh && ++updates_ < desc_.update_every) return false;
+  updates_ = 0;
+  if (fresh) allocate(want);
   level_ = ctx.water_level_m;
   eye_ = ctx.view.eye;
   side_ = eye_.y >= level_ ? 1 : -1;

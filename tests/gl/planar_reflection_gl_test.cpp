@@ -175,7 +175,44 @@ TEST_F(PlanarReflectionGLTest, TheCaptureKeepsNothingUnderTheWater) {
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
+// planar_update_every: with update_every = 3 the captures are redone on
+// the 1st, 4th, 7th ... update() only (two scene passes each); in between
+// update() returns false and the captures keep the camera they were taken
+// from, while the camera moves. A new viewport size captures at once.
+TEST_F(PlanarReflectionGLTest, UpdateEveryNFramesKeepsTheLastCaptures) {
+  const TwoQuads quads;
+  int passes = 0;
+  gl::ReflectionContext ctx;
+  ctx.viewport = {0, 0, 128, 64};
+  ctx.draw_scene = [&](const gl::ScenePassRequest& r) {
+    ++passes;
+    quads.draw(r);
+  };
+  gl::PlanarReflection planar({.resolution_scale = 0.5f, .refraction = true, .update_every = 3});
+  std::vector<bool> captured_at;
+  glm::mat4 first_view(0.0f);
+  for (int frame = 0; frame < 7; ++frame) {
+    ctx.view = Camera::look_at({0.1f * static_cast<float>(frame), 4.0f, 0.0f}, {0.0f, 0.0f, -30.0f}).frame_view(2.0f);
+    captured_at.push_back(planar.update(ctx));
+    if (frame == 0) first_view = planar.reflection_view();
+    if (frame == 2) {
+      EXPECT_EQ(planar.reflection_view(), first_view) << "the capture keeps its camera";
+    }
+  }
+  EXPECT_EQ(captured_at, (std::vector<bool>{true, false, false, true, false, false, true}));
+  EXPECT_EQ(passes, 6);
+  EXPECT_NE(planar.reflection_view(), first_view);
+  ctx.viewport = {0, 0, 96, 64};
+  EXPECT_TRUE(planar.update(ctx)) << "a new size captures at once";
+  EXPECT_EQ(planar.size(), glm::ivec2(48, 32));
+  planar.set_update_every(1);
+  EXPECT_TRUE(planar.update(ctx));
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
 TEST_F(PlanarReflectionGLTest, DescriptionIsClamped) {
+  EXPECT_EQ(gl::PlanarReflection({.update_every = 0}).desc().update_every, 1);
+  EXPECT_EQ(gl::PlanarReflection({.update_every = 5000}).desc().update_every, 1000);
   gl::PlanarReflection p({.resolution_scale = 7.0f, .near_m = -1.0f, .far_m = std::nanf("")});
   EXPECT_EQ(p.desc().resolution_scale, 1.0f);
   EXPECT_EQ(p.desc().near_m, 0.001f);

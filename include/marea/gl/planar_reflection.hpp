@@ -61,6 +61,11 @@ struct PlanarReflectionDesc {
   bool refraction = true;         // also capture what lies under the water (the lake's refraction)
   float near_m = 0.05f;           // 0.001..10, near plane of the captures before it is made oblique
   float far_m = 3000.0f;          // 10..1e6, far plane of the captures (the ocean's horizon: ~20 km)
+  // Re-render the captures on every update_every-th update() only (the
+  // viewer's "planar_update_every"); in between the last captures are read
+  // with the camera they were taken from, so a moving camera sees them lag
+  // (a parallax error), never misplaced. 1..1000.
+  int update_every = 1;
 };
 
 // The reflection about the plane y = level: (x, y, z) -> (x, 2 level - y, z).
@@ -84,7 +89,8 @@ class PlanarReflection final : public ReflectionTechnique {
   const char* name() const override { return "planar"; }
   static constexpr const char* module_path() { return "reflection/planar.frag"; }
   std::string fragment_module() const override { return module_path(); }
-  // Re-renders every frame (the captures follow the camera); the first call
+  // Re-renders on every update_every-th call (the captures follow the
+  // camera; true when it did); the first call
   // and a viewport or scale change (re)allocate the textures.
   bool update(const ReflectionContext& ctx) override;
   // Units first..first+2 (reflection colour, depth, sky), +3 the refraction
@@ -93,6 +99,8 @@ class PlanarReflection final : public ReflectionTechnique {
 
   // 0.25..1 (clamped); the textures follow on the next update().
   void set_resolution_scale(float scale);
+  // 1..1000 (clamped): from the next update() on.
+  void set_update_every(int every);
   const PlanarReflectionDesc& desc() const { return desc_; }
   // The capture's size, texels (0 before the first update()).
   glm::ivec2 size() const { return size_; }
@@ -118,6 +126,7 @@ class PlanarReflection final : public ReflectionTechnique {
   glm::vec3 eye_{0.0f};
   float level_ = 0.0f;
   int side_ = 1;  // +1: the camera is above the water (the capture keeps what is above)
+  long long updates_ = 0;  // update() calls since the last capture
   TextureRef environment_;
   float environment_scale_ = 1.0f;
 };

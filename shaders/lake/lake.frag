@@ -28,6 +28,7 @@ in vec3 v_reflect;
 in vec3 v_refract;
 
 uniform sampler2D u_heightmap;       // terrain height, m, over the square below (u_heightmap_rect)
+uniform int u_reflection_roughness = 0;  // 1: reflection_radiance gets the unresolved roughness (set by PlanarReflection::bind)
 layout(location = 0) out vec4 o_colour;
 
 void main() {
@@ -70,7 +71,9 @@ void main() {
   }
   // Reflection: keep the ray above the plane (a rippled normal can send it below).
   if (above) r.y = max(r.y, 0.003);
-  vec3 l_reflect = reflection_radiance(v_world, normalize(r), 0.0);
+  // The ripples' unresolved roughness blurs the reflection for a technique
+  // that asks for it (planar); the cube map techniques keep their sharp look.
+  vec3 l_reflect = reflection_radiance(v_world, normalize(r), u_reflection_roughness != 0 ? sqrt(rough_var) : 0.0);
 
   // Refraction: what lies at the end of t, darkened by the water it crosses.
   vec3 l_refract = vec3(0.0);

@@ -16,6 +16,19 @@
 // screen, or for rays that cross the surface, the sky cube map along r (at
 // infinity that is the exact reflection); without a sky, the capture
 // clamped to the screen.
+//
+// Roughness: the slope variance alpha^2 the pixel does not resolve (a
+// Beckmann lobe: per-axis slope std alpha / sqrt 2, doubled by reflection)
+// spreads the reflected rays over sqrt(2) alpha rad per axis. At the
+// distance d past p, seen from the mirrored eye |p - eye| + d away, that
+// covers sigma = sqrt(2) alpha d / (|p - eye| + d) rad of the view (alpha
+// itself for the sky); the capture is read at the mip whose boxes of 2^l
+// texels have that std (2^l / sqrt 12 = sigma / texel angle). The tilt
+// across the plane of incidence turns the reflected ray by only cos(theta_i)
+// of that, so the blur is sigma along the view's vertical and
+// sigma cos(theta_i) across it (reflections streak vertically at grazing
+// angles): four reads spread along the vertical box, each from the mip of
+// the larger of the cross box and a quarter of the vertical one.
 uniform sampler2D u_planar_colour;      // linear radiance, kcd/m^2, in the main view's orientation
 uniform sampler2D u_planar_depth;       // its window depth (0..1; 1 = nothing drawn)
 uniform samplerCube u_planar_sky;       // the renderer's sky, x u_planar_sky_scale -> kcd/m^2
@@ -25,6 +38,8 @@ uniform mat4 u_planar_view_proj;        // world -> the main camera's clip space
 uniform mat4 u_planar_inv_reflection;   // the reflection capture's clip space -> world
 uniform float u_planar_level;           // the mirror plane y, m
 uniform float u_planar_side = 1.0;      // +1: the camera (and the mirrored world) above the water
+uniform vec3 u_planar_eye;             // the main camera, world m
+uniform float u_planar_texel_angle = 1e-3;  // rad one capture texel spans (view centre)
 uniform sampler2D u_planar_refraction;  // linear radiance of what lies beyond the water, the main camera's view
 uniform int u_planar_has_refraction = 0;
 
@@ -56,7 +71,16 @@ vec3 reflection_radiance(vec3 p, vec3 r, float alpha) {
   vec2 uv;
   ok = planar_uv(qh, uv) && ok;
   ok = ok && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)));
-  vec3 captured = textureLod(u_planar_colour, clamp(uv, 0.0, 1.0), 0.0).rgb;
+  float sigma = 1.41421356 * alpha * (far ? 1.0 : d / max(d + distance(p, u_planar_eye), 1e-3));
+  vec2 size = vec2(textureSize(u_planar_colour, 0));
+  float box = 3.4641016 * sigma / u_planar_texel_angle;  // texels along the view's vertical
+  float lod = log2(max(max(box * abs(r.y), 0.25 * box), 1.0));
+  vec2 uv_c = clamp(uv, 0.0, 1.0);
+  vec3 captured = vec3(0.0);
+  for (int k = 0; k < 4; ++k) {
+    vec2 at = vec2(uv_c.x, clamp(uv_c.y + (float(k) - 1.5) * 0.25 * box / size.y, 0.0, 1.0));
+    captured += 0.25 * textureLod(u_planar_colour, at, lod).rgb;
+  }
   vec3 sky = textureLod(u_planar_sky, r, 0.0).rgb * u_planar_sky_scale;
   return ok || u_planar_has_sky == 0 ? captured : sky;
 }

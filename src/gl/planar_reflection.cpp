@@ -14,14 +14,17 @@ namespace {
 
 float finite_clamp(float v, float lo, float hi, float fallback) { return std::isfinite(v) ? std::clamp(v, lo, hi) : fallback; }
 
-GlObject make_texture_2d(GLenum format, glm::ivec2 size) {
+GlObject make_texture_2d(GLenum format, glm::ivec2 size, bool mipmaps = false) {
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &id);
-  glTextureStorage2D(id, 1, format, size.x, size.y);
+  int levels = 1;
+  while (mipmaps && (std::max(size.x, size.y) >> levels) > 0) ++levels;
+  glTextureStorage2D(id, levels, format, size.x, size.y);
   // Linear for the colour (distorted lookups land between texels); the
   // depth is read at the pixel's own position, nearest is what it means.
+  // The reflection's mips blur it by the surface's roughness (planar.frag).
   const GLint filter = format == GL_DEPTH_COMPONENT32F ? GL_NEAREST : GL_LINEAR;
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, filter);
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : filter);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, filter);
   glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -84,7 +87,7 @@ void PlanarReflection::set_resolution_scale(float scale) {
 
 void PlanarReflection::allocate(glm::ivec2 size) {
   size_ = size;
-  reflection_ = make_texture_2d(GL_RGBA16F, size);
+  reflection_ = make_texture_2d(GL_RGBA16F, size, true);
   reflection_depth_ = make_texture_2d(GL_DEPTH_COMPONENT32F, size);
   if (desc_.refraction) {
     refraction_ = make_texture_2d(GL_RGBA16F, size);
@@ -158,6 +161,10 @@ bool PlanarReflection::update(const ReflectionContext& ctx) {
   }
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, 0, 0);
   glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, 0, 0);
+  glGenerateTextureMipmap(reflection_.id());
+  // The angle one capture texel spans at the view's centre, rad: the blur's
+  // unit (a perspective projection's P[1][1] = 1 / tan(fov_y / 2)).
+  texel_angle_ = 2.0f / (std::max(std::abs(proj[1][1]), 1e-6f) * static_cast<float>(size_.y));
   return true;
 }
 
@@ -171,6 +178,11 @@ int PlanarReflection::bind(const Program& program, int unit) const {
   program.set("u_planar_inv_reflection", glm::inverse(reflection_projection_ * reflection_view_));
   program.set("u_planar_level", level_);
   program.set("u_planar_side", static_cast<float>(side_));
+  program.set("u_planar_texel_angle", texel_angle_);
+  program.set("u_planar_eye", eye_);
+  // The lake gives its ripples' unresolved roughness to a technique that
+  // blurs by it (lake.frag; the ocean always does).
+  if (program.has_uniform("u_reflection_roughness")) program.set("u_reflection_roughness", 1);
   if (!program.has_uniform("u_planar_refraction")) return 3;
   program.set_texture("u_planar_refraction", unit + 3, GL_TEXTURE_2D, refraction_.id());
   program.set("u_planar_has_refraction", refraction_ ? 1 : 0);

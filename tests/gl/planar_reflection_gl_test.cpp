@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -207,6 +209,159 @@ TEST_F(PlanarReflectionGLTest, UpdateEveryNFramesKeepsTheLastCaptures) {
   EXPECT_EQ(planar.size(), glm::ivec2(48, 32));
   planar.set_update_every(1);
   EXPECT_TRUE(planar.update(ctx));
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+
+// A wall 30 m away, white up to 6 m and black above, seen in the planar
+// reflection of a flat water plane through reflection/planar.frag's own
+// lookup, with a given unresolved roughness alpha. The blur's model
+// (planar.frag): sigma = sqrt(2) alpha d / (d + L) rad along the view's
+// vertical, d the distance past the surface point to the wall, L the eye's
+// to the surface point; read as a box of sqrt(12) sigma. A step blurred by
+// it rises from 10% to 90% over 0.8 of the box. Measured: the mirrored top
+// edge's 10-90% width at alpha 0.015 and 0.03 minus the calm one's, against
+// that prediction (within 30%).
+class BlurWall {
+ public:
+  BlurWall() {
+    const char* vs =
+        "#version 450\n"
+        "out gl_PerVertex { vec4 gl_Position; };\n"
+        "uniform mat4 u_vp; uniform float u_y0, u_y1;\n"
+        "void main() { vec2 c = vec2(gl_VertexID & 1, gl_VertexID >> 1);\n"
+        "  gl_Position = u_vp * vec4(c.x * 400.0 - 200.0, mix(u_y0, u_y1, c.y), -30.0, 1.0); }\n";
+    const char* fs =
+        "#version 450\n"
+        "uniform vec3 u_colour; layout(location = 0) out vec4 o;\n"
+        "void main() { o = vec4(u_colour, 1.0); }\n";
+    vs_ = glCreateShaderProgramv(GL_VERTEX_SHADER, 1, &vs);
+    fs_ = glCreateShaderProgramv(GL_FRAGMENT_SHADER, 1, &fs);
+    glCreateProgramPipelines(1, &pipe_);
+    glUseProgramStages(pipe_, GL_VERTEX_SHADER_BIT, vs_);
+    glUseProgramStages(pipe_, GL_FRAGMENT_SHADER_BIT, fs_);
+    glCreateVertexArrays(1, &vao_);
+  }
+  ~BlurWall() {
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteProgramPipelines(1, &pipe_);
+    glDeleteProgram(vs_);
+    glDeleteProgram(fs_);
+  }
+  BlurWall(const BlurWall&) = delete;
+  BlurWall& operator=(const BlurWall&) = delete;
+  void draw(const gl::ScenePassRequest& r) const {
+    glUseProgram(0);
+    glBindProgramPipeline(pipe_);
+    glBindVertexArray(vao_);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    const glm::mat4 vp = r.projection * r.view;
+    glProgramUniformMatrix4fv(vs_, glGetUniformLocation(vs_, "u_vp"), 1, GL_FALSE, &vp[0][0]);
+    for (int part = 0; part < 2; ++part) {
+      glProgramUniform1f(vs_, glGetUniformLocation(vs_, "u_y0"), part == 0 ? 0.0f : 6.0f);
+      glProgramUniform1f(vs_, glGetUniformLocation(vs_, "u_y1"), part == 0 ? 6.0f : 60.0f);
+      const float c = part == 0 ? 1.0f : 0.0f;
+      glProgramUniform3f(fs_, glGetUniformLocation(fs_, "u_colour"), c, c, c);
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+    glBindProgramPipeline(0);
+    glBindVertexArray(0);
+  }
+
+ private:
+  GLuint vs_ = 0, fs_ = 0, pipe_ = 0, vao_ = 0;
+};
+
+TEST_F(PlanarReflectionGLTest, RoughnessBlursTheReflectionByThePredictedWidth) {
+  constexpr int kW = 32, kH = 256;
+  constexpr float kFov = 60.0f;
+  const glm::vec3 eye(0.0f, 2.0f, 0.0f);
+  // The lookup's test program: each pixel's ray meets the water plane y = 0
+  // at p and reads reflection_radiance(p, reflect(ray, up), u_alpha).
+  const std::filesystem::path dir = std::filesystem::path(MAREA_TEST_OUTPUT_DIR) / "planar_blur_shaders";
+  std::filesystem::create_directories(dir / "test");
+  std::ofstream(dir / "test" / "blur.vert")
+      << "void main() { vec2 c = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2); gl_Position = vec4(c * 2.0 - 1.0, 0.0, 1.0); }\n";
+  std::ofstream(dir / "test" / "blur.frag")
+      << "vec3 reflection_radiance(vec3 p, vec3 r, float alpha);\n"
+         "uniform mat4 u_inv_vp; uniform vec3 u_eye_test; uniform vec2 u_size; uniform float u_alpha;\n"
+         "layout(location = 0) out vec4 o;\n"
+         "void main() {\n"
+         "  vec4 w = u_inv_vp * vec4(gl_FragCoord.xy / u_size * 2.0 - 1.0, 1.0, 1.0);\n"
+         "  vec3 ray = normalize(w.xyz / w.w - u_eye_test);\n"
+         "  if (ray.y > -1e-4) { o = vec4(0.0, 0.0, 0.0, 1.0); return; }\n"
+         "  vec3 p = u_eye_test + ray * (u_eye_test.y / -ray.y);\n"
+         "  o = vec4(reflection_radiance(p, reflect(ray, vec3(0.0, 1.0, 0.0)), u_alpha), 1.0);\n"
+         "}\n";
+  gl::ShaderLibrary lib(logger());
+  lib.set_override_dir(dir);
+  const gl::Program prog = gl::Program::build({.name = "planar blur", .stages = {"test/blur.vert", "test/blur.frag"}, .defines = {}},
+                                              {gl::PlanarReflection::module_path()}, lib, logger());
+  ASSERT_TRUE(prog.ok()) << captured.dump();
+  const BlurWall wall;
+  gl::ReflectionContext ctx;
+  ctx.view = Camera::look_at(eye, {0.0f, 2.0f, -30.0f}, kFov).frame_view(static_cast<float>(kW) / kH);
+  ctx.viewport = {0, 0, kW, kH};
+  ctx.draw_scene = [&](const gl::ScenePassRequest& r) { wall.draw(r); };
+  gl::PlanarReflection planar({.resolution_scale = 1.0f, .refraction = false});
+  ASSERT_TRUE(planar.update(ctx));
+  auto rt = gl::RenderTarget::create(kW, kH, logger());
+  ASSERT_TRUE(static_cast<bool>(rt));
+  const glm::mat4 inv_vp = glm::inverse(ctx.view.projection * ctx.view.view);
+  // The centre column's luminance from the top, for alpha.
+  const auto column = [&](float alpha) {
+    rt->bind();
+    glViewport(0, 0, kW, kH);
+    glDisable(GL_DEPTH_TEST);
+    prog.use();
+    planar.bind(prog, 0);
+    prog.set("u_inv_vp", inv_vp);
+    prog.set("u_eye_test", eye);
+    prog.set("u_size", glm::vec2(kW, kH));
+    prog.set("u_alpha", alpha);
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDeleteVertexArrays(1, &vao);
+    glUseProgram(0);  // the program dies with the test: later tests must not find it current
+    const Rgba8Image img = read_render_target(*rt);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    std::vector<double> v(kH);
+    for (int y = 0; y < kH; ++y) v[static_cast<size_t>(y)] = img.pixels[(static_cast<size_t>(y) * kW + kW / 2) * 4 + 1];
+    return v;
+  };
+  // Rows (from the top, interpolated) where the profile, going down from the
+  // mirrored wall into the black above it, falls through `level`.
+  const auto crossing = [&](const std::vector<double>& v, double level) {
+    for (int y = kH / 2 + 4; y + 1 < kH; ++y)
+      if (v[static_cast<size_t>(y)] >= level && v[static_cast<size_t>(y + 1)] < level)
+        return y + (v[static_cast<size_t>(y)] - level) / (v[static_cast<size_t>(y)] - v[static_cast<size_t>(y + 1)]);
+    return -1.0;
+  };
+  const std::vector<double> calm = column(0.0f);
+  const double white = calm[static_cast<size_t>(kH / 2 + 32)];  // the mirrored wall spans rows ~143..187
+
+  ASSERT_GT(white, 200.0);
+  const auto width = [&](const std::vector<double>& v) { return crossing(v, 0.1 * white) - crossing(v, 0.9 * white); };
+  const double w_calm = width(calm);
+  // The mirrored top edge: the ray to (0, -6, -30) meets the water at
+  // p = (0, 0, -7.5): L = |p - eye|, d = |(0, 6, -30) - p|.
+  const double L = std::sqrt(7.5 * 7.5 + 4.0), d = std::sqrt(22.5 * 22.5 + 36.0);
+  const double texel = 2.0 * std::tan(glm::radians(static_cast<double>(kFov)) / 2.0) / kH;
+  for (float alpha : {0.015f, 0.03f}) {
+    const std::vector<double> rough = column(alpha);
+    const double sigma = std::sqrt(2.0) * static_cast<double>(alpha) * d / (d + L);
+    const double predicted = 0.8 * std::sqrt(12.0) * sigma / texel;
+    const double extra = width(rough) - w_calm;
+    std::printf("[ measure  ] planar blur, alpha %.3f: 10-90%% width %.1f px (calm %.1f): %.1f px more, predicted %.1f\n",
+                static_cast<double>(alpha), width(rough), w_calm, extra, predicted);
+    EXPECT_NEAR(extra, predicted, 0.3 * predicted) << "alpha " << alpha;
+  }
+  EXPECT_LT(w_calm, 2.5) << "a calm mirror keeps the edge sharp";
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

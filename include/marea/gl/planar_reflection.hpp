@@ -127,6 +127,7 @@ class PlanarReflection final : public ReflectionTechnique {
   float level_ = 0.0f;
   int side_ = 1;  // +1: the camera is above the water (the capture keeps what is above)
   long long updates_ = 0;  // update() calls since the last capture
+  float texel_angle_ = 1e-3f;  // rad per capture texel at the view's centre
   TextureRef environment_;
   float environment_scale_ = 1.0f;
 };

@@ -7,15 +7,19 @@
 // Needs common/scene_refraction.glsl (the caller's scene depth),
 // common/noise.glsl, reflection/technique.glsl and the ScenePass sun.
 #include "common/water_edge.glsl"
+#include "object_edge.glsl"
 // Depth, m, below which ripples and waves reaching the shore break: the
 // breaking depth of waves ~1.3 x their height (McCowan 1894: H / d =
 // 0.78) for the lake's ripples and small wind waves, a few centimetres high.
 const float kShoreBreakM = 0.12;
 
 // How deep the water is under the surface point p (world m): the terrain's
-// depth `bed_depth_m`, or the caller's scene there where it lies shallower
-// (an object piercing the surface). p_rel = p - eye.
-float shore_water_depth(vec3 p_rel, float bed_depth_m) { return water_before_scene(p_rel, bed_depth_m); }
+// depth `bed_depth_m`, or the caller's scene or the lake's own objects
+// there where they lie shallower (an object piercing the surface).
+// p_rel = p - eye.
+float shore_water_depth(vec3 p_rel, float bed_depth_m) {
+  return water_before_objects(p_rel + u_eye, water_before_scene(p_rel, bed_depth_m));
+}
 
 // The water's coverage of the pixel: 0 at the waterline (common/water_edge.glsl).
 float shore_alpha(float depth_m) { return water_edge_alpha(depth_m); }

@@ -8,7 +8,8 @@
 //          (ocean_bed.hpp), 11.. the reflection technique (the built-in
 //          ones take at most 2: 11-12; planar 3: 11-13)
 //   lake   0 the terrain height map, 1-4 surface layers, 5-6 the caller's
-//          scene, 7 gusts, 8.. the reflection technique (8-9; planar 8-11)
+//          scene, 7 gusts, 8 the own objects' depth (lake/object_edge.glsl),
+//          9.. the reflection technique (9-10; planar 9-12)
 #pragma once
 
 #include "marea/gl/gust_layer.hpp"

@@ -100,10 +100,19 @@ void LakeSurface::draw(const LakeDrawParams& p) {
   constexpr int kSceneUnit = 1 + detail::kSurfaceLayerUnits;
   detail::bind_scene_refraction(prog, p.scene_colour, p.scene_depth, p.view_proj, p.eye, p.depth, kSceneUnit, s.log,
                                 s.scene_logged);
-  // Gusts (gust_binding.hpp has the unit table), then the technique.
+  // Gusts (gust_binding.hpp has the unit table), the own objects' depth
+  // (the soft waterline, lake/object_edge.glsl), then the technique.
   constexpr int kGustUnit = kSceneUnit + detail::kSceneRefractionUnits;
+  constexpr int kObjectsUnit = kGustUnit + detail::kGustUnits;
   detail::bind_gusts(prog, p.gusts, kGustUnit);
-  if (p.reflection) p.reflection->bind(prog, kGustUnit + detail::kGustUnits);
+  const bool objects_on = p.objects_depth.id != 0 && p.objects_viewport.z > 0.0f && p.objects_viewport.w > 0.0f;
+  prog.set_texture("u_objects_depth", kObjectsUnit, GL_TEXTURE_2D, objects_on ? p.objects_depth.id : 0u);
+  prog.set("u_objects_depth_on", objects_on ? 1 : 0);
+  prog.set("u_objects_inv_view_proj", glm::inverse(p.view_proj));
+  prog.set("u_objects_viewport", p.objects_viewport);
+  prog.set("u_objects_zero_to_one", p.depth.range == DepthRange::zero_to_one ? 1 : 0);
+  prog.set("u_objects_far_depth", p.depth.reversed ? 0.0f : 1.0f);
+  if (p.reflection) p.reflection->bind(prog, kObjectsUnit + 1);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(detail::depth_less(p.depth));
   glDepthMask(GL_TRUE);

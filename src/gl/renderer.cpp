@@ -18,6 +18,7 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "gust_binding.hpp"
+#include "objects_depth.hpp"
 #include "surface_layers.hpp"
 #include "underwater.hpp"
 #include "uniform_buffer.hpp"
@@ -62,7 +63,8 @@ struct detail::LakeRendererState {
   SceneHookPasses hook_passes = SceneHookPasses::captures;
   detail::UniformBuffer<detail::UnderwaterBlock> underwater{detail::kUnderwaterBinding};  // common/underwater.glsl
   // FrameStats' pass times: caustics, reflection, scene, water.
-  enum Stage { stage_caustics, stage_reflection, stage_scene, stage_water, stage_count };
+  enum Stage { stage_caustics, stage_reflection, stage_scene, stage_edge, stage_water, stage_count };
+  detail::ObjectsDepth objects_depth;  // the own objects alone, for their soft waterline
   GpuStageTimers timers{stage_count, 4,
                         detail::is_software_renderer(reinterpret_cast<const char*>(glGetString(GL_RENDERER)))};
 
@@ -370,6 +372,10 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
       detail::call_hook_in_main_pass(s.user_hook, r, keep, vp);
   }
 
+  // The own objects' depth alone: the water's edge fades into them as into
+  // the terrain (objects_depth.hpp, lake/object_edge.glsl).
+  s.timers.begin(detail::LakeRendererState::stage_edge);
+  const TextureRef objects_depth = s.objects_depth.update(s.scene, main, vp);
   // Water.
   s.timers.begin(detail::LakeRendererState::stage_water);
   LakeDrawParams lp;
@@ -385,6 +391,8 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   lp.gusts = s.gusts;
   lp.scene_colour = target.scene_colour;
   lp.scene_depth = target.scene_depth;
+  lp.objects_depth = objects_depth;
+  lp.objects_viewport = glm::vec4(vp);
   stats.surface_layers = static_cast<int>(s.layers.size());
   lp.heightmap = s.scene.heightmap_texture();
   lp.heightmap_rect = s.scene.heightmap_rect();
@@ -406,6 +414,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   stats.reflection_ms = s.timers.ms(detail::LakeRendererState::stage_reflection);
   stats.scene_ms = s.timers.ms(detail::LakeRendererState::stage_scene);
   stats.water_ms = s.timers.ms(detail::LakeRendererState::stage_water);
+  stats.edge_ms = s.timers.ms(detail::LakeRendererState::stage_edge);
 
   stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return stats;

@@ -103,6 +103,24 @@ void LakeScene::draw(const ScenePass& pass) const {
   glDisable(GL_CLIP_DISTANCE0);
 }
 
+void LakeScene::draw_objects(const ScenePass& pass) const {
+  const detail::LakeSceneState& s = *impl_;
+  if (s.object_indices <= 0) return;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(detail::depth_less(pass.depth));
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CLIP_DISTANCE0);
+  s.pass_block.upload(detail::scene_pass_block(pass));
+  s.display_block.upload(detail::display_block(pass.display, pass.output, pass.exposure));
+  set_pass(s.objects_program, pass);
+  glBindVertexArray(s.objects_vao.id());
+  glDrawElements(GL_TRIANGLES, s.object_indices, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  glDisable(GL_CLIP_DISTANCE0);
+}
+
+bool LakeScene::has_objects() const { return impl_->object_indices > 0; }
+
 const Heightfield& LakeScene::heightfield() const { return impl_->hf; }
 TextureRef LakeScene::heightmap_texture() const { return {impl_->heightmap.id(), GL_TEXTURE_2D}; }
 

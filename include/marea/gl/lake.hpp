@@ -59,6 +59,13 @@ struct LakeDrawParams {
   std::vector<SurfaceLayer> layers;  // extra displacement layers (marea/gl/surface_inputs.hpp), usable ones
   SurfaceGusts gusts;                // wind gusts (marea/gl/gust_layer.hpp), a usable one, or none
   TextureRef scene_colour, scene_depth;  // the caller's scene for refraction (FrameTarget), or none
+  // The renderer's own objects (posts, rock, buoy) drawn alone into a depth
+  // texture of the viewport with view_proj and `depth`'s convention, or
+  // none: where they pierce the water its edge fades into them as into the
+  // terrain (shaders/lake/object_edge.glsl). objects_viewport: the window
+  // rectangle the texture covers (x, y, w, h), px.
+  TextureRef objects_depth;
+  glm::vec4 objects_viewport{0.0f};
   TextureRef heightmap;            // GL_TEXTURE_2D, R32F terrain heights, m
   glm::vec4 heightmap_rect{0.0f};  // uv = (xz - rect.xy) * rect.zw
   // The water's optics (marea/water_optics.hpp; LakeRenderer passes its
@@ -98,8 +105,9 @@ class LakeSurface {
   // LakeRenderer::render() restores all.
   // Links the program with params.reflection's fragment module (built the
   // first time a module is seen, then kept) and binds the technique to
-  // texture units 8.. (the terrain height map is unit 0, the layers 1..4,
-  // the scene textures 5..6, the gusts 7: src/gl/gust_binding.hpp).
+  // texture units 9.. (the terrain height map is unit 0, the layers 1..4,
+  // the scene textures 5..6, the gusts 7, the objects' depth 8:
+  // src/gl/gust_binding.hpp).
   void draw(const LakeDrawParams& params);
   // Builds (or picks) the program for a reflection module ahead of a draw.
   void use_reflection_module(const std::string& module);

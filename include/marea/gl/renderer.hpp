@@ -123,6 +123,7 @@ struct FrameStats {
   double reflection_ms = -1;        // the reflection technique's captures (cube map or planar)
   double scene_ms = -1;             // the main view's sky, terrain, objects and scene hook
   double water_ms = -1;             // the water surface
+  double edge_ms = -1;              // the own objects' depth for their soft waterline (lake/object_edge.glsl)
 };
 
 namespace detail {

@@ -73,6 +73,11 @@ class LakeScene {
   // GL_UNIFORM_BUFFER binding) without restoring them; the renderers'
   // render() restores all.
   void draw(const ScenePass& pass) const;
+  // The objects alone (posts, rock, buoy), as draw() does them: the
+  // renderer's depth of them for their soft waterline (shaders/lake/
+  // object_edge.glsl). Same state contract; nothing without objects.
+  void draw_objects(const ScenePass& pass) const;
+  bool has_objects() const;
 
   const Heightfield& heightfield() const;
   // R32F texture of the heightfield (metres) and the mapping from world

@@ -218,7 +218,7 @@ TEST_F(ReflectionGLTest, AnInjectedTechniqueDecidesWhatTheLakeReflects) {
   ASSERT_EQ(tech->contexts.size(), 1u);
   EXPECT_EQ(tech->contexts[0].view.eye, cam.position);
   EXPECT_EQ(tech->contexts[0].viewport, glm::ivec4(0, 0, w, h));
-  EXPECT_EQ(tech->units, std::vector<int>{8});  // after the height map, the layers', the scene's and the gusts' units (src/gl/gust_binding.hpp)
+  EXPECT_EQ(tech->units, std::vector<int>{9});  // after the height map, the layers', the scene's, the gusts' and the objects' depth units (src/gl/gust_binding.hpp)
   EXPECT_EQ(lake.reflection_technique(), tech.get());
   const glm::dvec2 before = mean_red_blue(builtin, h / 2), after = mean_red_blue(injected, h / 2);
   EXPECT_GT(after.x, before.x + 40.0) << "red " << before.x << " -> " << after.x;
@@ -251,7 +251,7 @@ TEST_F(ReflectionGLTest, AnInjectedTechniqueDecidesWhatTheOceanReflects) {
   ocean.set_reflection_technique(tech);
   const Rgba8Image injected = render_ocean_image(ocean, cam, s, sim, 20.0, w, h, logger());
   EXPECT_TRUE(ocean.shaders_ok()) << captured.dump();
-  EXPECT_EQ(tech->units, std::vector<int>{10});  // after the cascades, the sky, the layers', the scene's and the gusts' units
+  EXPECT_EQ(tech->units, std::vector<int>{11});  // after the cascades, the sky, the layers', the scene's, the gusts' and the bed caustics' units
   EXPECT_EQ(tech->captures_requested, 1);
   const glm::dvec2 before = mean_red_blue(builtin, h * 3 / 4), after = mean_red_blue(injected, h * 3 / 4);
   EXPECT_GT(after.x, before.x + 40.0) << "red " << before.x << " -> " << after.x;

@@ -16,5 +16,6 @@ void main() {
   float a_flat = abs(fx.x * fy.y - fx.y * fy.x);
   float a_bent = abs(bx.x * by.y - bx.y * by.x);
   // A beam focused to a line: bounded (its flux still lands, on few texels).
-  o_ratio = vec4(min(a_flat / max(a_bent, 1e-20), 1e8), 0.0, 0.0, 1.0);
+  // Every channel: the pass's colour mask picks one under dispersion.
+  o_ratio = vec4(vec3(min(a_flat / max(a_bent, 1e-20), 1e8)), 1.0);
 }

@@ -18,6 +18,15 @@ vec3 shade_lambert(vec3 albedo, vec3 n, float sun_visibility) {
   return albedo / PI * e_sun + albedo * l_sky;
 }
 
+// The same with the sun's visibility per channel (the caustics' coloured
+// fringes under dispersion, caustics/caustics_light.glsl).
+vec3 shade_lambert(vec3 albedo, vec3 n, vec3 sun_visibility) {
+  float cos_sun = max(dot(n, u_sun_dir), 0.0);
+  vec3 e_sun = u_sun_irradiance * cos_sun * sun_visibility;
+  vec3 l_sky = textureLod(u_sky, n, u_sky_ambient_lod).rgb;
+  return albedo / PI * e_sun + albedo * l_sky;
+}
+
 // Haze toward the horizon colour with distance; then the water the view
 // crosses to the point, when it looks under the surface (underwater.glsl).
 vec3 aerial_perspective(vec3 radiance, vec3 world_pos) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,7 +44,8 @@ constexpr int kGustsUnit = kLayersUnit + detail::kSurfaceLayerUnits;
 // grid additively into the texture and rebuilds its mips. Restores the
 // framebuffers, the viewport and the blend equation and factors.
 template <class Bind>
-void accumulate(detail::CausticsState& s, const Bind& bind) {
+void accumulate(detail::CausticsState& s, const Bind& bind, int passes = 1,
+                const std::function<void(int)>& per_pass = {}) {
   const detail::FramebufferScope keep_target;  // the caller's framebuffer and viewport come back
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo.id());
   glViewport(0, 0, s.size, s.size);
@@ -66,7 +68,15 @@ void accumulate(detail::CausticsState& s, const Bind& bind) {
   glBlendFunc(GL_ONE, GL_ONE);
   bind();
   glBindVertexArray(s.vao.id());
-  glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
+  // One pass fills every channel; with dispersion each pass writes its own.
+  for (int c = 0; c < passes; ++c) {
+    if (passes > 1) {
+      glColorMask(c == 0, c == 1, c == 2, GL_FALSE);
+      if (per_pass) per_pass(c);
+    }
+    glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
   glBlendEquationSeparate(static_cast<GLenum>(blend[0]), static_cast<GLenum>(blend[1]));
@@ -124,13 +134,13 @@ Caustics::Caustics(const ShaderLibrary& shaders, const Logger& log, const Causti
   s.texture = GlObject(id, GlObjectKind::texture);
   s.levels = 1;
   while ((s.size >> s.levels) > 0) ++s.levels;
-  glTextureStorage2D(id, s.levels, GL_R32F, s.size, s.size);
+  glTextureStorage2D(id, s.levels, GL_RGBA32F, s.size, s.size);
   glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  const float one = 1.0f;
-  for (int level = 0; level < s.levels; ++level) glClearTexImage(id, level, GL_RED, GL_FLOAT, &one);
+  const float one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  for (int level = 0; level < s.levels; ++level) glClearTexImage(id, level, GL_RGBA, GL_FLOAT, one);
   GLuint fbo = 0;
   glCreateFramebuffers(1, &fbo);
   s.fbo = GlObject(fbo, GlObjectKind::framebuffer);
@@ -166,17 +176,29 @@ bool Caustics::update(const CausticsParams& p) {
   lp.heightmap_rect = p.heightmap_rect;
   s.water_block.upload(detail::lake_water_block(lp));
 
-  accumulate(s, [&] {
-    const Program& prog = s.program;
-    prog.use();
-    prog.set("u_surface_rect", glm::vec4(surface0, surface_size));
-    prog.set("u_bed_rect", s.rect);
-    prog.set("u_cell_m", std::max(surface_size.x, surface_size.y) / static_cast<float>(s.grid - 1));
-    prog.set("u_caustics_sun", sun);
-    prog.set_texture("u_heightmap", kHeightmapUnit, GL_TEXTURE_2D, p.heightmap.id);
-    detail::bind_surface_layers(prog, p.layers, kLayersUnit, s.layers_block);
-    detail::bind_gusts(prog, p.gusts, kGustsUnit);
-  });
+  // Dispersion: each channel's pass refracts with its own n (the LakeWater
+  // block's u_ior, uploaded again before it).
+  const bool rgb = p.ior_rgb.x >= 1.0f && p.ior_rgb.y >= 1.0f && p.ior_rgb.z >= 1.0f &&
+                   std::isfinite(p.ior_rgb.x + p.ior_rgb.y + p.ior_rgb.z);
+  accumulate(
+      s,
+      [&] {
+        const Program& prog = s.program;
+        prog.use();
+        prog.set("u_surface_rect", glm::vec4(surface0, surface_size));
+        prog.set("u_bed_rect", s.rect);
+        prog.set("u_cell_m", std::max(surface_size.x, surface_size.y) / static_cast<float>(s.grid - 1));
+        prog.set("u_caustics_sun", sun);
+        prog.set_texture("u_heightmap", kHeightmapUnit, GL_TEXTURE_2D, p.heightmap.id);
+        detail::bind_surface_layers(prog, p.layers, kLayersUnit, s.layers_block);
+        detail::bind_gusts(prog, p.gusts, kGustsUnit);
+      },
+      rgb ? 3 : 1,
+      [&](int c) {
+        LakeDrawParams lc = lp;
+        lc.ior = p.ior_rgb[c];
+        s.water_block.upload(detail::lake_water_block(lc));
+      });
   return true;
 }
 

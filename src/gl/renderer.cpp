@@ -239,6 +239,9 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
     cp.rect = Caustics::region_for_view(view, side, s.caustics.texture_size());
     cp.water_level_m = kWaterLevel;
     cp.ior = st.ior;
+    // Dispersion: the caustic lines per channel, n(lambda) of fresh water at
+    // 20 C about the settings' ior (underwater.hpp, as the window's rim).
+    if (st.dispersion) cp.ior_rgb = detail::channel_ior(st.ior, true, 20.0f, 0.0f);
     cp.ripple_strength = st.ripple_strength;
     cp.time_s = time_s;
     cp.sun_dir = lighting.sun_dir;

@@ -20,6 +20,7 @@
 #include "marea/gl/render_target.hpp"
 #include "marea/gl/renderer.hpp"
 #include "marea/gl/scene.hpp"
+#include "gl/underwater.hpp"  // channel_ior
 
 namespace marea::test {
 namespace {
@@ -119,6 +120,78 @@ TEST_F(CausticsGLTest, AFlatBedReceivesTheFlatSurfacesMeanIrradiance) {
         EXPECT_GT(contrast, 0.5) << "a caustic network, not a flat bed";
       }
     }
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+
+// Dispersion: with one pass per channel (CausticsParams::ior_rgb, n(lambda)
+// of fresh water at 20 C) the red and blue caustic networks are the same
+// pattern shifted along the sun's horizontal direction: each channel's
+// refracted ray drifts d tan(theta_t) over the depth d, asin(sin(theta_sun)
+// / n_c) = theta_t, so red (smaller n) lands further from the sun than blue
+// by d (tan theta_R - tan theta_B). Over a 6 m bed, sun 20 degrees high:
+// the shift that best matches the blue pattern to the red one (cross-
+// correlation along that direction, sub-texel by a parabola) is the
+// predicted one within 15%. Without dispersion the channels are equal.
+TEST_F(CausticsGLTest, DispersedCausticLinesAreOffsetAsTheIndexPredicts) {
+  gl::ShaderLibrary shaders(logger());
+  gl::Caustics caustics(shaders, logger(), {.grid = 384, .texture_size = kTexels});
+  const FlatBed bed(6.0f);
+  gl::CausticsParams p = flat_bed_params(bed, 0.6f, 20.0f, 1.7);
+  ASSERT_TRUE(caustics.update(p));
+  const int n = caustics.texture_size();
+  std::vector<glm::vec4> one(static_cast<size_t>(n) * static_cast<size_t>(n));
+  glGetTextureImage(caustics.texture().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(one.size() * sizeof(glm::vec4)),
+                    one.data());
+  double channel_diff = 0;
+  for (const glm::vec4& t : one) channel_diff = std::max(channel_diff, static_cast<double>(std::abs(t.x - t.z)));
+  EXPECT_EQ(channel_diff, 0.0) << "one pass: every channel the same";
+
+  const glm::vec3 ior = gl::detail::channel_ior(1.333f, true, 20.0f, 0.0f);
+  p.ior_rgb = ior;
+  ASSERT_TRUE(caustics.update(p));
+  std::vector<glm::vec4> v(static_cast<size_t>(n) * static_cast<size_t>(n));
+  glGetTextureImage(caustics.texture().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(v.size() * sizeof(glm::vec4)),
+                    v.data());
+  // Predicted shift, m, and the direction the light travels (away from the sun).
+  const double sin_z = std::cos(glm::radians(20.0));
+  const auto drift = [&](double n_c) { return std::tan(std::asin(sin_z / n_c)); };
+  const double predicted_m = 6.0 * (drift(static_cast<double>(ior.x)) - drift(static_cast<double>(ior.z)));
+  const glm::vec3 sun = gl::LakeRenderer::sun_direction(20.0f, 150.0f);
+  const glm::dvec2 u = -glm::normalize(glm::dvec2(sun.x, sun.z));
+  const double texel_m = static_cast<double>(kSide) / n;
+  // Bilinear blue at texel coordinates (i, j).
+  const auto blue = [&](double i, double j) {
+    const int i0 = static_cast<int>(std::floor(i)), j0 = static_cast<int>(std::floor(j));
+    const double fi = i - i0, fj = j - j0;
+    const auto at = [&](int a, int b) { return static_cast<double>(v[static_cast<size_t>(b) * static_cast<size_t>(n) + static_cast<size_t>(a)].z); };
+    return (1 - fj) * ((1 - fi) * at(i0, j0) + fi * at(i0 + 1, j0)) + fj * ((1 - fi) * at(i0, j0 + 1) + fi * at(i0 + 1, j0 + 1));
+  };
+  // Correlation of red(x) with blue(x - s u) over the inner square, s in texels.
+  const auto correlation = [&](double s_tex) {
+    double sum = 0;
+    for (int j = n / 4; j < 3 * n / 4; ++j)
+      for (int i = n / 4; i < 3 * n / 4; ++i)
+        sum += static_cast<double>(v[static_cast<size_t>(j) * static_cast<size_t>(n) + static_cast<size_t>(i)].x) *
+               blue(i - s_tex * u.x, j - s_tex * u.y);
+    return sum;
+  };
+  double best_s = 0, best = -1;
+  const double predicted_tex = predicted_m / texel_m;
+  for (double s_tex = 0.0; s_tex <= 2.0 * predicted_tex; s_tex += 0.5) {
+    const double c = correlation(s_tex);
+    if (c > best) {
+      best = c;
+      best_s = s_tex;
+    }
+  }
+  const double cm = correlation(best_s - 0.5), cp = correlation(best_s + 0.5);
+  const double peak = best_s + 0.25 * (cm - cp) / (cm - 2.0 * best + cp);
+  std::printf("dispersed caustics, 6 m bed, sun 20 deg: n R %.5f B %.5f; red lines %.2f texels (%.1f mm) beyond "
+              "blue, predicted %.2f (%.1f mm)\n",
+              static_cast<double>(ior.x), static_cast<double>(ior.z), peak, 1e3 * peak * texel_m, predicted_tex,
+              1e3 * predicted_m);
+  EXPECT_NEAR(peak, predicted_tex, 0.15 * predicted_tex);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
@@ -238,9 +311,9 @@ TEST_F(CausticsGLTest, TheTerrainMultipliesItsSunlightUnderTheWaterOnly) {
   // A caustics texture of 3 over a 20 m square around the shore point.
   GLuint tex = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &tex);
-  glTextureStorage2D(tex, 1, GL_R32F, 4, 4);
-  const std::vector<float> three(16, 3.0f);
-  glTextureSubImage2D(tex, 0, 0, 0, 4, 4, GL_RED, GL_FLOAT, three.data());
+  glTextureStorage2D(tex, 1, GL_RGBA32F, 4, 4);  // the caustics texture's format (a channel each)
+  const std::vector<float> three(64, 3.0f);
+  glTextureSubImage2D(tex, 0, 0, 0, 4, 4, GL_RGBA, GL_FLOAT, three.data());
   glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   auto draw = [&](bool caustics) {

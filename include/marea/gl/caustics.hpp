@@ -15,8 +15,10 @@
 // ripples that focus light at a few metres are centimetres long and a grid
 // fine enough for them over the whole lake would cost too much; the terrain
 // fades to no caustics at the square's edges. No caustics on vertical faces
-// beyond the bed's pattern (objects sample the texture at their xz); no
-// dispersion.
+// beyond the bed's pattern (objects sample the texture at their xz).
+// Dispersion (CausticsParams::ior_rgb): one pass per RGB channel with its
+// own n(lambda), so the caustic lines get coloured fringes (three times the
+// pass's cost); otherwise one pass fills all three channels.
 //
 // The ocean (update_ocean): the same beams from the sea's displaced, choppy
 // surface (every cascade's displacement and slopes, filtered at the grid's
@@ -58,6 +60,9 @@ struct CausticsParams {
   glm::vec4 rect{-4.0f, -4.0f, 8.0f, 8.0f};
   float water_level_m = 0.0f;
   float ior = 1.333f;
+  // Per channel (R, G, B) for dispersion: three passes, each refracting with
+  // its channel's n; all zero (the default): one pass with `ior` for all.
+  glm::vec3 ior_rgb{0.0f};
   float ripple_strength = 1.0f;     // as LakeDrawParams::ripple_strength
   glm::vec2 wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel
   double time_s = 0.0;
@@ -105,7 +110,8 @@ class Caustics {
   // is not positive.
   bool update_ocean(const OceanCausticsParams& p);
 
-  // R32F, linear, clamped: irradiance on the bed relative to a flat surface.
+  // RGBA32F (R, G, B per channel; equal without dispersion), linear,
+  // clamped: irradiance on the bed relative to a flat surface.
   TextureRef texture() const;
   // uv = (xz - rect.xy) * rect.zw of the last update().
   glm::vec4 rect() const;

@@ -1,7 +1,7 @@
 // The cost of the lake's caustics (marea/gl/caustics.hpp) on whatever GL is
 // present (llvmpipe in CI): one LakeRenderer::render() of the default scene
 // at 960x540 from the default camera followed by glFinish(), with caustics
-// off and on (compare the two in the same run: the issue allows the frame
+// off, on, and on with dispersion (2: three passes; compare them in the same run: the issue allows the frame
 // with everything on at most 2x the frame before), and the caustics pass
 // alone at the renderer's default grid and texture (256, 512), a finer and a coarser one.
 //
@@ -44,6 +44,7 @@ void BM_LakeFrame(benchmark::State& state) {
   const marea::Camera cam;  // the default view (0, 3, 76), as `marea render`
   marea::gl::LakeSettings s;
   s.caustics = state.range(0) != 0;
+  s.dispersion = state.range(0) == 2;  // the caustics per RGB channel too (three passes)
   double t = 1.0;
   renderer.render(cam, s, t, {.viewport = {0, 0, kW, kH}, .clear = marea::gl::ClearMode::all});  // warm-up (JIT)
   glFinish();
@@ -54,7 +55,7 @@ void BM_LakeFrame(benchmark::State& state) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
-BENCHMARK(BM_LakeFrame)->ArgNames({"caustics"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LakeFrame)->ArgNames({"caustics"})->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CausticsPass(benchmark::State& state) {
   if (!context()) {

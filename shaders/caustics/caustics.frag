@@ -8,6 +8,9 @@
 // of the beam: the bright lines).
 in vec2 v_flat;
 in vec2 v_bent;
+#ifdef CAUSTICS_RGB
+flat in int g_channel;  // caustics_rgb.geom: the channel this copy of the triangle lights
+#endif
 layout(location = 0) out vec4 o_ratio;
 
 void main() {
@@ -16,6 +19,12 @@ void main() {
   float a_flat = abs(fx.x * fy.y - fx.y * fy.x);
   float a_bent = abs(bx.x * by.y - bx.y * by.x);
   // A beam focused to a line: bounded (its flux still lands, on few texels).
-  // Every channel: the pass's colour mask picks one under dispersion.
-  o_ratio = vec4(vec3(min(a_flat / max(a_bent, 1e-20), 1e8)), 1.0);
+  float ratio = min(a_flat / max(a_bent, 1e-20), 1e8);
+#ifdef CAUSTICS_RGB
+  vec4 o = vec4(0.0, 0.0, 0.0, 1.0);
+  o[g_channel] = ratio;
+  o_ratio = o;  // the other channels add nothing
+#else
+  o_ratio = vec4(vec3(ratio), 1.0);  // every channel the same
+#endif
 }

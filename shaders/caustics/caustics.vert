@@ -20,6 +20,13 @@ uniform vec3 u_caustics_sun;          // unit, toward the sun
 uniform sampler2D u_heightmap;        // terrain height, m (u_heightmap_rect)
 out vec2 v_flat;                      // where the flat surface's ray meets the bed, xz m
 out vec2 v_bent;                      // where this surface's ray meets the bed, xz m
+#ifdef CAUSTICS_RGB
+// Dispersion: the same for each channel's n (caustics_rgb.geom emits the
+// triangle once per channel); the normal above is computed once for all three.
+uniform vec3 u_ior_rgb;
+out vec2 v_flat_r, v_flat_g, v_flat_b;
+out vec2 v_bent_r, v_bent_g, v_bent_b;
+#endif
 
 float bed_height(vec2 xz) { return textureLod(u_heightmap, (xz - u_heightmap_rect.xy) * u_heightmap_rect.zw, 0.0).r; }
 
@@ -58,6 +65,18 @@ void main() {
   if (t.y > -1e-3) t = t_flat;  // a facet the sun grazes from behind: no light bent sideways
   v_flat = to_bed(flat_p, t_flat).xz;
   v_bent = to_bed(p, t).xz;
+#ifdef CAUSTICS_RGB
+  vec2 f[3], b[3];
+  for (int c = 0; c < 3; ++c) {
+    vec3 tf = refract(-u_caustics_sun, vec3(0.0, 1.0, 0.0), 1.0 / u_ior_rgb[c]);
+    vec3 tc = refract(-u_caustics_sun, n, 1.0 / u_ior_rgb[c]);
+    if (tc.y > -1e-3) tc = tf;
+    f[c] = to_bed(flat_p, tf).xz;
+    b[c] = to_bed(p, tc).xz;
+  }
+  v_flat_r = f[0]; v_flat_g = f[1]; v_flat_b = f[2];
+  v_bent_r = b[0]; v_bent_g = b[1]; v_bent_b = b[2];
+#endif
   vec2 uv = (v_bent - u_bed_rect.xy) * u_bed_rect.zw;
   gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +29,7 @@ struct detail::CausticsState {
   ShaderLibrary shaders;
   Logger log;
   std::optional<Program> ocean_program;
+  std::optional<Program> rgb_program;  // dispersion (CausticsParams::ior_rgb), built on first use
   detail::UniformBuffer<detail::LakeWaterBlock> water_block{detail::kLakeWaterBinding};
   detail::UniformBuffer<detail::SurfaceLayersBlock> layers_block{detail::kSurfaceLayersBinding};
 };
@@ -44,8 +44,7 @@ constexpr int kGustsUnit = kLayersUnit + detail::kSurfaceLayerUnits;
 // grid additively into the texture and rebuilds its mips. Restores the
 // framebuffers, the viewport and the blend equation and factors.
 template <class Bind>
-void accumulate(detail::CausticsState& s, const Bind& bind, int passes = 1,
-                const std::function<void(int)>& per_pass = {}) {
+void accumulate(detail::CausticsState& s, const Bind& bind) {
   const detail::FramebufferScope keep_target;  // the caller's framebuffer and viewport come back
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo.id());
   glViewport(0, 0, s.size, s.size);
@@ -68,15 +67,7 @@ void accumulate(detail::CausticsState& s, const Bind& bind, int passes = 1,
   glBlendFunc(GL_ONE, GL_ONE);
   bind();
   glBindVertexArray(s.vao.id());
-  // One pass fills every channel; with dispersion each pass writes its own.
-  for (int c = 0; c < passes; ++c) {
-    if (passes > 1) {
-      glColorMask(c == 0, c == 1, c == 2, GL_FALSE);
-      if (per_pass) per_pass(c);
-    }
-    glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
-  }
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDrawElements(GL_TRIANGLES, s.indices, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
   glBlendEquationSeparate(static_cast<GLenum>(blend[0]), static_cast<GLenum>(blend[1]));
@@ -176,29 +167,28 @@ bool Caustics::update(const CausticsParams& p) {
   lp.heightmap_rect = p.heightmap_rect;
   s.water_block.upload(detail::lake_water_block(lp));
 
-  // Dispersion: each channel's pass refracts with its own n (the LakeWater
-  // block's u_ior, uploaded again before it).
+  // Dispersion: the RGB program refracts with each channel's n and emits
+  // each triangle once per channel (caustics_rgb.geom), built on first use.
   const bool rgb = p.ior_rgb.x >= 1.0f && p.ior_rgb.y >= 1.0f && p.ior_rgb.z >= 1.0f &&
                    std::isfinite(p.ior_rgb.x + p.ior_rgb.y + p.ior_rgb.z);
-  accumulate(
-      s,
-      [&] {
-        const Program& prog = s.program;
-        prog.use();
-        prog.set("u_surface_rect", glm::vec4(surface0, surface_size));
-        prog.set("u_bed_rect", s.rect);
-        prog.set("u_cell_m", std::max(surface_size.x, surface_size.y) / static_cast<float>(s.grid - 1));
-        prog.set("u_caustics_sun", sun);
-        prog.set_texture("u_heightmap", kHeightmapUnit, GL_TEXTURE_2D, p.heightmap.id);
-        detail::bind_surface_layers(prog, p.layers, kLayersUnit, s.layers_block);
-        detail::bind_gusts(prog, p.gusts, kGustsUnit);
-      },
-      rgb ? 3 : 1,
-      [&](int c) {
-        LakeDrawParams lc = lp;
-        lc.ior = p.ior_rgb[c];
-        s.water_block.upload(detail::lake_water_block(lc));
-      });
+  if (rgb && !s.rgb_program)
+    s.rgb_program = Program::build({.name = "caustics rgb",
+                                    .stages = {"caustics/caustics.vert", "caustics/caustics_rgb.geom",
+                                               "caustics/caustics.frag"},
+                                    .defines = {"CAUSTICS_RGB"}},
+                                   s.shaders, s.log);
+  accumulate(s, [&] {
+    const Program& prog = rgb ? *s.rgb_program : s.program;
+    prog.use();
+    prog.set("u_surface_rect", glm::vec4(surface0, surface_size));
+    prog.set("u_bed_rect", s.rect);
+    prog.set("u_cell_m", std::max(surface_size.x, surface_size.y) / static_cast<float>(s.grid - 1));
+    prog.set("u_caustics_sun", sun);
+    if (rgb) prog.set("u_ior_rgb", p.ior_rgb);
+    prog.set_texture("u_heightmap", kHeightmapUnit, GL_TEXTURE_2D, p.heightmap.id);
+    detail::bind_surface_layers(prog, p.layers, kLayersUnit, s.layers_block);
+    detail::bind_gusts(prog, p.gusts, kGustsUnit);
+  });
   return true;
 }
 
@@ -267,8 +257,12 @@ glm::vec4 Caustics::region_for_view(const FrameView& view, float side_m, int tex
 bool Caustics::reload_if_changed() {
   bool any = impl_->program.reload_if_changed();
   if (impl_->ocean_program) any = impl_->ocean_program->reload_if_changed() || any;
+  if (impl_->rgb_program) any = impl_->rgb_program->reload_if_changed() || any;
   return any;
 }
-bool Caustics::ok() const { return impl_->program.ok() && (!impl_->ocean_program || impl_->ocean_program->ok()); }
+bool Caustics::ok() const {
+  return impl_->program.ok() && (!impl_->ocean_program || impl_->ocean_program->ok()) &&
+         (!impl_->rgb_program || impl_->rgb_program->ok());
+}
 
 }  // namespace marea::gl

@@ -16,9 +16,10 @@
 // fine enough for them over the whole lake would cost too much; the terrain
 // fades to no caustics at the square's edges. No caustics on vertical faces
 // beyond the bed's pattern (objects sample the texture at their xz).
-// Dispersion (CausticsParams::ior_rgb): one pass per RGB channel with its
-// own n(lambda), so the caustic lines get coloured fringes (three times the
-// pass's cost); otherwise one pass fills all three channels.
+// Dispersion (CausticsParams::ior_rgb): every RGB channel's ray refracted
+// with its own n(lambda) and each triangle rasterised once per channel, so
+// the caustic lines get coloured fringes (the surface normals computed once;
+// three times the rasterisation); otherwise all three channels the same.
 //
 // The ocean (update_ocean): the same beams from the sea's displaced, choppy
 // surface (every cascade's displacement and slopes, filtered at the grid's
@@ -60,8 +61,9 @@ struct CausticsParams {
   glm::vec4 rect{-4.0f, -4.0f, 8.0f, 8.0f};
   float water_level_m = 0.0f;
   float ior = 1.333f;
-  // Per channel (R, G, B) for dispersion: three passes, each refracting with
-  // its channel's n; all zero (the default): one pass with `ior` for all.
+  // Per channel (R, G, B) for dispersion: each channel refracted with its
+  // own n (a geometry stage emits each triangle per channel); all zero (the
+  // default): `ior` for all.
   glm::vec3 ior_rgb{0.0f};
   float ripple_strength = 1.0f;     // as LakeDrawParams::ripple_strength
   glm::vec2 wind_dir{0.6f, -0.8f};  // unit, direction the ripples travel

@@ -73,6 +73,7 @@ struct RenderArgs {
   std::vector<std::string> aovs;
   std::string hdr;
   std::string dispersion = "off";  // --dispersion on|off: refraction per RGB channel (docs/optics.md)
+  std::string sky = "physical";    // --sky physical|preetham: the clear-sky model (marea/sky_model.hpp)
   std::string caustics = "on";  // --caustics on|off: the lake bed's caustics (marea/gl/caustics.hpp)
   CLI::Option *sun_elevation_opt = nullptr, *sun_azimuth_opt = nullptr, *turbidity_opt = nullptr,
               *exposure_opt = nullptr;
@@ -145,6 +146,7 @@ int run_render_ocean(const RenderArgs& a, const ScenarioFrame& scenario = {}) {
   if (a.water_turbidity_opt->count()) o.water_turbidity = a.water_turbidity;
   o.fresnel = a.fresnel;
   o.dispersion = a.dispersion == "on";
+  o.sky = sky_kind_from_string(a.sky).value_or(SkyKind::physical);
   if (!a.camera.empty()) {
     o.camera = parse_vec3(a.camera);
     if (!o.camera) {
@@ -361,6 +363,7 @@ int run_render_scene(const RenderArgs& a, const CLI::App& cmd, const ScenarioFra
         std::make_shared<gl::PlanarReflection>(gl::PlanarReflectionDesc{.resolution_scale = a.planar_scale}));
   s.ripple_strength = a.ripple;
   s.dispersion = a.dispersion == "on";
+  s.sky = sky_kind_from_string(a.sky).value_or(SkyKind::physical);
   s.caustics = a.caustics == "on";
   if (a.water_turbidity_opt->count()) s.water_turbidity = a.water_turbidity;
 
@@ -489,6 +492,12 @@ void register_render(CLI::App& root, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--hdr", args->hdr,
                   "Ocean: also write the linear radiance (times the exposure, before the tone curve) to this EXR");
+  // The clear sky's model (docs/ocean_rendering.md, "Physically based sky").
+  cmd->add_option("--sky", args->sky,
+                  "Clear-sky model: physical (Rayleigh, Mie and ozone through the atmosphere, Hillaire 2020) or "
+                  "preetham (Preetham et al. 1999's analytic fit)")
+      ->check(CLI::IsMember({"physical", "preetham"}))
+      ->capture_default_str();
   // The dispersion of light (docs/optics.md, "Under the water and dispersion").
   cmd->add_option("--dispersion", args->dispersion,
                   "Refraction per RGB channel with water's measured n(lambda) (Quan & Fry 1995): the coloured rim "

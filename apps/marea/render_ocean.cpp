@@ -64,6 +64,7 @@ int render_ocean(const OceanRenderArgs& a) {
   s.fresnel = a.fresnel == "exact" ? gl::FresnelModel::exact : gl::FresnelModel::schlick;
   s.wireframe = a.wireframe;
   s.dispersion = a.dispersion;
+  s.sky = a.sky;
   if (a.water_turbidity) s.water_turbidity = *a.water_turbidity;
 
   // Camera: 10 m up, looking 30 degrees to the right of the sun, slightly down.

@@ -11,6 +11,7 @@
 #include "marea/gusts.hpp"
 #include "marea/ocean.hpp"
 #include "marea/output_file.hpp"
+#include "marea/sky_model.hpp"
 #include "marea/spray.hpp"
 #include "marea/waves.hpp"
 #include "render_outputs.hpp"
@@ -32,6 +33,7 @@ struct OceanRenderArgs {
   std::optional<float> sun_elevation_deg, sun_azimuth_deg, turbidity, exposure, overcast;
   std::string fresnel = "schlick";  // schlick, exact
   bool dispersion = false;          // refraction per RGB channel (OceanRenderSettings::dispersion)
+  SkyKind sky = SkyKind::physical;  // the clear-sky model (OceanRenderSettings::sky)
   std::optional<float> water_turbidity;  // 0..10 (marea/water_optics.hpp); unset: OceanRenderSettings' default
   // Camera: default 10 m above the sea looking 30 degrees beside the sun.
   std::optional<glm::vec3> camera;   // position, m

@@ -68,6 +68,7 @@ class LakeView final : public ViewScene {
     if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
       sun_and_sky_controls(settings_.sun_elevation_deg, settings_.sun_azimuth_deg, settings_.turbidity,
                            settings_.exposure);
+      sky_model_control(settings_.sky);
       if (lake_.has_user_environment()) {
         ImGui::Text("environment: %s", env_.c_str());
         if (ImGui::Button("use the procedural sky")) lake_.clear_environment();

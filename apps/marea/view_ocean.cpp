@@ -105,6 +105,7 @@ class OceanView final : public ViewScene {
     if (ImGui::CollapsingHeader("Sun and sky", ImGuiTreeNodeFlags_DefaultOpen)) {
       sun_and_sky_controls(settings_.sun_elevation_deg, settings_.sun_azimuth_deg, settings_.turbidity,
                            settings_.exposure);
+      sky_model_control(settings_.sky);
       ImGui::SliderFloat("overcast", &settings_.overcast, 0.0f, 1.0f);
     }
     if (ImGui::CollapsingHeader("Shading")) shading_controls();

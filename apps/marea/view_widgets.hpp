@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "marea/sky_model.hpp"
+
 namespace marea::app {
 
 // A combo box over an enum; true when the value changed.
@@ -33,6 +35,14 @@ inline bool sun_and_sky_controls(float& elevation_deg, float& azimuth_deg, float
   changed |= ImGui::SliderFloat("sun azimuth (deg)", &azimuth_deg, 0.0f, 360.0f);
   changed |= ImGui::SliderFloat("turbidity", &turbidity, 1.7f, 10.0f);
   changed |= ImGui::SliderFloat("exposure", &exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  return changed;
+}
+
+// The clear-sky model (marea/sky_model.hpp): physical (default) or Preetham.
+inline bool sky_model_control(SkyKind& kind) {
+  int k = kind == SkyKind::preetham ? 1 : 0;
+  const bool changed = ImGui::Combo("sky model", &k, "physical (Hillaire 2020)\0Preetham 1999\0");
+  if (changed) kind = k == 1 ? SkyKind::preetham : SkyKind::physical;
   return changed;
 }
 

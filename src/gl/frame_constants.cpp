@@ -23,20 +23,21 @@ optics::WaterOptics water_optics_of(float water_turbidity) {
   return w ? *w : optics::WaterOptics{};
 }
 
-optics::Downwelling downwelling(const PreethamSky& sky, double ior) {
+optics::Downwelling downwelling(const SkyModel& sky, double ior) {
   return {.sun_irradiance = sky.sun_irradiance(),
           .sun_cos = sky.sun_direction().y,
           .sky_irradiance = sky.sky_irradiance(),
           .ior = ior};
 }
 
-LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, int sky_mip_levels) {
+LakeRadiometry lake_radiometry(const LakeSettings& st, const SkyModel& sky, int sky_mip_levels) {
   LakeRadiometry r;
   r.exposure = st.exposure * kLakeBaseExposure;
   r.sun_dir = glm::vec3(sky.sun_direction());
   r.sun_irradiance = glm::vec3(sky.sun_irradiance());
   r.sky_ambient_lod = static_cast<float>(std::max(0, sky_mip_levels - 2));
-  r.visibility_m = visibility_from_turbidity(st.turbidity);
+  // Aerial perspective from the sky's own atmosphere (75 km / T for Preetham's).
+  r.visibility_m = static_cast<float>(sky.visibility_m());
   // The water's optics from its turbidity (marea/water_optics.hpp): beam
   // attenuation c = a + b for Beer-Lambert, the deep body's radiance
   // r_rs E_d(0-) / n^2 under the sun and sky, the light that enters.
@@ -91,7 +92,7 @@ optics::Downwelling ocean_downwelling(const OceanRadiometry& light, double ior) 
   return {.sun_irradiance = light.e_sun, .sun_cos = light.sun_dir.y, .sky_irradiance = light.e_sky, .ior = ior};
 }
 
-OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSky& sky,
+OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const SkyModel& sky,
                                  const glm::dvec3& overcast_irradiance) {
   OceanRadiometry r;
   r.sun_dir = sky.sun_direction();
@@ -103,6 +104,7 @@ OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSk
   r.e_down = r.e_sun * std::max(r.sun_dir.y, 0.0) + r.e_sky;
   r.exposure = st.exposure * kOceanBaseExposure;
   r.sun_disc = st.overcast < 0.5f;
+  r.visibility_m = sky.visibility_m();
   return r;
 }
 
@@ -193,7 +195,11 @@ OceanFrameConstants ocean_frame_constants(const OceanRenderSettings& st, const F
   p.u_eye = view.eye;
   p.u_sky_ambient_lod = static_cast<float>(std::max(0, sky.mip_levels - 2));
   p.u_sun_dir = glm::vec3(light.sun_dir);
-  p.u_visibility_m = st.visibility_m > 0 ? st.visibility_m : visibility_from_turbidity(st.turbidity);
+  // 0: the haze of the sky's own atmosphere (SkyModel::visibility_m), or
+  // 75 km / T where no sky set it.
+  p.u_visibility_m = st.visibility_m > 0      ? st.visibility_m
+                     : light.visibility_m > 0 ? static_cast<float>(light.visibility_m)
+                                              : visibility_from_turbidity(st.turbidity);
   p.u_sun_irradiance = glm::vec3(light.e_sun);
   return k;
 }

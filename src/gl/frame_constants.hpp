@@ -64,7 +64,7 @@ float visibility_from_turbidity(float turbidity);
 // The water's optics for a (clamped) water turbidity, 0..10.
 optics::WaterOptics water_optics_of(float water_turbidity);
 // The sun and sky over the water as the optics model takes them.
-optics::Downwelling downwelling(const PreethamSky& sky, double ior);
+optics::Downwelling downwelling(const SkyModel& sky, double ior);
 
 // ---- The lake ----
 
@@ -80,7 +80,7 @@ struct LakeRadiometry {
 };
 
 // `st` clamped (settings_clamp.hpp); `sky_mip_levels` of the sky cube map.
-LakeRadiometry lake_radiometry(const LakeSettings& st, const PreethamSky& sky, int sky_mip_levels);
+LakeRadiometry lake_radiometry(const LakeSettings& st, const SkyModel& sky, int sky_mip_levels);
 
 // The ScenePass block of a terrain/objects pass (marea/gl/scene.hpp).
 ScenePassBlock scene_pass_block(const ScenePass& pass);
@@ -118,6 +118,7 @@ struct OceanRadiometry {
   glm::dvec3 e_down{0};         // downwelling on a horizontal surface, E_sun cos(z) + E_sky
   float exposure = 0;           // settings.exposure * kOceanBaseExposure
   bool sun_disc = true;         // the disc is drawn (less than half overcast)
+  double visibility_m = 0;      // the sky model's (SkyModel::visibility_m), for aerial perspective
 };
 
 // The sun and sky over the sea as the optics model takes them (the sun
@@ -125,7 +126,7 @@ struct OceanRadiometry {
 optics::Downwelling ocean_downwelling(const OceanRadiometry& light, double ior);
 
 // `overcast_irradiance`: the fully overcast sky's horizontal irradiance (OceanSky).
-OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const PreethamSky& sky,
+OceanRadiometry ocean_radiometry(const OceanRenderSettings& st, const SkyModel& sky,
                                  const glm::dvec3& overcast_irradiance);
 
 struct OceanFrameConstants {

@@ -216,7 +216,8 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
   const bool preetham_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
                                               .sun_azimuth_deg = st.sun_azimuth_deg,
                                               .turbidity = st.turbidity,
-                                              .ground_albedo = 0.2});
+                                              .ground_albedo = 0.2,
+                                              .kind = st.sky});
   const detail::OceanRadiometry light =
       detail::ocean_radiometry(st, s.sky.model(), overcast_irradiance_of(s.sky.model()));
   // Per-frame constants (frame_constants.hpp) for the OceanFrame and
@@ -324,8 +325,7 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
                 .display = true,
                 .output = target.output,
                 .exposure = light.exposure,
-                .depth = view.depth,
-                .sun_disc_radius_deg = 0.6f});
+                .depth = view.depth});
   if (s.hook && s.hook_passes == SceneHookPasses::captures_and_main && !aov) {
     ScenePassRequest r;
     r.kind = ScenePassKind::main;

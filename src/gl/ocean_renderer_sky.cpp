@@ -29,14 +29,14 @@ namespace {
 
 // The overcast sky carries the daylight that gets through the deck:
 // E = tau (E_sun sin(elevation) + E_sky), klux.
-double overcast_illuminance(const PreethamSky& m) {
+double overcast_illuminance(const SkyModel& m) {
   const glm::dvec3 e_clear = m.sun_irradiance() * std::max(m.sun_direction().y, 0.0) + m.sky_irradiance();
   return kOvercastTransmittance * luminance(e_clear);
 }
 
 }  // namespace
 
-glm::dvec3 overcast_irradiance_of(const PreethamSky& m) { return glm::dvec3(kOvercastTint) * overcast_illuminance(m); }
+glm::dvec3 overcast_irradiance_of(const SkyModel& m) { return glm::dvec3(kOvercastTint) * overcast_illuminance(m); }
 
 OceanSky::OceanSky(const ShaderLibrary& shaders, const Logger& log, int face_size) : log_(log) {
   face_size_ = std::clamp(face_size, 16, 1024);

@@ -28,7 +28,7 @@ struct SeaBelowHorizon {
 
 // Irradiance on a horizontal surface under the fully overcast sky over this
 // clear sky, klux (7 pi / 9 Lz for the Moon & Spencer distribution).
-glm::dvec3 overcast_irradiance_of(const PreethamSky& sky);
+glm::dvec3 overcast_irradiance_of(const SkyModel& sky);
 
 class OceanSky {
  public:

@@ -195,12 +195,13 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
   stats.sky_updated = s.sky.update({.sun_elevation_deg = st.sun_elevation_deg,
                                     .sun_azimuth_deg = st.sun_azimuth_deg,
                                     .turbidity = st.turbidity,
-                                    .ground_albedo = 0.2});
+                                    .ground_albedo = 0.2,
+                                    .kind = st.sky});
   if (stats.sky_updated) {
     s.dynamic.invalidate();
     if (s.injected) s.injected->invalidate();
   }
-  const PreethamSky& model = s.sky.model();
+  const SkyModel& model = s.sky.model();
   const TextureRef env = s.user_env ? s.user_env->ref() : s.sky.cubemap();
   const float env_scale = s.user_env ? kUserEnvScale : 1.0f;
 
@@ -287,8 +288,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                   .environment_scale = env_scale,
                   .sun_disc = false,
                   .display = false,
-                  .exposure = lighting.exposure,
-                  .sun_disc_radius_deg = 0.6f});
+                  .exposure = lighting.exposure});
     ScenePassRequest r = request;
     r.exposure = lighting.exposure;
     with_lighting(r);
@@ -353,8 +353,7 @@ FrameStats LakeRenderer::render(const FrameView& view, const LakeSettings& in, d
                 .display = true,
                 .output = target.output,
                 .exposure = main.exposure,
-                .depth = view.depth,
-                .sun_disc_radius_deg = 0.6f});
+                .depth = view.depth});
   {
     ScenePassRequest r;
     r.kind = ScenePassKind::main;

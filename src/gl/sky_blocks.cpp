@@ -24,20 +24,37 @@ PreethamSkyBlock preetham_sky_block(const PreethamSky& m) {
   return b;
 }
 
+AtmosphereSkyBlock atmosphere_sky_block(const AtmosphereSky& m) {
+  AtmosphereSkyBlock b;
+  b.u_atmo_sun_dir = glm::vec3(m.sun_direction());
+  b.u_atmo_ground = glm::vec3(m.ground_radiance());
+  return b;
+}
+
 SkyViewBlock sky_view_block(const glm::mat4& view_proj_rotation, const DepthConvention& depth) {
   return {.u_inv_view_proj = glm::inverse(view_proj_rotation), .u_far_z = ndc_far_z(depth),
           .u_near_z = ndc_near_z(depth)};
 }
 
-SkyboxBlock skybox_block(const PreethamSky& m, const SkyDrawParams& p) {
-  const double r = glm::radians(static_cast<double>(std::max(p.sun_disc_radius_deg, 0.05f)));
+SkyboxBlock skybox_block(const SkyModel& m, const SkyDrawParams& p) {
+  const SunDisc disc = m.sun_disc();
+  const double radius_deg = disc.radius_deg > 0 ? disc.radius_deg : static_cast<double>(p.sun_disc_radius_deg);
+  const double r = glm::radians(std::max(radius_deg, 0.05));
   const double omega = 2.0 * 3.14159265358979 * (1.0 - std::cos(r));  // the literal the goldens were made with
-  const glm::dvec3 l_sun = glm::min(m.sun_irradiance() / omega, glm::dvec3(6.0e4));
+  // The mean of 1 - u (1 - mu^alpha) over the disc's area: with mu^2 = 1 - rho^2,
+  // int_0^1 mu^alpha 2 rho d rho = 2 / (alpha + 2).
+  glm::dvec3 mean(1.0);
+  if (disc.conserve_irradiance)
+    for (int c = 0; c < 3; ++c) mean[c] = 1.0 - disc.limb_u[c] + disc.limb_u[c] * 2.0 / (disc.limb_alpha[c] + 2.0);
+  const glm::dvec3 l_sun = glm::min(m.sun_irradiance() / (omega * mean), glm::dvec3(6.0e4));
+  // One u for the three channels in the block (both models' laws have one).
   return {.u_sun_dir = glm::vec3(m.sun_direction()),
           .u_sun_cos_radius = static_cast<float>(std::cos(r)),
           .u_sun_radiance = glm::vec3(l_sun),
           .u_env_scale = p.environment ? p.environment_scale : 1.0f,
-          .u_draw_sun = p.sun_disc && m.sun_direction().y > -0.02 ? 1 : 0};
+          .u_draw_sun = p.sun_disc && m.sun_direction().y > -0.02 ? 1 : 0,
+          .u_limb_u = static_cast<float>(disc.limb_u.g),
+          .u_limb_alpha = glm::vec3(disc.limb_alpha)};
 }
 
 }  // namespace marea::gl::detail

@@ -8,6 +8,7 @@
 
 #include "frame_constants.hpp"
 #include "marea/gl/sky.hpp"
+#include "marea/atmosphere_sky.hpp"
 #include "marea/sky_model.hpp"
 #include "marea/view.hpp"
 #include "uniform_blocks.hpp"
@@ -19,14 +20,20 @@ namespace marea::gl::detail {
 // and the ground radiance.
 PreethamSkyBlock preetham_sky_block(const PreethamSky& m);
 
+// The physical sky's sun (as AtmosphereSky::sky_view_uv takes it) and ground.
+AtmosphereSkyBlock atmosphere_sky_block(const AtmosphereSky& m);
+
 // The direction set-up of sky/fullscreen.vert: the inverse of
 // `view_proj_rotation` (a view without translation) and the far and near
 // NDC z of `depth`.
 SkyViewBlock sky_view_block(const glm::mat4& view_proj_rotation, const DepthConvention& depth = {});
 
-// The skybox's sun disc: radiance = irradiance / solid angle of the drawn
-// disc, capped below the half-float maximum so captures stay finite; no
-// disc when the sun is more than ~1 degree below the horizon.
-SkyboxBlock skybox_block(const PreethamSky& m, const SkyDrawParams& p);
+// The skybox's sun disc, the model's (SkyModel::sun_disc(); a radius of 0
+// there takes p.sun_disc_radius_deg): centre radiance = irradiance / solid
+// angle of the disc (divided by the mean of the limb law over the disc when
+// the model conserves irradiance), capped below the half-float maximum so
+// captures stay finite; no disc when the sun is more than ~1 degree below
+// the horizon.
+SkyboxBlock skybox_block(const SkyModel& m, const SkyDrawParams& p);
 
 }  // namespace marea::gl::detail

@@ -86,7 +86,13 @@ std::vector<Std140Member> std140_members(const SkyboxBlock*) {
   using T = SkyboxBlock;
   return {MAREA_STD140(T, u_sun_dir, vec3), MAREA_STD140(T, u_sun_cos_radius, float_),
           MAREA_STD140(T, u_sun_radiance, vec3), MAREA_STD140(T, u_env_scale, float_),
-          MAREA_STD140(T, u_draw_sun, int_)};
+          MAREA_STD140(T, u_draw_sun, int_), MAREA_STD140(T, u_limb_u, float_),
+          MAREA_STD140(T, u_limb_alpha, vec3)};
+}
+
+std::vector<Std140Member> std140_members(const AtmosphereSkyBlock*) {
+  using T = AtmosphereSkyBlock;
+  return {MAREA_STD140(T, u_atmo_sun_dir, vec3), MAREA_STD140(T, u_atmo_ground, vec3)};
 }
 
 std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*) {

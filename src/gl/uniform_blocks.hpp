@@ -14,6 +14,7 @@
 //   Display      11       shaders/common/tonemap.glsl      every draw that encodes output (scene, lake, ocean, skybox)
 //   SkyView      12       shaders/sky/fullscreen.vert      sky passes, each draw or cube face
 //   PreethamSky  13       shaders/sky/preetham.glsl        Sky::update, once per sky change
+//   AtmosphereSky 13      shaders/sky/atmosphere.glsl      Sky::update (the physical sky; never bound with PreethamSky)
 //   Skybox       14       shaders/sky/skybox.frag          Sky::draw
 //   OceanSkyCapture 15    shaders/ocean/sky_capture.frag   OceanSky::update
 //   OceanSim     16       shaders/ocean_sim/sim_frame.glsl OceanSimulation (gpu_compute), once a frame
@@ -46,6 +47,7 @@ inline constexpr unsigned kLakeWaterBinding = 10;
 inline constexpr unsigned kDisplayBinding = 11;
 inline constexpr unsigned kSkyViewBinding = 12;
 inline constexpr unsigned kPreethamSkyBinding = 13;
+inline constexpr unsigned kAtmosphereSkyBinding = 13;  // the alternative to PreethamSky's cube program
 inline constexpr unsigned kSkyboxBinding = 14;
 inline constexpr unsigned kOceanSkyCaptureBinding = 15;
 inline constexpr unsigned kOceanSimBinding = 16;
@@ -186,14 +188,26 @@ struct PreethamSkyBlock {
   float pad7 = 0.0f;
 };
 
+// The physical sky's cube program (sky/atmosphere.glsl); the sky-view LUT
+// is a texture beside it.
+struct AtmosphereSkyBlock {
+  glm::vec3 u_atmo_sun_dir{0.0f, 1.0f, 0.0f};
+  float pad0 = 0.0f;
+  glm::vec3 u_atmo_ground{0.0f};  // kcd/m^2
+  float pad1 = 0.0f;
+};
+
 // The skybox's environment scale and sun disc (sky/skybox.frag).
 struct SkyboxBlock {
   glm::vec3 u_sun_dir{0.0f, 1.0f, 0.0f};  // unit, toward the sun
   float u_sun_cos_radius = 1.0f;          // cos of the disc's angular radius
-  glm::vec3 u_sun_radiance{0.0f};         // disc radiance, kcd/m^2
+  glm::vec3 u_sun_radiance{0.0f};         // disc centre radiance, kcd/m^2
   float u_env_scale = 1.0f;               // kcd/m^2 per unit of a user environment
   int u_draw_sun = 1;
-  float pad0 = 0.0f, pad1 = 0.0f, pad2 = 0.0f;
+  float u_limb_u = 0.6f;                  // limb darkening 1 - u (1 - mu^alpha) (marea::SunDisc)
+  float pad0 = 0.0f, pad1 = 0.0f;
+  glm::vec3 u_limb_alpha{1.0f};
+  float pad2 = 0.0f;
 };
 
 // The ocean's sky capture: Preetham toward CIE overcast (ocean/sky_capture.frag).
@@ -301,7 +315,9 @@ static_assert(std::is_standard_layout_v<PreethamSkyBlock> && offsetof(PreethamSk
               offsetof(PreethamSkyBlock, u_ground) == 128 && sizeof(PreethamSkyBlock) == 144);
 static_assert(offsetof(SkyboxBlock, u_sun_cos_radius) == 12 && offsetof(SkyboxBlock, u_sun_radiance) == 16 &&
               offsetof(SkyboxBlock, u_env_scale) == 28 && offsetof(SkyboxBlock, u_draw_sun) == 32 &&
-              sizeof(SkyboxBlock) == 48);
+              offsetof(SkyboxBlock, u_limb_u) == 36 && offsetof(SkyboxBlock, u_limb_alpha) == 48 &&
+              sizeof(SkyboxBlock) == 64);
+static_assert(offsetof(AtmosphereSkyBlock, u_atmo_ground) == 16 && sizeof(AtmosphereSkyBlock) == 32);
 static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(OceanSkyCaptureBlock, u_sea_mss) == 20 &&
               offsetof(OceanSkyCaptureBlock, u_sea_body) == 32 && sizeof(OceanSkyCaptureBlock) == 48);
 static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock, u_softness) == 28 &&
@@ -328,6 +344,7 @@ std::vector<Std140Member> std140_members(const DisplayBlock*);
 std::vector<Std140Member> std140_members(const SkyViewBlock*);
 std::vector<Std140Member> std140_members(const PreethamSkyBlock*);
 std::vector<Std140Member> std140_members(const SkyboxBlock*);
+std::vector<Std140Member> std140_members(const AtmosphereSkyBlock*);
 std::vector<Std140Member> std140_members(const OceanSkyCaptureBlock*);
 std::vector<Std140Member> std140_members(const OceanSimBlock*);
 std::vector<Std140Member> std140_members(const SceneRefractionBlock*);

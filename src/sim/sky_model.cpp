@@ -2,6 +2,8 @@
 // Equation numbers refer to the paper; coefficients from its Appendix A.2.
 #include "marea/sky_model.hpp"
 
+#include "marea/atmosphere_sky.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -22,6 +24,26 @@ double perez(double cos_theta, double gamma, double A, double B, double C, doubl
 }
 
 }  // namespace
+
+const char* to_string(SkyKind k) { return k == SkyKind::preetham ? "preetham" : "physical"; }
+
+std::optional<SkyKind> sky_kind_from_string(std::string_view name) {
+  if (name == "physical") return SkyKind::physical;
+  if (name == "preetham") return SkyKind::preetham;
+  return std::nullopt;
+}
+
+glm::dvec3 limb_darkening(const SunDisc& disc, double mu) {
+  const double m = std::clamp(mu, 0.0, 1.0);
+  glm::dvec3 r;
+  for (int c = 0; c < 3; ++c) r[c] = 1.0 - disc.limb_u[c] * (1.0 - std::pow(m, disc.limb_alpha[c]));
+  return r;
+}
+
+std::unique_ptr<SkyModel> make_sky_model(const SkyModelDesc& desc, const SkyModel* previous) {
+  if (desc.kind == SkyKind::preetham) return std::make_unique<PreethamSky>(desc);
+  return std::make_unique<AtmosphereSky>(desc, dynamic_cast<const AtmosphereSky*>(previous));
+}
 
 glm::dvec3 sun_direction(double elevation_deg, double azimuth_deg) {
   const double el = elevation_deg * kPi / 180.0, az = azimuth_deg * kPi / 180.0;

@@ -43,18 +43,23 @@ glm::dvec3 texel_direction(int face, int i, int j, int n) {
   }
 }
 
+// Both models: the physical sky's cube program samples the sky-view LUT the
+// CPU computed, as AtmosphereSky::radiance does; Preetham's evaluates the fit.
 TEST_F(SkyGLTest, CubeMapMatchesTheCpuModelOnEveryTexel) {
+  for (const SkyKind kind : {SkyKind::physical, SkyKind::preetham}) {
+  SCOPED_TRACE(to_string(kind));
   gl::ShaderLibrary shaders(logger());
   const int n = 32;
   gl::Sky sky(shaders, logger(), n);
   ASSERT_TRUE(sky.ok()) << captured.dump();
-  const SkyModelDesc desc{.sun_elevation_deg = 25, .sun_azimuth_deg = 120, .turbidity = 3};
+  const SkyModelDesc desc{.sun_elevation_deg = 25, .sun_azimuth_deg = 120, .turbidity = 3, .kind = kind};
   EXPECT_TRUE(sky.update(desc));
   EXPECT_FALSE(sky.update(desc)) << "unchanged sky must not re-render";
+  EXPECT_EQ(sky.model().kind(), kind);
   std::vector<float> texels(static_cast<size_t>(n) * n * 4 * 6);
   glGetTextureImage(sky.cubemap().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(texels.size() * sizeof(float)),
                     texels.data());
-  const PreethamSky& cpu = sky.model();
+  const SkyModel& cpu = sky.model();
   double max_rel = 0;
   for (int f = 0; f < 6; ++f)
     for (int j = 0; j < n; ++j)
@@ -66,9 +71,67 @@ TEST_F(SkyGLTest, CubeMapMatchesTheCpuModelOnEveryTexel) {
           max_rel = std::max(max_rel, rel);
         }
       }
-  std::printf("[ measure  ] GPU vs CPU sky, max relative difference %.4f over %d texels\n", max_rel, 6 * n * n);
-  EXPECT_LT(max_rel, 0.02);  // half floats (~0.1 %) and float vs double transcendental functions
+  std::printf("[ measure  ] GPU vs CPU %s sky, max relative difference %.4f over %d texels\n", to_string(kind), max_rel,
+              6 * n * n);
+  EXPECT_LT(max_rel, 0.02);  // half floats (~0.1 %), float vs double functions, the GPU's bilinear weights
   EXPECT_EQ(sky.mip_levels(), 6);
+  MAREA_VERIFY_NO_GL_ERROR();
+  }
+}
+
+TEST_F(SkyGLTest, ChangingTheModelReRendersTheCubeMap) {
+  gl::ShaderLibrary shaders(logger());
+  gl::Sky sky(shaders, logger(), 16);
+  SkyModelDesc desc{.sun_elevation_deg = 40, .kind = SkyKind::physical};
+  EXPECT_TRUE(sky.update(desc));
+  std::vector<float> a(16 * 16 * 4 * 6), b(a.size());
+  glGetTextureImage(sky.cubemap().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(a.size() * sizeof(float)), a.data());
+  desc.kind = SkyKind::preetham;
+  EXPECT_TRUE(sky.update(desc)) << "another model is another sky";
+  EXPECT_EQ(sky.model().kind(), SkyKind::preetham);
+  glGetTextureImage(sky.cubemap().id, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(b.size() * sizeof(float)), b.data());
+  EXPECT_NE(a, b);
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
+// The physical sky's disc is the real sun's size with Neckel & Labs' limb
+// darkening per channel: seen through a 1.2 degree lens (~6200 px per
+// radian), the ratio of a pixel at a fraction r of the disc's radius to
+// the centre pixel is mu^alpha, mu = sqrt(1 - r^2), in each channel.
+TEST_F(SkyGLTest, SunDiscDarkensTowardItsLimbPerChannel) {
+  gl::ShaderLibrary shaders(logger());
+  gl::Sky sky(shaders, logger(), 32);
+  sky.update({.sun_elevation_deg = 30, .sun_azimuth_deg = 180, .turbidity = 2.5});
+  const SunDisc disc = sky.model().sun_disc();
+  ASSERT_NEAR(disc.radius_deg, 0.2666, 1e-4);
+  constexpr int kSize = 129;
+  constexpr float kFovDeg = 1.2f;
+  auto rt = gl::RenderTarget::create(kSize, kSize, logger(), gl::RenderTargetFormat::rgba32f);
+  ASSERT_TRUE(rt.ok());
+  rt->bind();
+  const glm::vec3 sun(sky.model().sun_direction());
+  const Camera cam = Camera::look_at({0, 0, 0}, sun, kFovDeg);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  sky.draw(cam.view(), cam.projection(1.0f), {.display = false});
+  const std::vector<float> px = rt->read_rgba32f();
+  const int c = kSize / 2;
+  auto at = [&](int dx) {  // along the centre row
+    const float* p = &px[(static_cast<size_t>(c) * kSize + static_cast<size_t>(c + dx)) * 4];
+    return glm::dvec3(p[0], p[1], p[2]);
+  };
+  const double focal_px = 0.5 * kSize / std::tan(glm::radians(0.5 * static_cast<double>(kFovDeg)));
+  const glm::dvec3 centre = at(0);
+  ASSERT_GT(centre.g, 1000.0) << "the disc is far brighter than any sky";
+  for (const int dx : {6, 12, 18, 23}) {  // r = 0.21, 0.42, 0.63, 0.80 (inside the edge's antialiasing at 0.85)
+    const double r = std::atan(dx / focal_px) / glm::radians(disc.radius_deg);
+    const glm::dvec3 want = limb_darkening(disc, std::sqrt(1.0 - r * r));
+    const glm::dvec3 got = at(dx) / centre;
+    std::printf("[ measure  ] r = %.3f: I/I(1) %.4f %.4f %.4f, law %.4f %.4f %.4f\n", r, got.r, got.g, got.b, want.r,
+                want.g, want.b);
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(got[ch], want[ch], 0.02 * want[ch]) << "channel " << ch << " r " << r;
+  }
+  // Redder limb: the blue channel darkens most (alpha 0.652 vs 0.397).
+  EXPECT_LT(at(23).b / centre.b, at(23).r / centre.r);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
@@ -101,10 +164,19 @@ TEST_F(SkyGLTest, SkyboxShowsABlueZenithAHazyHorizonAndTheSunDisc) {
   EXPECT_GT(horizon.r + horizon.g + horizon.b, zenith.r + zenith.g + zenith.b);  // brighter horizon
   EXPECT_LT(horizon.b - horizon.r, zenith.b - zenith.r);                         // and hazier (less saturated)
   EXPECT_GT(std::min({sun.r, sun.g, sun.b}), 240);                               // the disc is white-hot
-  // 10 pixels (2 degrees) from the centre: off the disc, much darker.
-  const uint8_t* off = &sun_img.pixels[(48 * 96 + 58) * 4];
-  std::printf("[ measure  ] 2 degrees from the sun %d,%d,%d\n", off[0], off[1], off[2]);
-  EXPECT_LT(3 * (off[0] + off[1] + off[2]), 2 * (sun.r + sun.g + sun.b));  // measured 418 vs 765
+  // 10 pixels (2 degrees) from the centre: off the disc, in the aureole
+  // (bright in the physical sky: aerosols scatter forward), far darker in
+  // linear radiance than the disc.
+  auto hdr = gl::RenderTarget::create(96, 96, logger(), gl::RenderTargetFormat::rgba32f);
+  ASSERT_TRUE(hdr.ok());
+  hdr->bind();
+  const Camera cam = Camera::look_at({0, 0, 0}, glm::vec3(sun_direction(30, 180)), 20.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  sky.draw(cam.view(), cam.projection(1.0f), {.display = false});
+  const std::vector<float> px = hdr->read_rgba32f();
+  const double disc = px[(48 * 96 + 48) * 4 + 1], off = px[(48 * 96 + 58) * 4 + 1];
+  std::printf("[ measure  ] green radiance at the sun %.0f, 2 degrees from it %.0f kcd/m^2\n", disc, off);
+  EXPECT_LT(off, 0.2 * disc);
   MAREA_VERIFY_NO_GL_ERROR();
 }
 

@@ -96,13 +96,15 @@ const char* to_string(OceanAov a);
 // Everything a viewer may change from frame to frame. Every field has a
 // default; ranges in the comments (values outside are clamped and logged).
 struct OceanRenderSettings {
-  // Sun and sky (Preetham et al. 1999; CIE overcast sky, Moon & Spencer 1942).
+  // Sun and sky: the physical atmosphere (marea/atmosphere_sky.hpp) or
+  // Preetham et al. 1999; CIE overcast sky, Moon & Spencer 1942.
+  SkyKind sky = SkyKind::physical;
   float sun_elevation_deg = 62.0f;  // -10..90, above the horizon
   float sun_azimuth_deg = 180.0f;   // -720..720 (a turn repeats), clockwise from north (-Z) seen from above; 90 = east (+X)
   float turbidity = 2.5f;           // 1.7..10
   float overcast = 0.0f;            // 0..1: 0 clear, 1 closed cloud deck (sun hidden, grey diffuse sky)
   float exposure = 1.0f;            // 0.01..100, multiplier of the base exposure (0.08 per kcd/m^2)
-  float visibility_m = 0.0f;        // 0 = from turbidity (75 km / T); else 100..1e6 m (Koschmieder)
+  float visibility_m = 0.0f;        // 0 = the sky's atmosphere's (Preetham: 75 km / T); else 100..1e6 m (Koschmieder)
   // Water optics.
   float ior = 1.333f;  // 1.0..3.0, refractive index (air n1 = 1)
   FresnelModel fresnel = FresnelModel::schlick;

@@ -50,6 +50,7 @@
 #include "marea/gl/surface_inputs.hpp"
 #include "marea/gl/texture.hpp"
 #include "marea/log.hpp"
+#include "marea/sky_model.hpp"
 #include "marea/view.hpp"
 
 namespace marea::gl {
@@ -65,10 +66,11 @@ const char* to_string(ReflectionMode m);
 // Everything a viewer may change from frame to frame. Every field has a
 // default; ranges in the comments (values outside are clamped).
 struct LakeSettings {
-  // Sun and sky (Preetham et al. 1999).
+  // Sun and sky: the physical atmosphere (marea/atmosphere_sky.hpp) or Preetham et al. 1999.
+  SkyKind sky = SkyKind::physical;
   float sun_elevation_deg = 18.0f;  // -10..90, above the horizon
   float sun_azimuth_deg = 200.0f;   // -720..720 (a turn repeats), clockwise from north (-Z) seen from above: 90 = east (+X)
-  float turbidity = 2.5f;           // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy
+  float turbidity = 2.5f;           // 1.7..10 (Preetham's range); 2 = very clear, 6 = hazy; the physical sky's aerosols too
   float exposure = 1.0f;            // 0.01..100, multiplier of the lake's base exposure (0.06 per kcd/m^2)
   // Water optics.
   float ior = 1.333f;  // 1.0..3.0, refractive index of the water (n2; air is n1 = 1)

@@ -1,9 +1,11 @@
-// marea/gl/sky.hpp -- the procedural sky on the GPU: the Preetham daylight
-// model (marea/sky_model.hpp) rendered into a float cube map (RGBA16F,
-// mipmapped: the low mips serve as the sky's ambient light), and drawn as
-// the skybox with an analytic sun disc.
+// marea/gl/sky.hpp -- the procedural sky on the GPU: the model
+// SkyModelDesc::kind names (the physical sky of marea/atmosphere_sky.hpp by
+// default, or Preetham's of marea/sky_model.hpp) rendered into a float cube
+// map (RGBA16F, mipmapped: the low mips serve as the sky's ambient light),
+// and drawn as the skybox with an analytic, limb-darkened sun disc.
 //
-// What it does NOT do: no clouds, no stars, no atmosphere ray marching. The
+// What it does NOT do: no clouds, no stars, no ray marching on the GPU (the
+// physical sky's sky-view LUT is computed on the CPU and sampled). The
 // cube map holds the sky without the sun disc (the disc's energy would swamp
 // the ambient mips); the skybox and the water's glint add it analytically.
 //
@@ -37,7 +39,10 @@ struct SkyDrawParams {
   OutputEncoding output = OutputEncoding::display_srgb;  // with display: sRGB, or linear HDR times exposure
   float exposure = 0.08f;            // display value per kcd/m^2 (the renderers pass their own: lake 0.06, ocean 0.08 x settings)
   DepthConvention depth{};           // of the bound framebuffer's depth and of `projection`
-  float sun_disc_radius_deg = 0.6f;  // drawn radius (the real sun is 0.27 deg; larger reads better on screen)
+  // Drawn radius of a model whose SunDisc has none (Preetham's: the real sun
+  // is 0.27 deg, larger reads better on screen); the physical sky draws its
+  // real 0.2666 deg.
+  float sun_disc_radius_deg = 0.6f;
 };
 
 namespace detail {
@@ -52,11 +57,13 @@ class Sky {
   Sky& operator=(Sky&&) noexcept;
 
   // Re-renders the cube map when the model's description changed (or on the
-  // first call); returns true when it did. Leaves framebuffer state and the
+  // first call); returns true when it did. A physical sky costs its LUTs
+  // on the CPU (AtmosphereSky; a new sun with the same turbidity reuses
+  // all but the sky-view LUT). Leaves framebuffer state and the
   // uniform buffer bindings it uses (points 12 and 13, the generic one) as
   // found.
   bool update(const SkyModelDesc& desc);
-  const PreethamSky& model() const;
+  const SkyModel& model() const;  // a Preetham sky until the first update
   TextureRef cubemap() const;  // GL_TEXTURE_CUBE_MAP, RGBA16F, mipmapped
   int face_size() const;
   int mip_levels() const;

@@ -3,8 +3,10 @@
 // sun direction and the atmosphere's turbidity, plus the sun's colour after
 // the atmosphere and the ground below the horizon.
 //
-// What it is for: the procedural default environment. The GL sky
-// (marea/gl/sky.hpp) evaluates the same model per texel in
+// What it is for: the sky-model interface the renderers take (SkyModel,
+// make_sky_model) and Preetham's analytic sky, the alternative to the
+// default physical sky (marea/atmosphere_sky.hpp). The GL sky
+// (marea/gl/sky.hpp) evaluates Preetham per texel in
 // shaders/sky/preetham.glsl from the coefficients computed here, so this CPU
 // version is both the reference for tests and a GL-free query for tools.
 //

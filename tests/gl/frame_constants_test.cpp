@@ -225,7 +225,7 @@ TEST(OceanConstants, SettingsReachTheirMembers) {
   EXPECT_EQ(k.frame.u_fresnel_exact, 1);
   EXPECT_EQ(k.frame.u_foam_softness, 0.5f);
   EXPECT_FLOAT_EQ(k.frame.u_time, 12.5f) << "time wraps at an hour";
-  EXPECT_FLOAT_EQ(k.pass.u_visibility_m, 25000.0f) << "0 = from turbidity";
+  EXPECT_FLOAT_EQ(k.pass.u_visibility_m, static_cast<float>(sky().visibility_m())) << "0 = the sky's own air";
   EXPECT_FLOAT_EQ(k.pass.u_sky_ambient_lod, 6.0f);
   st.visibility_m = 5000;
   EXPECT_FLOAT_EQ(constants({}, st).pass.u_visibility_m, 5000.0f);

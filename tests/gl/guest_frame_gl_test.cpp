@@ -99,6 +99,7 @@ std::vector<Guest> guests(gl::LakeRenderer& lake, gl::OceanRenderer& ocean, cons
        [&ocean, &sim](const FrameView& v, const gl::FrameTarget& t, float exposure) {
          gl::OceanRenderSettings s;
          s.exposure = exposure;
+         s.sky = SkyKind::preetham;  // its brighter horizon puts values above display white (the HDR check)
          ocean.render(v, s, sim, 20.0, t);
        }},
   };

@@ -217,6 +217,7 @@ TEST_F(GustLayerGLTest, GustPatchesRoughenTheLakesRipplesWhereTheyBlowAndNowhere
   gl::ShaderLibrary shaders(logger());
   gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
   gl::LakeSettings s;
+  s.sky = SkyKind::preetham;  // the sky its threshold was measured under (the test is not about the sky)
   s.sun_elevation_deg = 20;
   s.sun_azimuth_deg = 0;  // ahead of a camera looking north (-z)
   s.reflection = gl::ReflectionMode::static_environment;

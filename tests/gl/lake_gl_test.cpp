@@ -117,6 +117,7 @@ TEST_F(LakeGLTest, FrameStatsTimeEachPass) {
 
 TEST_F(LakeGLTest, RipplesMoveWithTimeAndVanishAtZeroStrength) {
   gl::LakeSettings s;
+  s.sky = SkyKind::preetham;  // the sky its threshold was measured under (the test is not about the sky)
   const Rgba8Image t0 = render(Camera{}, s, 0.0), t1 = render(Camera{}, s, 0.7);
   // Only the water changes: measure the lower half (all water from the default camera).
   double diff = 0;

@@ -244,7 +244,8 @@ TEST_F(UnderwaterGLTest, CrossingTheSurfaceDoesNotPop) {
     c.fov_y_deg = 50.0f;
     return c;
   };
-  const gl::LakeSettings s;
+  gl::LakeSettings s;
+  s.sky = SkyKind::preetham;  // the sky its threshold was measured under (the test is not about the sky)
   const Rgba8Image above = render(at(0.001f), s, kW, kH), below = render(at(-0.001f), s, kW, kH);
   MAREA_VERIFY_NO_GL_ERROR();
   save("underwater_waterline_above", above);

@@ -119,6 +119,7 @@ TEST_F(WaterAbsorptionGLTest, AWhitePlateFadesWithDepthAsBeerLambertPredicts) {
   ASSERT_TRUE(target.complete() && quads.ok());
   SceneCopy copy;
   gl::LakeSettings s;
+  s.sky = SkyKind::preetham;  // the prediction below lights the plate with a PreethamSky
   s.sun_elevation_deg = kSunElevationDeg;
   s.sun_azimuth_deg = kSunAzimuthDeg;
   s.turbidity = kAirTurbidity;

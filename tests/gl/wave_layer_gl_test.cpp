@@ -340,6 +340,7 @@ TEST_F(WaveLayerGLTest, AStoneInTheLakeMakesRingsAtTheGroupSpeedRadius) {
   gl::ShaderLibrary shaders(logger());
   gl::LakeRenderer lake(shaders, logger(), small_lake_scene());
   gl::LakeSettings s;
+  s.sky = SkyKind::preetham;  // the sky its threshold was measured under (the test is not about the sky)
   s.ripple_strength = 0;
   s.reflection = gl::ReflectionMode::static_environment;
   EngineTarget target(kW, kH, GL_RGBA16F);

@@ -62,10 +62,12 @@ void BM_OceanFrame(benchmark::State& state) {
   const marea::gl::FrameTarget ft{.viewport = {0, 0, kWidth, kHeight}, .clear = marea::gl::ClearMode::all};
   renderer.render(cam, s, sim, 20.0, ft);  // warm-up (JIT, the sky's cube map)
   glFinish();
+  int sky_updates = 0;
   for (auto _ : state) {
-    renderer.render(cam, s, sim, 20.0, ft);
+    sky_updates += renderer.render(cam, s, sim, 20.0, ft).sky_updated ? 1 : 0;
     glFinish();
   }
+  state.counters["sky_updates"] = sky_updates;  // 0: the frames only read the sky
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 BENCHMARK(BM_OceanFrame)->ArgName("sky")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();

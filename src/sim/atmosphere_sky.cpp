@@ -151,12 +151,15 @@ struct AtmosphereLuts {
   }
 
   // Hillaire 2020 Sec. 5.5: from each (altitude, mu_s), march 64 directions
-  // (a Fibonacci sphere) to the ground or the top with an isotropic phase;
-  // L_2 the second-order radiance (ground bounce included), f_ms the
-  // transfer of a unit isotropic source; Psi_ms = L_2 / (1 - f_ms).
+  // to the ground or the top with an isotropic phase; L_2 the second-order
+  // radiance (ground bounce included), f_ms the transfer of a unit
+  // isotropic source; Psi_ms = L_2 / (1 - f_ms). The directions: 8 bands of
+  // equal area (uniform in y) x 8 azimuths, of which the 4 on one side of
+  // the sun's vertical plane are marched and counted twice (the sky is
+  // symmetric about that plane).
   void build_multiple_scattering() {
     multiple.resize(static_cast<size_t>(kMs) * kMs);
-    constexpr int kDirs = 64, kSteps = 20;
+    constexpr int kBands = 8, kAzimuths = 4, kDirs = kBands * kAzimuths, kSteps = 20;
     const double iso = 1.0 / (4.0 * kPi);
     for (int j = 0; j < kMs; ++j)
       for (int i = 0; i < kMs; ++i) {
@@ -167,9 +170,8 @@ struct AtmosphereLuts {
         const glm::dvec3 origin(0.0, r, 0.0);
         glm::dvec3 l2(0.0), fms(0.0);
         for (int d = 0; d < kDirs; ++d) {
-          // Fibonacci sphere: equal-area directions.
-          const double y = 1.0 - 2.0 * (d + 0.5) / kDirs;
-          const double phi = d * kPi * (3.0 - std::sqrt(5.0));
+          const double y = 1.0 - 2.0 * (d / kAzimuths + 0.5) / kBands;
+          const double phi = kPi * (d % kAzimuths + 0.5) / kAzimuths;  // 0..pi: one side of the sun's plane
           const double s = std::sqrt(std::max(1.0 - y * y, 0.0));
           const glm::dvec3 dir(s * std::cos(phi), y, s * std::sin(phi));
           const bool ground = meets_ground(k, r, y);

@@ -303,6 +303,7 @@ TEST_F(WaveLayerGLTest, AStoneOnTheFlatOceanMakesRingsAtTheGroupSpeedRadius) {
   gl::OceanRenderer ocean(shaders, logger(), small_ocean_scene());
   const gl::OceanSimulation flat;  // no cascades: only the wave layer shapes the sea
   gl::OceanRenderSettings s;
+  s.sky = SkyKind::preetham;  // the sky its threshold was measured under (the test is not about the sky)
   s.sun_elevation_deg = 35;
   s.foam = false;
   s.aerial_perspective = false;

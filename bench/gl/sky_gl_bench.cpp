@@ -2,6 +2,7 @@
 // against Preetham in the same run:
 //   BM_OceanFrame/sky:N   one OceanRenderer frame at 960x540 (sky unchanged:
 //                         the cube map is only read), N = 0 physical, 1 Preetham
+//   BM_OceanFrameNoSkybox/sky:N  the same without the skybox pass
 //   BM_SkySunChange/sky:N Sky::update for a new sun (the physical sky
 //                         rebuilds its sky-view LUT, reusing the air's LUTs)
 //   BM_SkyNewAir/sky:N    Sky::update for a new turbidity (all LUTs)
@@ -34,7 +35,7 @@ marea::SkyKind kind_of(const benchmark::State& state) {
   return state.range(0) == 1 ? marea::SkyKind::preetham : marea::SkyKind::physical;
 }
 
-void BM_OceanFrame(benchmark::State& state) {
+void ocean_frame(benchmark::State& state, bool draw_sky) {
   if (!context()) {
     state.SkipWithError("no headless GL 4.5 context");
     return;
@@ -59,6 +60,7 @@ void BM_OceanFrame(benchmark::State& state) {
   cam.pitch_deg = -8.0f;
   marea::gl::OceanRenderSettings s;
   s.sky = kind_of(state);
+  s.draw_sky = draw_sky;
   const marea::gl::FrameTarget ft{.viewport = {0, 0, kWidth, kHeight}, .clear = marea::gl::ClearMode::all};
   renderer.render(cam, s, sim, 20.0, ft);  // warm-up (JIT, the sky's cube map)
   glFinish();
@@ -70,6 +72,10 @@ void BM_OceanFrame(benchmark::State& state) {
   state.counters["sky_updates"] = sky_updates;  // 0: the frames only read the sky
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
+void BM_OceanFrame(benchmark::State& state) { ocean_frame(state, true); }
+// The same frame without the skybox pass: the water alone (reflecting the sky's cube map).
+void BM_OceanFrameNoSkybox(benchmark::State& state) { ocean_frame(state, false); }
+BENCHMARK(BM_OceanFrameNoSkybox)->ArgName("sky")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_OceanFrame)->ArgName("sky")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void sky_update(benchmark::State& state, bool new_air) {

@@ -64,6 +64,7 @@ int render_ocean(const OceanRenderArgs& a) {
   s.fresnel = a.fresnel == "exact" ? gl::FresnelModel::exact : gl::FresnelModel::schlick;
   s.wireframe = a.wireframe;
   s.dispersion = a.dispersion;
+  s.sky = a.sky;
   if (a.water_turbidity) s.water_turbidity = *a.water_turbidity;
   // A shallow sea shows its bed (OceanRenderSettings::bed_depth_m); deeper
   // than the limit the water hides it.

@@ -85,13 +85,12 @@ int render_ocean(const OceanRenderArgs& a) {
   gl::OceanSimDesc sd;
   sd.ocean = ocean;
   sd.path = path;
-  sd.foam.jacobian_threshold = sea->foam_jacobian_threshold;
-  sd.foam.decay_s = sea->foam_decay_s;
+  sd.foam = sea->foam_desc();
   sd.timers = false;
   gl::OceanSimulation sim = gl::OceanSimulation::create(sd, shaders, log);
-  // Spin-up: fixed steps, so foam (which integrates over time) is the same
-  // on any machine for the same --time.
-  for (int k = 16; k >= 0; --k) sim.update(a.time_s - 0.25 * k);
+  // The foam a viewer would see after --time seconds of sea (integrated
+  // from 0, within e^-4; fixed steps, so the same on any machine).
+  sim.spin_up(a.time_s);
   gl::OceanSceneDesc scene;
   scene.mesh = mesh;
   gl::OceanRenderer renderer(shaders, log, scene);

@@ -121,8 +121,7 @@ class OceanView final : public ViewScene {
   void apply_sea_preset(const SeaPreset& p) {
     desc_.ocean = p.ocean_desc(desc_.ocean.resolution > 0 ? desc_.ocean.resolution : 256,
                                desc_.ocean.cascade_count > 0 ? desc_.ocean.cascade_count : 4, desc_.ocean.seed);
-    desc_.foam.jacobian_threshold = p.foam_jacobian_threshold;
-    desc_.foam.decay_s = p.foam_decay_s;
+    desc_.foam = p.foam_desc();
   }
 
   void apply_time_of_day(const TimeOfDayPreset& p) {

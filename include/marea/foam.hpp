@@ -17,8 +17,13 @@
 //   dfoam/dt = -foam / tau + rate c, so it persists on breaking crests,
 //   decays where they stop, and does not depend on the frame rate.
 //
-// What it does NOT do: no advection of foam with the surface, no spray, no
-// textures (a renderer modulates the foam amount with its own pattern).
+// The state lives in rest coordinates, which move with the water: the
+// renderer draws texel x0 at x0 + lambda D(x0, t), the orbital motion of its
+// water particle, so foam rides the waves with no advection step.
+//
+// What it does NOT do: no advection by a mean drift or current (Stokes
+// drift, the dynamic surface flow), no spray, no textures (a renderer
+// modulates the foam amount with its own pattern).
 //
 // Usage:
 //   marea::FoamDesc fd = marea::validated_foam({.decay_s = 3.0}, log);
@@ -39,9 +44,23 @@
 
 namespace marea {
 
+// The rule's physical constants: one value for every sea state.
+//
+// kWhitecapDecaySaltS: the e-folding time of a whitecap's area once it stops
+// breaking, 3.85 s in salt water (2.54 s in fresh; Monahan 1971, J. Phys.
+// Oceanogr. 1, "Oceanic whitecaps"; single whitecaps 0.5-8 s), the same
+// constant as SurfaceFlowDesc::foam_decay_s.
+inline constexpr double kWhitecapDecaySaltS = 3.85;
+// kWhitecapJacobianThreshold: J_sum below which crests make foam. Calibrated
+// ONCE, at U10 = 10 m/s (sea_preset_for_wind(10), 256^2 x 4 cascades,
+// seed 7), so that whitecap_coverage matches Monahan & O'Muircheartaigh
+// (1980)'s W = 3.84e-6 U^3.41 = 0.99 %; tests/sim/whitecap_coverage_test.cpp
+// holds it to W at other winds (docs/ocean_rendering.md "Foam").
+inline constexpr double kWhitecapJacobianThreshold = 0.51;
+
 struct FoamDesc {
-  double decay_s = 2.5;             // tau, e-folding time of foam left alone (s), > 0
-  double jacobian_threshold = 0.5;  // J_sum below which crests make foam
+  double decay_s = kWhitecapDecaySaltS;                     // tau, e-folding time of foam left alone (s), > 0
+  double jacobian_threshold = kWhitecapJacobianThreshold;  // J_sum below which crests make foam
   double softness = 0.3;            // coverage ramps 0 -> 1 as J falls this far below the threshold, > 0
   double rate_per_s = 4.0;          // foam added per second at full coverage (1/s), >= 0
   double max_step_s = 0.25;         // longer gaps between updates count as this (s), > 0
@@ -72,5 +91,23 @@ void summed_jacobian(const Ocean& ocean, int cascade, std::vector<float>& out);
 // (already validated). Precondition (asserted): equal sizes.
 void integrate_foam(std::span<float> foam, std::span<const float> jacobian_sum, const FoamDesc& foam_desc,
                     const FoamStep& step);
+
+// The cascade whose texels hold THE foam state (one per sea, not one per
+// cascade): the coarsest whose texel patch / n is at most
+// kFoamStateMaxTexelM (so foam keeps bubble-patch detail), the finest if
+// none is. Its tile repeats every patch_sizes_m[c] metres; cascades that
+// are longer still enter J_sum as they are over the tile at the origin
+// (docs/ocean_rendering.md "Foam": the far field). 0 for an empty span.
+inline constexpr double kFoamStateMaxTexelM = 1.5;
+int foam_state_cascade(std::span<const double> patch_sizes_m, int resolution);
+
+// Whitecap coverage of a foam state: the mean of its texels (equal areas),
+// each texel's foam being the fraction of its area that foam covers (how
+// shaders/ocean/foam_look.glsl draws it). A mean, not the share of texels
+// above a level: the mean of the explicit step is the same for any step
+// length (0.25 s or a 60 Hz viewer), a thresholded share is not (a crest
+// that passes a texel in 0.1 s is caught whole or missed by a 0.25 s step).
+// 0 for an empty span.
+double whitecap_coverage(std::span<const float> foam);
 
 }  // namespace marea

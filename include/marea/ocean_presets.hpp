@@ -30,6 +30,7 @@
 #include <span>
 #include <string_view>
 
+#include "marea/foam.hpp"
 #include "marea/ocean.hpp"
 
 namespace marea {
@@ -50,9 +51,11 @@ struct SeaPreset {
   double fetch_km = 0;            // JONSWAP fetch
   double choppiness = 1;          // lambda of x + lambda D
   SwellDesc swell{};              // a distant swell (the calm sea is not a mirror)
-  // Foam of the GPU simulation (marea/foam.hpp FoamDesc).
-  double foam_jacobian_threshold = 0.5;  // J below which crests make foam
-  double foam_decay_s = 2.5;             // e-folding time of foam left alone, s
+  // Foam: the presets set none of these; the rule is one for every sea
+  // (marea/foam.hpp: kWhitecapJacobianThreshold, kWhitecapDecaySaltS).
+  // A user may override either on a copy; foam_desc() applies them.
+  std::optional<double> foam_jacobian_threshold = {};  // J_sum below which crests make foam
+  std::optional<double> foam_decay_s = {};             // e-folding time of foam left alone, s
   // The wind sea's spectrum: JONSWAP (the fetches above were chosen for it)
   // or Elfouhaily (long and short waves; its Hs at these fetches is lower,
   // docs/spectra.md "Elfouhaily"). Elfouhaily turns the capillary dispersion on.
@@ -62,6 +65,9 @@ struct SeaPreset {
   // used by Elfouhaily, which has its own) in deep water, the
   // wind/fetch/choppiness/swell above and the given grid.
   OceanDesc ocean_desc(int resolution = 256, int cascade_count = 4, uint64_t seed = 7) const;
+  // The foam rule of marea/foam.hpp (FoamDesc's defaults) with this
+  // preset's overrides, if a user set any.
+  FoamDesc foam_desc() const;
 };
 
 struct TimeOfDayPreset {
@@ -91,5 +97,12 @@ std::optional<TimeOfDayPreset> find_time_of_day(std::string_view name);
 // Whitecap coverage fraction W(U10) = 3.84e-6 U10^3.41 (Monahan &
 // O'Muircheartaigh 1980), 0 for U10 <= 0, capped at 1.
 double whitecap_fraction_monahan(double u10_mps);
+
+// A wind sea at any U10: the Beaufort 4/6/8 presets' fetch and choppiness
+// interpolated linearly in wind speed between their winds (6.7, 12.3 and
+// 19 m/s) and held at the end values outside; no swell; the other fields
+// are beaufort6's. For measurements against wind-speed laws (whitecap
+// coverage) at winds that are not a preset's. u10 is clamped to [0.1, 40].
+SeaPreset sea_preset_for_wind(double u10_mps);
 
 }  // namespace marea

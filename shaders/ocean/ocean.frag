@@ -17,6 +17,7 @@
 #include "../common/underwater_surface.glsl"
 #include "../common/water_column.glsl"
 #include "../common/water_edge.glsl"
+#include "foam_look.glsl"
 
 in vec3 v_rel;
 in vec2 v_rest;
@@ -65,7 +66,7 @@ void main() {
     if (c >= u_cascades) break;
     vec4 sf = texture(u_slope_foam, cascade_uv_rel(v_rest_rel, c));
     slope += sf.xy;
-    foam += sf.w;
+    if (c == u_foam_cascade) foam = sf.w;  // the one foam state (foam_look.glsl), read once
     jacobian += sf.z - 1.0;
     // Equal slope variance per octave of k (k^-4 saturation range): a mip
     // level lod has lost the top lod ln 2 of the band's ln(k_hi / k_lo).
@@ -174,22 +175,17 @@ void main() {
   vec3 l = fresnel * l_sky + l_body + l_sss + l_sun;
   float foam_drawn = 0.0;  // the coverage mixed in below (render outputs, aov.glsl)
 
-  // Foam: the simulation's accumulated coverage, broken into patches by
-  // two octaves of noise near the eye (faded to their mean where a pixel
-  // covers them), Lambertian whitewater lit by the sun and the sky.
+  // Foam: the one foam state (plus the layers' wake and splash foam), drawn
+  // by foam_look.glsl; Lambertian whitewater lit by the sun and the sky.
   if (on(16)) {
-    // Crests breaking now (the summed surface crowds: J below the threshold)
-    // plus what the simulation has accumulated and not yet decayed.
+    // Crests breaking now (the summed surface folds: J below the threshold) mark fresh whitecaps.
     float crest = clamp((u_foam_threshold - jacobian) / u_foam_softness, 0.0, 1.0);
-    float coverage = clamp((foam + crest) * u_foam_intensity, 0.0, 1.0);
-    float detail = clamp(footprint / 0.5, 0.0, 1.0);
-    float pattern = mix(fbm3((v_rest_rel + u_eye_rest_mod) * 1.3 + vec2(0.07, 0.03) * u_time), 0.5, detail);
-    float f = smoothstep(0.3, 0.7, coverage * (0.4 + 1.2 * pattern));
-    f = max(f, coverage * detail);  // far away: the mean coverage
+    vec2 look = foam_look(clamp(foam * u_foam_intensity, 0.0, 1.0), crest, v_rest_rel + u_eye_rest_mod, footprint);
+    float f = look.x * look.y;
     vec3 n_foam = normalize(n + vec3(0.0, 1.0, 0.0));
     vec3 l_foam = shade_lambert(vec3(u_foam_albedo), n_foam, 1.0);
     l = mix(l, l_foam, clamp(f, 0.0, 1.0));
-    foam_drawn = clamp(f, 0.0, 1.0);
+    foam_drawn = clamp(look.x, 0.0, 1.0);
   }
   if (u_aov != 0) {
     o_colour = ocean_aov(foam_drawn, v_height, slope, v_rel);

@@ -1,5 +1,7 @@
-// ocean_sim/foam.comp -- stage 3: foam accumulation, per texel in rest
-// coordinates, from the Jacobian of the SUMMED choppy displacement
+// ocean_sim/foam.comp -- stage 3: foam accumulation, per texel of the ONE
+// foam state (the texels of cascade u_foam_cascade, marea::foam_state_cascade;
+// not one copy per cascade), in rest coordinates, from the Jacobian of the
+// SUMMED choppy displacement
 // (Tessendorf 2001, sec. 4.6: J < 1 where crests crowd, < 0 where they fold).
 // The cascades add their displacements, so to first order in the
 // displacement gradients the Jacobian of the sum is
@@ -13,7 +15,7 @@
 // (an explicit step of dfoam/dt = -foam / tau + rate c; the CPU computes
 // u_decay = exp(-dt / tau) and u_gain = rate * dt in double). The CPU path
 // (src/sim/foam.cpp, summed_jacobian) does the same sums.
-// Dispatch: (n/8, n/8, cascades).
+// Dispatch: (n/8, n/8, 1); u_foam has one layer.
 #include "common.glsl"
 #include "sim_frame.glsl"
 
@@ -39,15 +41,16 @@ float jacobian_bilinear(vec2 p, int c) {
 }
 
 void main() {
-  const ivec3 id = ivec3(gl_GlobalInvocationID);
+  const ivec2 id = ivec2(gl_GlobalInvocationID.xy);
   if (id.x >= u_n || id.y >= u_n) return;
+  const int f = u_foam_cascade;
   float J = 1.0;
   for (int c = 0; c < u_cascades; ++c) {
-    // The texel's own cascade lands exactly on the texel (ratio 1, f = 0).
-    const float ratio = u_patch_m[id.z] / u_patch_m[c];
-    J += (c == id.z ? jacobian_texel(id.xy, c) : jacobian_bilinear(vec2(id.xy) * ratio, c)) - 1.0;
+    // The state's own cascade lands exactly on the texel (ratio 1, f = 0).
+    const float ratio = u_patch_m[f] / u_patch_m[c];
+    J += (c == f ? jacobian_texel(id, c) : jacobian_bilinear(vec2(id) * ratio, c)) - 1.0;
   }
   const float coverage = clamp((u_threshold - J) / u_softness, 0.0, 1.0);
-  const float foam = imageLoad(u_foam, id).x;
-  imageStore(u_foam, id, vec4(min(1.0, foam * u_decay + u_gain * coverage), 0.0, 0.0, 0.0));
+  const float foam = imageLoad(u_foam, ivec3(id, 0)).x;
+  imageStore(u_foam, ivec3(id, 0), vec4(min(1.0, foam * u_decay + u_gain * coverage), 0.0, 0.0, 0.0));
 }

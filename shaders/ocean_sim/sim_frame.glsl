@@ -16,4 +16,5 @@ layout(std140, binding = 16) uniform OceanSim {
   float u_softness;                 // width of the coverage ramp in J
   float u_dk[MAX_CASCADES];         // 2 pi / L_c, rad/m
   float u_patch_m[MAX_CASCADES];    // L_c, metres
+  int u_foam_cascade;               // the cascade whose texels hold the one foam state
 };

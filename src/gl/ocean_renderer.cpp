@@ -17,6 +17,8 @@
 #include "gl_state.hpp"
 #include "gl_util.hpp"
 #include "gust_binding.hpp"
+#include "marea/azimuth.hpp"
+#include "marea/foam.hpp"
 #include "marea/gl/ocean_mesh.hpp"
 #include "marea/gl/reflection.hpp"
 #include "marea/gl/sky.hpp"
@@ -384,6 +386,9 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     p.set("u_eye_phase[" + std::to_string(c) + "]", detail::eye_phase(eye_x, eye_z, patch));
   }
   p.set("u_eye_rest_mod", detail::eye_phase(eye_x, eye_z, 4096.0) * 4096.0f);
+  // The one foam state and how it is drawn (ocean/foam_look.glsl).
+  p.set("u_foam_cascade", std::clamp(sim.foam_cascade, 0, std::max(static_cast<int>(sim.cascades.size()) - 1, 0)));
+  p.set("u_foam_wind", glm::vec2(azimuth_direction(sim.wind_direction_deg)));
 
   // Draw every level, finest first (front to back for early depth rejection), then the skirt.
   glEnable(GL_DEPTH_TEST);

@@ -94,6 +94,7 @@ OceanSimulation OceanSimulation::create(const OceanSimDesc& desc, const ShaderLi
     const auto def = default_patch_sizes_m();
     s->patch_m.assign(def.begin(), def.begin() + s->cascades);
   }
+  s->foam_cascade = foam_state_cascade(s->patch_m, s->n);
   s->slope_variance.assign(static_cast<size_t>(s->cascades), 0.0);
   s->height_variance.assign(static_cast<size_t>(s->cascades), 0.0);
   s->levels = 1;
@@ -210,6 +211,33 @@ void OceanSimulation::update(double time_s) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+double OceanSimulation::foam_memory_s() const { return 4.0 * impl_->desc.foam.decay_s; }
+
+void OceanSimulation::spin_up(double time_s) {
+  detail::OceanSimulationState& s = *impl_;
+  if (!std::isfinite(time_s) || s.path == OceanSimPath::flat || time_s <= 0.0) {
+    update(time_s);
+    return;
+  }
+  reset_foam();
+  const double step = s.desc.foam.max_step_s;
+  const double t0 = std::max(0.0, time_s - foam_memory_s());
+  // Whole steps from t0 (a fixed grid: the same foam for the same t on any machine), the last one ending at t.
+  const int steps = static_cast<int>(std::ceil((time_s - t0) / step - 1e-9));
+  s.has_time = false;  // the first step takes no foam step, as a fresh simulation's
+  for (int k = steps; k >= 1; --k) {
+    const double t = time_s - step * k;
+    if (s.path == OceanSimPath::cpu_upload) {
+      detail::cpu_step_foam(s, t, s.has_time ? std::clamp(t - s.time_s, 0.0, step) : 0.0);
+      s.time_s = t;
+      s.has_time = true;
+    } else {
+      update(t);
+    }
+  }
+  update(time_s);
+}
+
 double OceanSimulation::time_s() const { return impl_->time_s; }
 OceanSimPath OceanSimulation::path() const { return impl_->path; }
 const std::string& OceanSimulation::path_reason() const { return impl_->reason; }
@@ -262,6 +290,8 @@ SurfaceCascades OceanSimulation::cascades() const {
     c.cascades.push_back(info);
   }
   c.wind_speed_mps = s.ocean ? s.ocean->desc().spectrum.wind_speed_mps : 0.0;
+  c.wind_direction_deg = s.ocean ? s.ocean->desc().spectrum.wind_direction_deg : 90.0;
+  c.foam_cascade = s.foam_cascade;
   // A flat sea draws no slope: all of the spectrum's is unresolved.
   c.has_unresolved_mss = s.has_unresolved;
   c.unresolved_mss = flat ? s.total_mss : s.unresolved_mss;

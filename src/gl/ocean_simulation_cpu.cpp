@@ -1,13 +1,14 @@
 // ocean_simulation_cpu.cpp -- the cpu_upload path of OceanSimulation: the
 // CPU core (marea::Ocean, the project's own FFT on its worker threads)
-// synthesises the fields, the foam is integrated by marea/foam.hpp with the
-// same rule and step as shaders/ocean_sim/foam.comp (coverage from the summed
-// Jacobian J_sum = 1 + sum_c (J_c - 1) at the texel's world position), and both
+// synthesises the fields, the one foam state (at the texels of cascade
+// foam_cascade) is integrated by marea/foam.hpp with the same rule and step
+// as shaders/ocean_sim/foam.comp (coverage from the summed Jacobian
+// J_sum = 1 + sum_c (J_c - 1) at the texel's world position), and both
 // textures are uploaded with one glTextureSubImage3D each (all layers), then
 // mipmapped.
 //
-// Staging: 2 x n*n*C RGBA floats (2 MiB per cascade at n = 256) + n*n*C
-// foam floats + n*n J_sum floats.
+// Staging: 2 x n*n*C RGBA floats (2 MiB per cascade at n = 256) + n*n
+// foam floats (the one foam state) + n*n J_sum floats.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,12 +22,19 @@ namespace marea::gl::detail {
 void cpu_init(detail::OceanSimulationState& s) {
   s.cpu = std::make_unique<CpuSim>();
   const size_t texels = static_cast<size_t>(s.n) * static_cast<size_t>(s.n) * static_cast<size_t>(s.cascades);
-  s.cpu->foam.assign(texels, 0.0f);
+  s.cpu->foam.assign(static_cast<size_t>(s.n) * static_cast<size_t>(s.n), 0.0f);  // one state, not per cascade
   s.cpu->displacement.assign(texels * 4, 0.0f);
   s.cpu->slope_foam.assign(texels * 4, 0.0f);
 }
 
 void cpu_reset_foam(detail::OceanSimulationState& s) { std::fill(s.cpu->foam.begin(), s.cpu->foam.end(), 0.0f); }
+
+void cpu_step_foam(detail::OceanSimulationState& s, double time_s, double dt_foam_s) {
+  CpuSim& cpu = *s.cpu;
+  s.ocean->update(time_s);
+  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum);
+  integrate_foam(std::span(cpu.foam), cpu.jacobian_sum, s.desc.foam, foam_step(s.desc.foam, dt_foam_s));
+}
 
 void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s) {
   CpuSim& cpu = *s.cpu;
@@ -37,14 +45,15 @@ void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   // interleaving into the texture layouts.
   const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
   const size_t nn = static_cast<size_t>(s.n) * static_cast<size_t>(s.n);
+  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum);
+  integrate_foam(std::span(cpu.foam), cpu.jacobian_sum, s.desc.foam, step);
   for (int c = 0; c < s.cascades; ++c) {
     const CascadeFields& f = s.ocean->fields(c);
     const size_t base = nn * static_cast<size_t>(c);
     float* d = cpu.displacement.data() + base * 4;
     float* sf = cpu.slope_foam.data() + base * 4;
-    float* foam = cpu.foam.data() + base;
-    summed_jacobian(*s.ocean, c, cpu.jacobian_sum);
-    integrate_foam(std::span(foam, nn), cpu.jacobian_sum, s.desc.foam, step);
+    // The one foam state goes to its cascade's layer; the others' alpha is 0.
+    const float* foam = c == s.foam_cascade ? cpu.foam.data() : nullptr;
     for (size_t i = 0; i < nn; ++i) {
       const float J = f.jacobian[i];
       d[4 * i + 0] = f.displacement_x[i];
@@ -54,7 +63,7 @@ void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
       sf[4 * i + 0] = f.slope_x[i];
       sf[4 * i + 1] = f.slope_z[i];
       sf[4 * i + 2] = J;
-      sf[4 * i + 3] = foam[i];
+      sf[4 * i + 3] = foam != nullptr ? foam[i] : 0.0f;
     }
   }
   s.timings.cpu_update_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -7,7 +7,7 @@
 //   glGenerateTextureMipmap
 //
 // GPU memory per cascade, n = 256: spectrum 1 MiB, waves 0.5 MiB, FFT
-// ping-pong 2 x 2 MiB, foam 0.25 MiB; the sampled textures 1.33 MiB
+// ping-pong 2 x 2 MiB, foam 0.25 MiB (once, not per cascade); the sampled textures 1.33 MiB
 // (RGBA32F + mips) and 0.67 MiB (RGBA16F + mips).
 #include <algorithm>
 #include <cmath>
@@ -119,7 +119,7 @@ Result<void> gpu_init(detail::OceanSimulationState& s, const ShaderLibrary& shad
   g.waves = make_texture_array(GL_RG32F, n, C, 1);
   g.fft_a = make_texture_array(GL_RGBA32F, n, 2 * C, 1);
   g.fft_b = make_texture_array(GL_RGBA32F, n, 2 * C, 1);
-  g.foam_state = make_texture_array(GL_R32F, n, C, 1);
+  g.foam_state = make_texture_array(GL_R32F, n, 1, 1);  // the one foam state
   {
     UnpackScope unpack;
     glTextureSubImage3D(g.spectrum.id(), 0, 0, 0, 0, n, n, C, GL_RGBA, GL_FLOAT, spectrum.data());
@@ -164,6 +164,7 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   k.u_gain = step.gain;
   k.u_threshold = static_cast<float>(s.desc.foam.jacobian_threshold);
   k.u_softness = static_cast<float>(s.desc.foam.softness);
+  k.u_foam_cascade = s.foam_cascade;
   for (int c = 0; c < s.cascades && c < detail::kMaxCascades; ++c) {
     k.u_dk[c].value = g.dk[static_cast<size_t>(c)];
     k.u_patch_m[c].value = static_cast<float>(s.patch_m[static_cast<size_t>(c)]);
@@ -181,13 +182,14 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   s.timers.begin(stage_fft);
   g.fft->inverse_2d(g.fft_a.id(), g.fft_b.id(), 2 * s.cascades);
 
-  // 3. Foam from the summed Jacobian of all cascades at each texel's world
-  //    position (every layer of fft_a is written before this dispatch).
+  // 3. The one foam state, from the summed Jacobian of all cascades at each
+  //    of its texels' world positions (every layer of fft_a is written
+  //    before this dispatch).
   s.timers.begin(stage_foam);
   g.foam.use();
   glBindImageTexture(0, g.fft_a.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
   glBindImageTexture(1, g.foam_state.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32F);
-  glDispatchCompute(groups, groups, layers);
+  glDispatchCompute(groups, groups, 1);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 
   // 4. Pack into the sampled textures (level 0).

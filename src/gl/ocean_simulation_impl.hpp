@@ -56,7 +56,7 @@ struct GpuSim {
   GlObject waves;                                 // RG32F n x n x C: (f Hz, phi_ref cycles)
   GlObject fft_a;                                 // RGBA32F n x n x 2C
   GlObject fft_b;                                 // RGBA32F n x n x 2C (scratch)
-  GlObject foam_state;                            // R32F n x n x C
+  GlObject foam_state;                            // R32F n x n x 1: the one foam state
   std::vector<std::vector<double>> cycles_per_s;  // per cascade, n*n, Hz
   std::vector<float> dk;                          // per cascade, rad/m
   double t_ref_s = 0;
@@ -67,10 +67,10 @@ struct GpuSim {
 
 // CPU-path buffers.
 struct CpuSim {
-  std::vector<float> foam;          // n*n*C
+  std::vector<float> foam;          // n*n: the one foam state (cascade foam_cascade's texels)
   std::vector<float> displacement;  // RGBA n*n*C staging
   std::vector<float> slope_foam;    // RGBA n*n*C staging
-  std::vector<float> jacobian_sum;  // n*n: J_sum of the cascade being packed
+  std::vector<float> jacobian_sum;  // n*n: J_sum at the foam state's texels
 };
 
 }  // namespace detail
@@ -84,6 +84,7 @@ struct detail::OceanSimulationState {
   int cascades = 1;
   int levels = 1;
   std::vector<double> patch_m, slope_variance, height_variance;
+  int foam_cascade = 0;  // marea::foam_state_cascade(patch_m, n): the layer whose alpha holds the foam
   // Spectrum slope variance beyond the finest band and in all (the flat
   // path draws no cascade); has_unresolved when the spectrum has a short-wave end.
   bool has_unresolved = false;
@@ -108,6 +109,8 @@ void gpu_reset_foam(detail::OceanSimulationState& s);
 // ocean_simulation_cpu.cpp
 void cpu_init(detail::OceanSimulationState& s);
 void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s);
+// The CPU core and the foam state only (no staging, no upload): spin-up steps.
+void cpu_step_foam(detail::OceanSimulationState& s, double time_s, double dt_foam_s);
 void cpu_reset_foam(detail::OceanSimulationState& s);
 // ocean_simulation.cpp
 void fill_flat(detail::OceanSimulationState& s);

@@ -105,6 +105,7 @@ std::vector<Std140Member> std140_members(const OceanSimBlock*) {
                                  MAREA_STD140(T, u_threshold, float_), MAREA_STD140(T, u_softness, float_)};
   m.push_back({"u_dk[0]", offsetof(T, u_dk), Std140Type::float_, kMaxCascades});
   m.push_back({"u_patch_m[0]", offsetof(T, u_patch_m), Std140Type::float_, kMaxCascades});
+  m.push_back(MAREA_STD140(T, u_foam_cascade, int_));
   return m;
 }
 

@@ -122,8 +122,8 @@ struct OceanFrameBlock {
   float u_subsurface = 1.0f;    // strength of the light through crests
   float u_foam_intensity = 1.0f;
   float u_foam_albedo = 0.75f;
-  float u_foam_threshold = 0.62f;  // summed Jacobian below which crests break
-  float u_foam_softness = 0.25f;
+  float u_foam_threshold = 0.52f;  // summed Jacobian below which whitecaps are fresh (kWhitecapJacobianThreshold)
+  float u_foam_softness = 0.3f;
   float u_down_transmission = 1.0f;  // E_d(0-) / E_d(0+), the light that enters the water
   float pad1 = 0.0f, pad2 = 0.0f;    // u_cascade starts on a 16-byte boundary
   OceanCascadeStd140 u_cascade[kMaxCascades];
@@ -222,6 +222,8 @@ struct OceanSimBlock {
   float u_softness = 0.0f;    // width of the coverage ramp in J
   Std140ArrayFloat u_dk[kMaxCascades] = {};       // 2 pi / L_c, rad/m
   Std140ArrayFloat u_patch_m[kMaxCascades] = {};  // L_c, m
+  int u_foam_cascade = 0;                         // the layer holding the one foam state
+  int pad0 = 0, pad1 = 0, pad2 = 0;
 };
 
 // The caller's scene seen through the water (common/scene_refraction.glsl);
@@ -306,7 +308,8 @@ static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(Ocean
               offsetof(OceanSkyCaptureBlock, u_sea_body) == 32 && sizeof(OceanSkyCaptureBlock) == 48);
 static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock, u_softness) == 28 &&
               offsetof(OceanSimBlock, u_dk) == 32 && offsetof(OceanSimBlock, u_patch_m) == 32 + 16 * kMaxCascades &&
-              sizeof(OceanSimBlock) == 32 + 32 * kMaxCascades);
+              offsetof(OceanSimBlock, u_foam_cascade) == 32 + 32 * kMaxCascades &&
+              sizeof(OceanSimBlock) == 48 + 32 * kMaxCascades);
 
 static_assert(offsetof(SceneRefractionBlock, u_scene_inv_view_proj_rel) == 64 &&
               offsetof(SceneRefractionBlock, u_scene_inv_size) == 128 &&

@@ -81,4 +81,18 @@ void integrate_foam(std::span<float> foam, std::span<const float> jacobian_sum, 
   }
 }
 
+int foam_state_cascade(std::span<const double> patch_sizes_m, int resolution) {
+  // Largest first: the first whose texel is fine enough.
+  for (size_t c = 0; c < patch_sizes_m.size(); ++c)
+    if (patch_sizes_m[c] / std::max(resolution, 1) <= kFoamStateMaxTexelM) return static_cast<int>(c);
+  return patch_sizes_m.empty() ? 0 : static_cast<int>(patch_sizes_m.size()) - 1;
+}
+
+double whitecap_coverage(std::span<const float> foam) {
+  if (foam.empty()) return 0.0;
+  double sum = 0;
+  for (float f : foam) sum += static_cast<double>(f);
+  return sum / static_cast<double>(foam.size());
+}
+
 }  // namespace marea

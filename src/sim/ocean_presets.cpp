@@ -25,9 +25,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .fetch_km = 20,
      .choppiness = 0.8,
      .swell =
-         {.enabled = true, .height_m = 0.6, .period_s = 11, .direction_deg = 125, .spreading_s = 60, .peak_gamma = 7},
-     .foam_jacobian_threshold = 0.5,
-     .foam_decay_s = 2.0},
+         {.enabled = true, .height_m = 0.6, .period_s = 11, .direction_deg = 125, .spreading_s = 60, .peak_gamma = 7}},
     {.id = SeaPresetId::beaufort4,
      .name = "beaufort4",
      .description = "Beaufort 4, moderate breeze 6.7 m/s, 40 km fetch: small waves, a few whitecaps",
@@ -36,9 +34,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .wind_direction_deg = 110,
      .fetch_km = 40,
      .choppiness = 1.0,
-     .swell = {},
-     .foam_jacobian_threshold = 0.53,
-     .foam_decay_s = 2.0},
+     .swell = {}},
     {.id = SeaPresetId::beaufort6,
      .name = "beaufort6",
      .description = "Beaufort 6, strong breeze 12.3 m/s, 130 km fetch: large waves, white crests everywhere",
@@ -47,9 +43,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .wind_direction_deg = 110,
      .fetch_km = 130,
      .choppiness = 1.1,
-     .swell = {},
-     .foam_jacobian_threshold = 0.46,
-     .foam_decay_s = 2.5},
+     .swell = {}},
     {.id = SeaPresetId::beaufort8,
      .name = "beaufort8",
      .description = "Beaufort 8, gale 19.0 m/s, 200 km fetch: high waves, streaks of foam",
@@ -58,9 +52,7 @@ const std::array<SeaPreset, 4> kSeaPresets = {{
      .wind_direction_deg = 110,
      .fetch_km = 200,
      .choppiness = 1.2,
-     .swell = {},
-     .foam_jacobian_threshold = 0.41,
-     .foam_decay_s = 3.5},
+     .swell = {}},
 }};
 
 // Still: Beaufort 0 (calm, U10 < 0.3 m/s: "sea like a mirror", WMO No. 8)
@@ -74,9 +66,7 @@ const SeaPreset kStillSea = {.id = SeaPresetId::still,
                              .wind_direction_deg = 110,
                              .fetch_km = 20,
                              .choppiness = 0.0,
-                             .swell = {},
-                             .foam_jacobian_threshold = 0.5,
-                             .foam_decay_s = 2.0};
+                             .swell = {}};
 
 // Sunrise in the east, sunset in the west, both low: the long air mass
 // reddens and dims the sun (Preetham's T = 5 would all but extinguish it at
@@ -135,6 +125,33 @@ OceanDesc SeaPreset::ocean_desc(int resolution, int cascade_count, uint64_t seed
   d.seed = seed;
   d.velocity = false;
   return d;
+}
+
+FoamDesc SeaPreset::foam_desc() const {
+  FoamDesc f;
+  if (foam_jacobian_threshold) f.jacobian_threshold = *foam_jacobian_threshold;
+  if (foam_decay_s) f.decay_s = *foam_decay_s;
+  return f;
+}
+
+SeaPreset sea_preset_for_wind(double u10_mps) {
+  const double u = std::clamp(std::isfinite(u10_mps) ? u10_mps : 0.1, 0.1, 40.0);
+  const SeaPreset& b4 = kSeaPresets[1];
+  const SeaPreset& b6 = kSeaPresets[2];
+  const SeaPreset& b8 = kSeaPresets[3];
+  // Piecewise linear in U10 through the three presets, constant outside.
+  auto lerp = [u](const SeaPreset& a, const SeaPreset& b, double SeaPreset::*field) {
+    const double w = std::clamp((u - a.wind_speed_mps) / (b.wind_speed_mps - a.wind_speed_mps), 0.0, 1.0);
+    return a.*field + (b.*field - a.*field) * w;
+  };
+  SeaPreset p = b6;
+  p.description = "a wind sea interpolated between the Beaufort presets";
+  p.wind_speed_mps = u;
+  const bool low = u < b6.wind_speed_mps;
+  p.fetch_km = low ? lerp(b4, b6, &SeaPreset::fetch_km) : lerp(b6, b8, &SeaPreset::fetch_km);
+  p.choppiness = low ? lerp(b4, b6, &SeaPreset::choppiness) : lerp(b6, b8, &SeaPreset::choppiness);
+  p.swell = {};
+  return p;
 }
 
 std::span<const SeaPreset> sea_presets() { return kSeaPresets; }

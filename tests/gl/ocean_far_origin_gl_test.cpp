@@ -62,8 +62,7 @@ TEST_F(OceanFarOriginGLTest, RendersAtTenToTheSixAndSevenMetresMatchTheOrigin) {
   d.ocean = sea.ocean_desc(128, 4, 7);
   d.ocean.patch_sizes_m = {1000.0, 250.0, 62.5, 15.625};  // divide 1e6 and 1e7
   d.path = gl::OceanSimPath::cpu_upload;
-  d.foam.jacobian_threshold = sea.foam_jacobian_threshold;
-  d.foam.decay_s = sea.foam_decay_s;
+  d.foam = sea.foam_desc();
   d.timers = false;
   gl::OceanSimulation sim = gl::OceanSimulation::create(d, shaders, logger());
   for (int k = 8; k >= 0; --k) sim.update(6.0 - 0.25 * k);

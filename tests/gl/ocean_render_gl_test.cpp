@@ -130,8 +130,7 @@ TEST_F(OceanRenderGLTest, AccumulatedFoamAddsToTheBreakingCrests) {
   gl::OceanSimDesc d;
   d.ocean = sea.ocean_desc(64, 4, 7);
   d.path = gl::OceanSimPath::cpu_upload;
-  d.foam.jacobian_threshold = sea.foam_jacobian_threshold;
-  d.foam.decay_s = sea.foam_decay_s;
+  d.foam = sea.foam_desc();
   d.timers = false;
   gl::OceanSimulation fresh = gl::OceanSimulation::create(d, shaders, logger());
   fresh.update(20.0);

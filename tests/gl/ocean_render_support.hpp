@@ -32,8 +32,7 @@ inline gl::OceanSimulation preset_simulation(const SeaPreset& sea, const gl::Sha
   gl::OceanSimDesc d;
   d.ocean = sea.ocean_desc(resolution, 4, 7);
   d.path = gl::OceanSimPath::cpu_upload;
-  d.foam.jacobian_threshold = sea.foam_jacobian_threshold;
-  d.foam.decay_s = sea.foam_decay_s;
+  d.foam = sea.foam_desc();
   d.timers = false;
   gl::OceanSimulation sim = gl::OceanSimulation::create(d, shaders, log);
   for (int k = 16; k >= 0; --k) sim.update(t - 0.25 * k);

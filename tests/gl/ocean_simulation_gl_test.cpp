@@ -392,10 +392,11 @@ TEST_F(OceanSimulationGLTest, ComputeShadersHotReloadAndKeepTheLastGoodProgram) 
     std::ofstream(foam_file, std::ios::trunc) << text;
     fs::last_write_time(foam_file, before + std::chrono::seconds(2));
   };
-  auto foam_values = [&] {
+  auto foam_values = [&] {  // the one foam state's layer
     const std::vector<float> t = read_rgba(sim.slope_foam());
+    const size_t nn = static_cast<size_t>(kN) * kN, base = nn * static_cast<size_t>(sim.cascades().foam_cascade);
     std::vector<float> a;
-    for (size_t i = 3; i < t.size(); i += 4) a.push_back(t[i]);
+    for (size_t i = 0; i < nn; ++i) a.push_back(t[(base + i) * 4 + 3]);
     return a;
   };
   // A foam pass that paints 0.5 everywhere: visible after the reload (u_n
@@ -461,22 +462,40 @@ void foam_step_ref(std::vector<float>& foam, const std::vector<std::vector<doubl
 }
 
 // Foam against a CPU integration of the summed-Jacobian rule from the CPU
-// core's J. Each path vs that reference: max |foam - reference| < 1e-3
+// core's J, at the texels of the one foam state (cascade
+// marea::foam_state_cascade; every other layer's alpha must be exactly 0).
+// Each path vs that reference: max |foam - reference| < 1e-3
 // (foam is in [0, 1]; the GPU's J differs from the CPU core's by < 1e-3 of
 // RMS(J - 1), amplified by 1 / softness in the coverage ramp; measured
 // 1.4e-5 gpu_compute, 1.7e-6 cpu_upload), so the two paths agree within 2e-3.
 void check_foam(OceanSimulation& sim, const char* what) {
   const marea::FoamDesc fd = sim.foam();
   const size_t nn = static_cast<size_t>(kN) * kN;
-  std::vector<float> ref(nn * kCascades, 0.0f);
+  std::vector<double> patch;
+  for (int c = 0; c < kCascades; ++c) patch.push_back(sim.patch_size_m(c));
+  const int fc = marea::foam_state_cascade(patch, kN);
+  ASSERT_EQ(sim.cascades().foam_cascade, fc) << what;
+  std::vector<float> ref(nn, 0.0f);
   double t = 10.0;
   const double dt = 0.1;
   sim.update(t);  // dt from create()'s t = 0 is clamped to max_step_s
   auto advance_ref = [&](double time, double step_s) {
     sim.ocean()->update(time);
-    std::vector<std::vector<double>> J;
-    for (int c = 0; c < kCascades; ++c) J.push_back(summed_jacobian_ref(*sim.ocean(), c));
+    const std::vector<std::vector<double>> J = {summed_jacobian_ref(*sim.ocean(), fc)};
     foam_step_ref(ref, J, fd, step_s);
+  };
+  // The one state's layer of the read-back (the others must hold no foam).
+  auto state_of = [&](const std::vector<float>& rgba) {
+    std::vector<float> out(nn);
+    for (size_t i = 0; i < nn; ++i) out[i] = rgba[(nn * static_cast<size_t>(fc) + i) * 4 + 3];
+    for (int c = 0; c < kCascades; ++c)
+      if (c != fc)
+        for (size_t i = 0; i < nn; ++i)
+          if (rgba[(nn * static_cast<size_t>(c) + i) * 4 + 3] != 0.0f) {
+            ADD_FAILURE() << what << ": layer " << c << " holds foam; only layer " << fc << " should";
+            return out;
+          }
+    return out;
   };
   advance_ref(t, fd.max_step_s);
   for (int k = 0; k < 20; ++k) {
@@ -484,13 +503,13 @@ void check_foam(OceanSimulation& sim, const char* what) {
     sim.update(t);
     advance_ref(t, dt);
   }
-  std::vector<float> tex = read_rgba(sim.slope_foam());
+  std::vector<float> tex = state_of(read_rgba(sim.slope_foam()));
   double mx = 0, total = 0;
   size_t foamy = 0;
   for (size_t i = 0; i < ref.size(); ++i) {
-    mx = std::max(mx, std::abs(static_cast<double>(tex[i * 4 + 3]) - static_cast<double>(ref[i])));
-    total += static_cast<double>(tex[i * 4 + 3]);
-    foamy += tex[i * 4 + 3] > 0.05f ? 1 : 0;
+    mx = std::max(mx, std::abs(static_cast<double>(tex[i]) - static_cast<double>(ref[i])));
+    total += static_cast<double>(tex[i]);
+    foamy += tex[i] > 0.05f ? 1 : 0;
   }
   std::cout << what << ": foam after 2 s, mean " << total / static_cast<double>(ref.size()) << ", "
             << 100.0 * static_cast<double>(foamy) / static_cast<double>(ref.size())
@@ -503,7 +522,7 @@ void check_foam(OceanSimulation& sim, const char* what) {
 
   // Stop making foam: it decays by exp(-T / tau).
   std::vector<float> before(ref.size());
-  for (size_t i = 0; i < ref.size(); ++i) before[i] = tex[i * 4 + 3];
+  for (size_t i = 0; i < ref.size(); ++i) before[i] = tex[i];
   marea::FoamDesc stop = fd;
   stop.rate_per_s = 0;
   sim.set_foam(stop);
@@ -511,19 +530,18 @@ void check_foam(OceanSimulation& sim, const char* what) {
     t += dt;
     sim.update(t);
   }
-  tex = read_rgba(sim.slope_foam());
+  tex = state_of(read_rgba(sim.slope_foam()));
   const double expected = std::exp(-1.0 / fd.decay_s);
   double worst = 0;
   for (size_t i = 0; i < ref.size(); ++i)
     if (before[i] > 0.05f)
-      worst =
-          std::max(worst, std::abs(static_cast<double>(tex[i * 4 + 3]) / static_cast<double>(before[i]) - expected));
+      worst = std::max(worst, std::abs(static_cast<double>(tex[i]) / static_cast<double>(before[i]) - expected));
   EXPECT_LT(worst, 1e-4) << what << ": decay over 1 s should be exp(-1 / tau) = " << expected;
 
   sim.reset_foam();
   sim.update(t + dt);
   tex = read_rgba(sim.slope_foam());
-  for (size_t i = 0; i < ref.size(); ++i) ASSERT_EQ(tex[i * 4 + 3], 0.0f) << what << " after reset_foam";
+  for (size_t i = 0; i < tex.size() / 4; ++i) ASSERT_EQ(tex[i * 4 + 3], 0.0f) << what << " after reset_foam";
 }
 
 TEST_F(OceanSimulationGLTest, FoamRisesOnBreakingCrestsAndDecaysWhenStopped) {
@@ -555,18 +573,20 @@ TEST_F(OceanSimulationGLTest, FoamRisesOnBreakingCrestsAndDecaysWhenStopped) {
 // single cascade's J_c shows: a Beaufort-8 sea (preset wind, fetch,
 // choppiness; n = 64, 4 cascades) with the physical threshold J = 0.5 makes
 // clearly more foam under the summed rule (the simulation) than under the
-// per-cascade rule (integrated here from the same J_c) after 3 s.
+// per-cascade rule (integrated here from the same J_c) after 3 s, both at
+// the texels of the one foam state.
 TEST_F(OceanSimulationGLTest, SummedJacobianMakesMoreFoamThanPerCascadeOnABeaufort8Sea) {
   const marea::SeaPreset& sea = marea::sea_preset(marea::SeaPresetId::beaufort8);
   OceanSimDesc desc{.ocean = sea.ocean_desc(kN, 4), .path = OceanSimPath::gpu_compute};
   desc.foam.jacobian_threshold = 0.5;
-  desc.foam.decay_s = sea.foam_decay_s;
+  desc.foam.decay_s = sea.foam_desc().decay_s;
   OceanSimulation sim = make(desc);
   ASSERT_EQ(sim.path(), OceanSimPath::gpu_compute);
   const marea::FoamDesc fd = sim.foam();
   const int cascades = sim.ocean()->desc().cascade_count;
+  const int fc = sim.cascades().foam_cascade;
   const size_t nn = static_cast<size_t>(kN) * kN;
-  std::vector<float> per_cascade(nn * static_cast<size_t>(cascades), 0.0f);
+  std::vector<float> per_cascade(nn, 0.0f);
   const double dt = 0.1;
   double t = 20.0;
   sim.update(t);  // starts with a max_step_s step
@@ -576,17 +596,14 @@ TEST_F(OceanSimulationGLTest, SummedJacobianMakesMoreFoamThanPerCascadeOnABeaufo
       sim.update(t);
     }
     sim.ocean()->update(t);
-    std::vector<std::vector<double>> J;
-    for (int c = 0; c < cascades; ++c) {
-      const std::vector<float>& j = sim.ocean()->fields(c).jacobian;
-      J.emplace_back(j.begin(), j.end());
-    }
+    const std::vector<float>& j = sim.ocean()->fields(fc).jacobian;
+    const std::vector<std::vector<double>> J = {std::vector<double>(j.begin(), j.end())};
     foam_step_ref(per_cascade, J, fd, k == 0 ? fd.max_step_s : dt);
   }
   const std::vector<float> tex = read_rgba(sim.slope_foam());
   double summed = 0, single = 0;
   for (size_t i = 0; i < per_cascade.size(); ++i) {
-    summed += static_cast<double>(tex[i * 4 + 3]);
+    summed += static_cast<double>(tex[(nn * static_cast<size_t>(fc) + i) * 4 + 3]);
     single += static_cast<double>(per_cascade[i]);
   }
   summed /= static_cast<double>(per_cascade.size());

@@ -116,16 +116,16 @@ struct OceanRenderSettings {
   // (above-surface Rrs ~ 0.0067 /sr in the blue, 0.001 in the green).
   float water_turbidity = 0.1f;  // 0..10
   float subsurface = 1.0f;       // 0..4, strength of the light through thin crests
-  // Foam: crests breaking now plus the simulation's accumulated foam
-  // channel (which builds and decays per its FoamDesc).
+  // Foam: the simulation's one foam state (marea/foam.hpp; it builds and
+  // decays per its FoamDesc), drawn by shaders/ocean/foam_look.glsl.
   float foam_intensity = 1.0f;  // 0..4, multiplies the foam coverage
   float foam_albedo = 0.75f;    // 0..1, Lambertian albedo of whitewater
-  // Crests break where the Jacobian of the summed displacement (to first
-  // order 1 + sum over cascades of (J_c - 1)) falls below the threshold;
-  // coverage ramps to 1 over `softness` below it. 0.62 puts the covered
-  // fraction near Monahan's whitecap law for Beaufort 4-8 (docs).
-  float foam_jacobian_threshold = 0.62f;  // -1..1
-  float foam_softness = 0.25f;            // 0.01..2
+  // Where the Jacobian of the summed displacement (to first order 1 + sum
+  // over cascades of (J_c - 1)) falls below the threshold (ramping over
+  // `softness`) the whitecap is fresh: drawn dense and opaque. It adds no
+  // coverage (the foam state has it); defaults: the foam rule's constants.
+  float foam_jacobian_threshold = static_cast<float>(kWhitecapJacobianThreshold);  // -1..1
+  float foam_softness = 0.3f;                                                       // 0.01..2
   // Toggles (all on = the full model; each one off shows its contribution).
   bool draw_sky = true;
   bool sun_specular = true;  // the sun's lobe (glitter)

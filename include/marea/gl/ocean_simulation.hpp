@@ -157,6 +157,19 @@ class OceanSimulation final : public SurfaceInputs {
   void update(double time_s);
   double time_s() const;
 
+  // For a first frame at t (a headless render, a viewer that jumps): the
+  // foam a viewer would see after t seconds of sea, i.e. the foam state
+  // integrated from 0 to t, not started at t. Restarts the foam and steps
+  // it from t0 = max(0, t - foam_memory_s()) to t in steps of max_step_s
+  // (the mean coverage does not depend on the step, marea/foam.hpp), then
+  // makes the same update(t) a frame would: foam older than t0 has decayed
+  // below exp(-foam_memory_s / tau) = e^-4 (foam <= 1), so this is the
+  // integration from 0 within 0.018 per texel. On cpu_upload only the last
+  // step uploads. t <= 0: update(t) with no history. Non-finite t: as update().
+  // @thread_safety GL thread only.
+  void spin_up(double time_s);
+  double foam_memory_s() const;  // 4 tau
+
   OceanSimPath path() const;
   const std::string& path_reason() const;  // why this path, for the viewer
 

@@ -72,6 +72,10 @@ struct SurfaceCascades {
   int resolution = 1;       // n texels per side
   std::vector<CascadeInfo> cascades;  // empty: a flat sea
   double wind_speed_mps = 0;          // U10 (Cox & Munk's slopes below the finest cascade)
+  double wind_direction_deg = 90;     // blows toward, compass azimuth (marea/azimuth.hpp): foam streaks
+  // The layer whose slope_foam alpha holds THE foam state (one per sea,
+  // marea::foam_state_cascade); the other layers' alpha is 0.
+  int foam_cascade = 0;
   // The slope variance below the finest cascade integrated from the
   // spectrum (marea/unresolved_slope.hpp), when the spectrum has a short-wave
   // end; otherwise the renderer uses Cox & Munk's total minus the cascades'.

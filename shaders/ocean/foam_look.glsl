@@ -17,6 +17,15 @@
 uniform int u_foam_cascade = 0;             // layer of u_slope_foam holding the foam state
 uniform vec2 u_foam_wind = vec2(1.0, 0.0);  // unit (x, z) the wind blows toward
 
+// (x, z) = the rest position modulo the foam state's tile, m, from the
+// cascade's uv (cascade_uv_rel: the eye reduced modulo the tile in double),
+// and its side L (m): the patterns repeat with the state, and stay exact
+// however far from the origin.
+vec3 foam_tile_position(vec2 uv, int c) {
+  float tile = 1.0 / u_cascade[c].inv_patch;
+  return vec3(fract(uv - 0.5 / u_resolution) * tile, tile);
+}
+
 // Value noise of p stretched along the wind: `along` and `across` are the
 // frequencies (1/m) along and across it.
 float foam_streak_noise(vec2 p, float along, float across) {
@@ -24,31 +33,63 @@ float foam_streak_noise(vec2 p, float along, float across) {
   return fbm3(q * vec2(along, across));
 }
 
+// The patterns' mix (mean 0.499) at p in the tile; fade_s and fade_b fade
+// the streaks and the bubbles to their mean.
+float foam_pattern(vec2 p, float fade_s, float fade_b) {
+  float streak = mix(foam_streak_noise(p, 0.1, 0.8), 0.5, fade_s);
+  float bubble = mix(fbm3(p * 18.0 + 100.0), 0.5, fade_b);
+  return 0.6 * streak + 0.4 * bubble;
+}
+
+// The same, continuous across the tile's edges: within 4 m of the far edge
+// of each axis it is blended into the pattern continued from the near edge
+// (p - L), the deviation from the mean rescaled by 1 / |(1 - a, a)| so that
+// the blend of two independent values keeps the pattern's spread.
+float foam_pattern_tiled(vec3 tp, float fade_s, float fade_b) {
+  const float band = 4.0;
+  vec2 p = tp.xy;
+  float L = tp.z;
+  vec2 a = smoothstep(vec2(L - band), vec2(L), p);
+  float v = foam_pattern(p, fade_s, fade_b);
+  if (a.x > 0.0) v = mix(v, foam_pattern(p - vec2(L, 0.0), fade_s, fade_b), a.x);
+  if (a.y > 0.0) {
+    float v2 = foam_pattern(p - vec2(0.0, L), fade_s, fade_b);
+    if (a.x > 0.0) v2 = mix(v2, foam_pattern(p - vec2(L), fade_s, fade_b), a.x);
+    v = mix(v, v2, a.y);
+  }
+  float spread = length(vec2(1.0 - a.x, a.x)) * length(vec2(1.0 - a.y, a.y));
+  return 0.499 + (v - 0.499) / spread;
+}
+
 // A normal CDF, Phi(z) (the tanh form of Page 1977, |error| < 2e-4).
 float foam_phi(float z) { return 0.5 * (1.0 + tanh(0.7978846 * (z + 0.044715 * z * z * z))); }
 
 // state: the foam state 0..1 at the pixel (mip-filtered by the footprint);
 // fresh: 0..1, the surface folding now (the crest term from J_sum);
-// p: rest position (m), which moves with the water; footprint: the pixel's
-// size on the rest plane (m). Returns (covered fraction, opacity), both 0..1.
-vec2 foam_look(float state, float fresh, vec2 p, float footprint) {
+// tp: foam_tile_position (the rest position moves with the water);
+// footprint: the pixel's size on the rest plane (m).
+// Returns (covered fraction, opacity), both 0..1.
+vec2 foam_look(float state, float fresh, vec3 tp, float footprint) {
   // Each pattern fades to its mean 0.5 as the pixel grows past it: the
   // bubbles by a 15 cm footprint, the streaks by 3 m.
   float fade_b = clamp(footprint / 0.15, 0.0, 1.0);
   float fade_s = clamp(footprint / 3.0, 0.0, 1.0);
-  float streak = mix(foam_streak_noise(p, 0.1, 0.8), 0.5, fade_s);
-  float bubble = mix(fbm3(p * 18.0 + 100.0), 0.5, fade_b);
   // fbm3 has mean 0.499 and standard deviation 0.132 (measured over 4e5
   // points of a C++ copy of common/noise.glsl; 0.6 streaks + 0.4 bubbles:
   // 0.0953), so the mix is made uniform on [0, 1] by the normal CDF: the
   // covered share of the area is the state within 0.01 (0.1 -> 0.103,
   // 0.3 -> 0.305, 0.6 -> 0.598, measured the same way).
   float sigma = 0.132 * length(vec2(0.6 * (1.0 - fade_s), 0.4 * (1.0 - fade_b)));
-  float g = foam_phi((0.6 * streak + 0.4 * bubble - 0.499) / max(sigma, 0.01));
-  float w = max(0.5 * fwidth(g), 0.02);
+  float g = foam_phi((foam_pattern_tiled(tp, fade_s, fade_b) - 0.499) / max(sigma, 0.01));
+  // A soft edge (foam thins out over a few cm), never narrower than a pixel.
+  // Where the state is within w of 0 or 1 the edge narrows, so that no
+  // foam is drawn where there is none and the covered share stays the state.
+  float w = min(max(0.5 * fwidth(g), 0.05), min(state, 1.0 - state));
   float cover = mix(smoothstep(g - w, g + w, state), state, fade_s);
-  // Fresh whitewater is dense; aging foam thins and lets the sea through.
+  // Fresh whitewater is dense; aging foam thins and lets the sea through,
+  // unevenly (the bubble pattern; its mean where the pixel covers it).
   float young = max(fresh, clamp((state - 0.6) / 0.4, 0.0, 1.0));
-  float opacity = mix(0.6, 1.0, young);
+  float bubble = mix(fbm3(tp.xy * 18.0 + 100.0), 0.5, max(fade_b, smoothstep(tp.z - 4.0, tp.z, max(tp.x, tp.y))));
+  float opacity = mix(0.55 + 0.5 * (bubble - 0.5), 1.0, young);
   return vec2(clamp(cover, 0.0, 1.0), opacity);
 }

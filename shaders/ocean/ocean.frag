@@ -55,6 +55,7 @@ void main() {
   // Slopes of all cascades, and the slope variance their mips have averaged away.
   vec2 slope = vec2(0.0);
   float foam = 0.0;
+  vec3 foam_p = vec3(0.0, 0.0, 1.0);  // rest position modulo the foam state's tile, and the tile (foam_look.glsl)
   float jacobian = 1.0;  // of the summed displacement, to first order 1 + sum (J_c - 1)
   float var_lost = 0.0;
   float mss_resolved = 0.0;
@@ -66,7 +67,10 @@ void main() {
     if (c >= u_cascades) break;
     vec4 sf = texture(u_slope_foam, cascade_uv_rel(v_rest_rel, c));
     slope += sf.xy;
-    if (c == u_foam_cascade) foam = sf.w;  // the one foam state (foam_look.glsl), read once
+    if (c == u_foam_cascade) {  // the one foam state (foam_look.glsl), read once
+      foam = sf.w;
+      foam_p = foam_tile_position(cascade_uv_rel(v_rest_rel, c).xy, c);
+    }
     jacobian += sf.z - 1.0;
     // Equal slope variance per octave of k (k^-4 saturation range): a mip
     // level lod has lost the top lod ln 2 of the band's ln(k_hi / k_lo).
@@ -180,7 +184,7 @@ void main() {
   if (on(16)) {
     // Crests breaking now (the summed surface folds: J below the threshold) mark fresh whitecaps.
     float crest = clamp((u_foam_threshold - jacobian) / u_foam_softness, 0.0, 1.0);
-    vec2 look = foam_look(clamp(foam * u_foam_intensity, 0.0, 1.0), crest, v_rest_rel + u_eye_rest_mod, footprint);
+    vec2 look = foam_look(clamp(foam * u_foam_intensity, 0.0, 1.0), crest, foam_p, footprint);
     float f = look.x * look.y;
     vec3 n_foam = normalize(n + vec3(0.0, 1.0, 0.0));
     vec3 l_foam = shade_lambert(vec3(u_foam_albedo), n_foam, 1.0);

@@ -19,12 +19,6 @@ uniform vec2 u_eye_phase[MAX_CASCADES];
 vec3 cascade_uv_rel(vec2 rest_rel, int c) {
   return vec3(rest_rel * u_cascade[c].inv_patch + u_eye_phase[c] + 0.5 / u_resolution, float(c));
 }
-// The eye's rest position reduced modulo 4096 m (exact within 2048 m of the
-// origin): a world coordinate for textures that do not repeat (the foam's
-// noise), precise everywhere; it jumps by 4096 m where the eye crosses
-// (2k + 1) 2048 m.
-uniform vec2 u_eye_rest_mod;
-
 // Weight of cascade c in the geometry of a mesh whose local cell is `cell`
 // metres: 1 while its longest wave spans 4 cells or more, 0 at 2 cells
 // (Nyquist) and below; the slopes of what is faded remain in the normals.

@@ -385,7 +385,6 @@ OceanFrameStats OceanRenderer::render(const FrameView& view, const OceanRenderSe
     const double patch = sim.cascades[static_cast<size_t>(c)].patch_size_m;
     p.set("u_eye_phase[" + std::to_string(c) + "]", detail::eye_phase(eye_x, eye_z, patch));
   }
-  p.set("u_eye_rest_mod", detail::eye_phase(eye_x, eye_z, 4096.0) * 4096.0f);
   // The one foam state and how it is drawn (ocean/foam_look.glsl).
   p.set("u_foam_cascade", std::clamp(sim.foam_cascade, 0, std::max(static_cast<int>(sim.cascades.size()) - 1, 0)));
   p.set("u_foam_wind", glm::vec2(azimuth_direction(sim.wind_direction_deg)));

@@ -84,8 +84,9 @@ vec2 foam_look(float state, float fresh, vec3 tp, float footprint) {
   // A soft edge (foam thins out over a few cm), never narrower than a pixel.
   // Where the state is within w of 0 or 1 the edge narrows, so that no
   // foam is drawn where there is none and the covered share stays the state.
-  float w = min(max(0.5 * fwidth(g), 0.05), min(state, 1.0 - state));
-  float cover = mix(smoothstep(g - w, g + w, state), state, fade_s);
+  // (Never 0: smoothstep with equal edges is undefined.)
+  float w = clamp(min(state, 1.0 - state), 1e-4, max(0.5 * fwidth(g), 0.05));
+  float cover = mix(smoothstep(g - w, g + w, state), state, fade_s) * step(1e-6, state);
   // Fresh whitewater is dense; aging foam thins and lets the sea through,
   // unevenly (the bubble pattern; its mean where the pixel covers it).
   float young = max(fresh, clamp((state - 0.6) / 0.4, 0.0, 1.0));

@@ -105,7 +105,16 @@ TEST_F(OceanRenderGLTest, FoamCoverageGrowsWithWindAndIsAbsentWhenCalm) {
   gl::OceanRenderer r(shaders, logger(), small_ocean_scene());
   double previous = -1;
   for (const SeaPreset& sea : sea_presets()) {
-    gl::OceanSimulation sim = preset_simulation(sea, shaders, logger());
+    // The resolution the foam rule was calibrated at (256^2: coarser grids
+    // resolve fewer steep waves and fold less), its foam spun up to t = 20 s.
+    gl::OceanSimDesc d;
+    d.ocean = sea.ocean_desc(256, 4, 7);
+    d.ocean.threads = 2;
+    d.path = gl::OceanSimPath::cpu_upload;
+    d.foam = sea.foam_desc();
+    d.timers = false;
+    gl::OceanSimulation sim = gl::OceanSimulation::create(d, shaders, logger());
+    sim.spin_up(20.0);
     const double f = foam_fraction(r, sim, logger(), sea.name);
     std::printf("%-10s U10 %5.1f m/s: foam on %.4f of the pixels (Monahan whitecaps %.4f)\n", sea.name,
                 sea.wind_speed_mps, f, whitecap_fraction_monahan(sea.wind_speed_mps));

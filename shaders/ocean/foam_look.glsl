@@ -91,6 +91,9 @@ vec2 foam_look(float state, float fresh, vec3 tp, float footprint) {
   // unevenly (the bubble pattern; its mean where the pixel covers it).
   float young = max(fresh, clamp((state - 0.6) / 0.4, 0.0, 1.0));
   float bubble = mix(fbm3(tp.xy * 18.0 + 100.0), 0.5, max(fade_b, smoothstep(tp.z - 4.0, tp.z, max(tp.x, tp.y))));
-  float opacity = mix(0.55 + 0.5 * (bubble - 0.5), 1.0, young);
+  // Aged foam at 0.4 of the fresh opacity: with the fresh albedo 0.55
+  // (Whitlock et al. 1982) a reflectance of 0.22, Koepke's (1984)
+  // effective whitecap reflectance.
+  float opacity = mix(0.4 + 0.4 * (bubble - 0.5), 1.0, young);
   return vec2(clamp(cover, 0.0, 1.0), opacity);
 }

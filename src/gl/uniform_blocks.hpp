@@ -121,7 +121,7 @@ struct OceanFrameBlock {
   float u_time = 0.0f;          // s, modulo an hour
   float u_subsurface = 1.0f;    // strength of the light through crests
   float u_foam_intensity = 1.0f;
-  float u_foam_albedo = 0.75f;
+  float u_foam_albedo = 0.55f;
   float u_foam_threshold = 0.52f;  // summed Jacobian below which whitecaps are fresh (kWhitecapJacobianThreshold)
   float u_foam_softness = 0.3f;
   float u_down_transmission = 1.0f;  // E_d(0-) / E_d(0+), the light that enters the water

@@ -119,7 +119,11 @@ struct OceanRenderSettings {
   // Foam: the simulation's one foam state (marea/foam.hpp; it builds and
   // decays per its FoamDesc), drawn by shaders/ocean/foam_look.glsl.
   float foam_intensity = 1.0f;  // 0..4, multiplies the foam coverage
-  float foam_albedo = 0.75f;    // 0..1, Lambertian albedo of whitewater
+  // Lambertian albedo of fresh, dense whitewater: 0.55, the visible
+  // reflectance of fresh sea foam (Whitlock, Bartlett & Gurganus 1982);
+  // aging foam is drawn at 0.4 of it (foam_look.glsl), 0.22, Koepke's (1984)
+  // effective reflectance of whitecaps over their life.
+  float foam_albedo = 0.55f;    // 0..1
   // Where the Jacobian of the summed displacement (to first order 1 + sum
   // over cascades of (J_c - 1)) falls below the threshold (ramping over
   // `softness`) the whitecap is fresh: drawn dense and opaque. It adds no

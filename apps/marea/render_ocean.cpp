@@ -90,6 +90,8 @@ int render_ocean(const OceanRenderArgs& a) {
   gl::OceanSimulation sim = gl::OceanSimulation::create(sd, shaders, log);
   // The foam a viewer would see after --time seconds of sea (integrated
   // from 0, within e^-4; fixed steps, so the same on any machine).
+  // The foam state's window around the camera (marea::FoamWindow).
+  sim.set_foam_center(static_cast<double>(camera.position.x), static_cast<double>(camera.position.z));
   sim.spin_up(a.time_s);
   gl::OceanSceneDesc scene;
   scene.mesh = mesh;

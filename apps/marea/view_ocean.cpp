@@ -59,6 +59,8 @@ class OceanView final : public ViewScene {
   void render(const Camera& fly_camera, double time_s, int width, int height) override {
     if (dirty_) rebuild();
     const Camera camera = waves_.chase_camera(fly_camera).value_or(fly_camera);
+    // The foam state's window follows the eye (marea::FoamWindow).
+    sim_.set_foam_center(static_cast<double>(camera.position.x), static_cast<double>(camera.position.z));
     sim_.update(time_s);
     // The bodies ride the sea that is drawn (the CPU core at the simulation's time).
     waves_.update(camera, time_s, sim_.ocean());

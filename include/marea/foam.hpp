@@ -26,11 +26,14 @@
 // modulates the foam amount with its own pattern).
 //
 // Usage:
-//   marea::FoamDesc fd = marea::validated_foam({.decay_s = 3.0}, log);
+//   marea::FoamDesc fd = marea::validated_foam({}, log);  // the rule's constants
+//   const int c = marea::foam_state_cascade(patch_sizes_m, n);
 //   std::vector<float> foam(n * n, 0.0f), j_sum;
-//   each frame, per cascade c:
-//     marea::summed_jacobian(ocean, c, j_sum);
+//   each frame (window: marea::foam_window_around(eye_x, eye_z, L_c / n, n)):
+//     marea::scroll_foam(foam, n, previous_window, window);
+//     marea::summed_jacobian(ocean, c, j_sum, window);
 //     marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
+//   double w = marea::whitecap_coverage(foam);  // against Monahan's W(U10)
 //
 // Thread safety: pure functions; summed_jacobian() reads the Ocean's fields,
 // so not while another thread updates that Ocean.
@@ -79,12 +82,34 @@ struct FoamStep {
 };
 FoamStep foam_step(const FoamDesc& foam, double dt_s);
 
-// J_sum over cascade `cascade`'s n x n texels (row-major; texel (i, j) at
-// world rest position (i, j) L_c / n): 1 + sum_c' (J_c'(x) - 1), each J_c'
-// of ocean.fields(c') bilinear and periodic at texel coordinates
-// (i, j) L_c / L_c' -- the arithmetic of shaders/ocean_sim/foam.comp, in
-// float. `out` is resized to n*n.
-void summed_jacobian(const Ocean& ocean, int cascade, std::vector<float>& out);
+// Where the foam state's texels are: a camera-following toroidal window.
+// Texel (i, j) of the state's cascade c holds the world rest point (I, J) h,
+// h = L_c / n, with I = i0 + ((i - i0) mod n) and J likewise: the n x n
+// points from (i0, j0) h on, each in the texel it falls in when the tile
+// repeats (so a renderer sampling uv = x / L_c finds it, unchanged). {0, 0}:
+// the tile at the origin. Cascade c's own J_c repeats with the tile; the
+// others (longer and shorter) are sampled at the true world points.
+struct FoamWindow {
+  long long i0 = 0, j0 = 0;  // world texel index of the window's corner
+  bool operator==(const FoamWindow&) const = default;
+};
+// The window whose centre texel holds the rest point (x, z):
+// i0 = floor(x / texel_m) - n / 2. Precondition: texel_m > 0, n > 0.
+FoamWindow foam_window_around(double x_m, double z_m, double texel_m, int n);
+// For one axis: the world texel index of state texel i, i0 + ((i - i0) mod n).
+long long foam_window_index(long long i0, int i, int n);
+
+// J_sum over cascade `cascade`'s n x n texels (row-major) at the world rest
+// points of `window`: 1 + sum_c' (J_c'(x) - 1), each J_c' of
+// ocean.fields(c') bilinear and periodic at texel coordinates x n / L_c'
+// (for its own cascade, texel (i, j) itself) -- the arithmetic of
+// shaders/ocean_sim/foam.comp, in float after a double reduction of the
+// window's corner. `out` is resized to n*n.
+void summed_jacobian(const Ocean& ocean, int cascade, std::vector<float>& out, FoamWindow window = {});
+
+// The window moved from `from` to `to`: texels that now hold another world
+// point start without foam (set to 0); the others keep theirs.
+void scroll_foam(std::span<float> foam, int n, FoamWindow from, FoamWindow to);
 
 // One step for every texel: foam[i] = min(1, foam[i] * step.decay +
 // step.gain * coverage(jacobian_sum[i])), coverage as above from `foam_desc`

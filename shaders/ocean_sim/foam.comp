@@ -44,13 +44,20 @@ void main() {
   const ivec2 id = ivec2(gl_GlobalInvocationID.xy);
   if (id.x >= u_n || id.y >= u_n) return;
   const int f = u_foam_cascade;
+  // The window (marea::FoamWindow): this texel holds the world point
+  // (i0 + m) h, m = (id - i0) mod n; it held (i0_prev + m_prev) h before.
+  const ivec2 m = (id - ivec2(u_foam_r0x, u_foam_r0z) + u_n) % u_n;
+  const ivec2 m_prev = (id - ivec2(u_foam_p0x, u_foam_p0z) + u_n) % u_n;
+  const bool moved = any(notEqual(ivec2(u_foam_shift_x, u_foam_shift_z) + m - m_prev, ivec2(0)));
   float J = 1.0;
   for (int c = 0; c < u_cascades; ++c) {
-    // The state's own cascade lands exactly on the texel (ratio 1, f = 0).
+    // The state's own cascade repeats with the tile: the texel itself. The
+    // others at the world point, texel coordinates base_c + m L_f / L_c.
     const float ratio = u_patch_m[f] / u_patch_m[c];
-    J += (c == f ? jacobian_texel(id, c) : jacobian_bilinear(vec2(id) * ratio, c)) - 1.0;
+    J += (c == f ? jacobian_texel(id, c) : jacobian_bilinear(u_foam_base[c] + vec2(m) * ratio, c)) - 1.0;
   }
   const float coverage = clamp((u_threshold - J) / u_softness, 0.0, 1.0);
-  const float foam = imageLoad(u_foam, ivec3(id, 0)).x;
+  // A texel that now holds another place starts without foam.
+  const float foam = moved ? 0.0 : imageLoad(u_foam, ivec3(id, 0)).x;
   imageStore(u_foam, ivec3(id, 0), vec4(min(1.0, foam * u_decay + u_gain * coverage), 0.0, 0.0, 0.0));
 }

@@ -17,4 +17,8 @@ layout(std140, binding = 16) uniform OceanSim {
   float u_dk[MAX_CASCADES];         // 2 pi / L_c, rad/m
   float u_patch_m[MAX_CASCADES];    // L_c, metres
   int u_foam_cascade;               // the cascade whose texels hold the one foam state
+  int u_foam_r0x, u_foam_r0z;       // the foam window's corner modulo n (marea::FoamWindow)
+  int u_foam_p0x, u_foam_p0z;       // the same at the previous update
+  int u_foam_shift_x, u_foam_shift_z;  // the corner's move since then, clamped to +-(n + 1)
+  vec2 u_foam_base[MAX_CASCADES];   // the corner in each cascade's texel coordinates, modulo n
 };

@@ -205,11 +205,22 @@ void OceanSimulation::update(double time_s) {
     s.timings.upload_ms = gpu_ms(detail::stage_upload);
     s.timings.mipmaps_ms = gpu_ms(detail::stage_mipmaps);
   }
+  s.foam_window_held = s.foam_window;
   s.time_s = time_s;
   s.has_time = true;
   s.timings.update_call_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
+
+void OceanSimulation::set_foam_center(double x_m, double z_m) {
+  detail::OceanSimulationState& s = *impl_;
+  if (!std::isfinite(x_m) || !std::isfinite(z_m)) return;
+  const double texel = s.patch_m.at(static_cast<size_t>(s.foam_cascade)) / s.n;
+  // Keep the indices well inside 32 bits for foam.comp (|x| < 1.5e9 texels).
+  const double limit = 1.5e9 * texel;
+  s.foam_window = foam_window_around(std::clamp(x_m, -limit, limit), std::clamp(z_m, -limit, limit), texel, s.n);
+}
+FoamWindow OceanSimulation::foam_window() const { return impl_->foam_window; }
 
 double OceanSimulation::foam_memory_s() const { return 4.0 * impl_->desc.foam.decay_s; }
 
@@ -229,6 +240,7 @@ void OceanSimulation::spin_up(double time_s) {
     const double t = time_s - step * k;
     if (s.path == OceanSimPath::cpu_upload) {
       detail::cpu_step_foam(s, t, s.has_time ? std::clamp(t - s.time_s, 0.0, step) : 0.0);
+      s.foam_window_held = s.foam_window;
       s.time_s = t;
       s.has_time = true;
     } else {

@@ -32,7 +32,8 @@ void cpu_reset_foam(detail::OceanSimulationState& s) { std::fill(s.cpu->foam.beg
 void cpu_step_foam(detail::OceanSimulationState& s, double time_s, double dt_foam_s) {
   CpuSim& cpu = *s.cpu;
   s.ocean->update(time_s);
-  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum);
+  scroll_foam(cpu.foam, s.n, s.foam_window_held, s.foam_window);
+  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum, s.foam_window);
   integrate_foam(std::span(cpu.foam), cpu.jacobian_sum, s.desc.foam, foam_step(s.desc.foam, dt_foam_s));
 }
 
@@ -45,7 +46,8 @@ void cpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   // interleaving into the texture layouts.
   const FoamStep step = foam_step(s.desc.foam, dt_foam_s);
   const size_t nn = static_cast<size_t>(s.n) * static_cast<size_t>(s.n);
-  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum);
+  scroll_foam(cpu.foam, s.n, s.foam_window_held, s.foam_window);
+  summed_jacobian(*s.ocean, s.foam_cascade, cpu.jacobian_sum, s.foam_window);
   integrate_foam(std::span(cpu.foam), cpu.jacobian_sum, s.desc.foam, step);
   for (int c = 0; c < s.cascades; ++c) {
     const CascadeFields& f = s.ocean->fields(c);

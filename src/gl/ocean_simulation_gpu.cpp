@@ -165,6 +165,28 @@ void gpu_update(detail::OceanSimulationState& s, double time_s, double dt_foam_s
   k.u_threshold = static_cast<float>(s.desc.foam.jacobian_threshold);
   k.u_softness = static_cast<float>(s.desc.foam.softness);
   k.u_foam_cascade = s.foam_cascade;
+  {
+    // The window (marea::FoamWindow): corners modulo n, the move, and the
+    // corner in each cascade's texel coordinates (double, then float).
+    const long long n = s.n;
+    auto mod_n = [n](long long v) { return static_cast<int>((v % n + n) % n); };
+    const FoamWindow& w = s.foam_window;
+    const FoamWindow& held = s.foam_window_held;
+    k.u_foam_r0x = mod_n(w.i0);
+    k.u_foam_r0z = mod_n(w.j0);
+    k.u_foam_p0x = mod_n(held.i0);
+    k.u_foam_p0z = mod_n(held.j0);
+    k.u_foam_shift_x = static_cast<int>(std::clamp(w.i0 - held.i0, -(n + 1), n + 1));
+    k.u_foam_shift_z = static_cast<int>(std::clamp(w.j0 - held.j0, -(n + 1), n + 1));
+    const double texel = s.patch_m[static_cast<size_t>(s.foam_cascade)] / s.n;
+    for (int c = 0; c < s.cascades && c < detail::kMaxCascades; ++c) {
+      auto base = [&](long long i0) {
+        const double cycles = static_cast<double>(i0) * texel / s.patch_m[static_cast<size_t>(c)];
+        return static_cast<float>((cycles - std::floor(cycles)) * s.n);
+      };
+      k.u_foam_base[c].value = glm::vec2(base(w.i0), base(w.j0));
+    }
+  }
   for (int c = 0; c < s.cascades && c < detail::kMaxCascades; ++c) {
     k.u_dk[c].value = g.dk[static_cast<size_t>(c)];
     k.u_patch_m[c].value = static_cast<float>(s.patch_m[static_cast<size_t>(c)]);

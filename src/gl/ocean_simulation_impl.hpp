@@ -85,6 +85,8 @@ struct detail::OceanSimulationState {
   int levels = 1;
   std::vector<double> patch_m, slope_variance, height_variance;
   int foam_cascade = 0;  // marea::foam_state_cascade(patch_m, n): the layer whose alpha holds the foam
+  FoamWindow foam_window;          // where the state's texels are (set_foam_center)
+  FoamWindow foam_window_held;     // where they were at the last update (the foam there is for it)
   // Spectrum slope variance beyond the finest band and in all (the flat
   // path draws no cascade); has_unresolved when the spectrum has a short-wave end.
   bool has_unresolved = false;

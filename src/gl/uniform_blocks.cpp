@@ -106,6 +106,11 @@ std::vector<Std140Member> std140_members(const OceanSimBlock*) {
   m.push_back({"u_dk[0]", offsetof(T, u_dk), Std140Type::float_, kMaxCascades});
   m.push_back({"u_patch_m[0]", offsetof(T, u_patch_m), Std140Type::float_, kMaxCascades});
   m.push_back(MAREA_STD140(T, u_foam_cascade, int_));
+  for (Std140Member e : {MAREA_STD140(T, u_foam_r0x, int_), MAREA_STD140(T, u_foam_r0z, int_),
+                         MAREA_STD140(T, u_foam_p0x, int_), MAREA_STD140(T, u_foam_p0z, int_),
+                         MAREA_STD140(T, u_foam_shift_x, int_), MAREA_STD140(T, u_foam_shift_z, int_)})
+    m.push_back(e);
+  m.push_back({"u_foam_base[0]", offsetof(T, u_foam_base), Std140Type::vec2, kMaxCascades});
   return m;
 }
 

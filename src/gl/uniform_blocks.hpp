@@ -223,7 +223,14 @@ struct OceanSimBlock {
   Std140ArrayFloat u_dk[kMaxCascades] = {};       // 2 pi / L_c, rad/m
   Std140ArrayFloat u_patch_m[kMaxCascades] = {};  // L_c, m
   int u_foam_cascade = 0;                         // the layer holding the one foam state
-  int pad0 = 0, pad1 = 0, pad2 = 0;
+  // The foam window (marea::FoamWindow): its corner modulo n now (r0) and
+  // at the previous update (p0), and the corner's move since then, clamped
+  // to [-(n + 1), n + 1] (texels; foam.comp clears the texels that moved).
+  int u_foam_r0x = 0, u_foam_r0z = 0, u_foam_p0x = 0, u_foam_p0z = 0;
+  int u_foam_shift_x = 0, u_foam_shift_z = 0, pad0 = 0;
+  // Per cascade: the window's corner in that cascade's texel coordinates
+  // modulo n (reduced in double on the CPU).
+  Std140ArrayVec2 u_foam_base[kMaxCascades] = {};
 };
 
 // The caller's scene seen through the water (common/scene_refraction.glsl);
@@ -309,7 +316,9 @@ static_assert(offsetof(OceanSkyCaptureBlock, u_overcast) == 12 && offsetof(Ocean
 static_assert(std::is_standard_layout_v<OceanSimBlock> && offsetof(OceanSimBlock, u_softness) == 28 &&
               offsetof(OceanSimBlock, u_dk) == 32 && offsetof(OceanSimBlock, u_patch_m) == 32 + 16 * kMaxCascades &&
               offsetof(OceanSimBlock, u_foam_cascade) == 32 + 32 * kMaxCascades &&
-              sizeof(OceanSimBlock) == 48 + 32 * kMaxCascades);
+              offsetof(OceanSimBlock, u_foam_shift_z) == 56 + 32 * kMaxCascades &&
+              offsetof(OceanSimBlock, u_foam_base) == 64 + 32 * kMaxCascades &&
+              sizeof(OceanSimBlock) == 64 + 48 * kMaxCascades);
 
 static_assert(offsetof(SceneRefractionBlock, u_scene_inv_view_proj_rel) == 64 &&
               offsetof(SceneRefractionBlock, u_scene_inv_size) == 128 &&

@@ -176,5 +176,84 @@ TEST_F(FoamStateGLTest, SpinUpIsTheIntegrationFromZero) {
   MAREA_VERIFY_NO_GL_ERROR();
 }
 
+// The window follows the eye: far from the origin and after a move, the
+// state on both paths against a reference written here in double (each
+// texel's world point (i0 + (i - i0) mod n) h, every cascade bilinear there,
+// the state's own cascade at the texel; texels the move reassigns restart
+// at 0). Beaufort 8, 64^2 x 2 cascades (the state: cascade 1, 2.95 m texels).
+TEST_F(FoamStateGLTest, WindowFollowsTheEyeOnBothPaths) {
+  gl::ShaderLibrary shaders(logger());
+  const SeaPreset& sea = sea_preset(SeaPresetId::beaufort8);
+  for (gl::OceanSimPath path : {gl::OceanSimPath::gpu_compute, gl::OceanSimPath::cpu_upload}) {
+    gl::OceanSimDesc d;
+    d.ocean = sea.ocean_desc(64, 2, 7);
+    d.path = path;
+    d.foam = sea.foam_desc();
+    d.foam.jacobian_threshold = 0.8;  // plenty of foam on a 64^2 grid
+    d.timers = false;
+    gl::OceanSimulation sim = gl::OceanSimulation::create(d, shaders, logger());
+    ASSERT_EQ(sim.path(), path);
+    const int n = sim.resolution(), fc = sim.cascades().foam_cascade;
+    const double h = sim.patch_size_m(fc) / n;
+    const FoamDesc fd = sim.foam();
+    std::vector<double> ref(static_cast<size_t>(n) * static_cast<size_t>(n), 0.0);
+    FoamWindow held{};
+    auto index = [n](long long i0, int i) { return i0 + (((i - i0) % n) + n) % n; };
+    auto step_ref = [&](double dt) {
+      const FoamWindow w = sim.foam_window();
+      const marea::Ocean& o = *sim.ocean();
+      const double decay = std::exp(-dt / fd.decay_s), gain = fd.rate_per_s * dt;
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          const long long I = index(w.i0, x), J = index(w.j0, y);
+          const size_t k = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
+          if (I != index(held.i0, x) || J != index(held.j0, y)) ref[k] = 0.0;
+          double jsum = 1.0;
+          for (int c = 0; c < o.cascade_count(); ++c) {
+            const std::vector<float>& Jc = o.fields(c).jacobian;
+            auto at = [&](long long a, long long b) {
+              const long long ma = ((a % n) + n) % n, mb = ((b % n) + n) % n;
+              return static_cast<double>(Jc[static_cast<size_t>(mb * n + ma)]);
+            };
+            if (c == fc) {
+              jsum += at(x, y) - 1.0;
+              continue;
+            }
+            const double px = static_cast<double>(I) * h / o.band(c).patch_size_m * n;
+            const double pz = static_cast<double>(J) * h / o.band(c).patch_size_m * n;
+            const double fx0 = std::floor(px), fz0 = std::floor(pz), fx = px - fx0, fz = pz - fz0;
+            const auto x0 = static_cast<long long>(fx0), z0 = static_cast<long long>(fz0);
+            jsum += (1 - fz) * ((1 - fx) * at(x0, z0) + fx * at(x0 + 1, z0)) +
+                    fz * ((1 - fx) * at(x0, z0 + 1) + fx * at(x0 + 1, z0 + 1)) - 1.0;
+          }
+          const double cov = std::clamp((fd.jacobian_threshold - jsum) / fd.softness, 0.0, 1.0);
+          ref[k] = std::min(1.0, ref[k] * decay + gain * cov);
+        }
+      held = w;
+    };
+    double t = 10.0;
+    sim.set_foam_center(5000.3, -777.7);
+    sim.update(t);  // a max_step_s step from create()'s t = 0
+    step_ref(fd.max_step_s);
+    for (int k = 1; k <= 30; ++k) {
+      if (k == 15) sim.set_foam_center(5020.3, -760.0);  // the eye moves ~20 m: ~7 texels each way
+      t += 0.1;
+      sim.update(t);
+      step_ref(0.1);
+    }
+    const std::vector<float> tex = foam_state(sim);
+    double mx = 0, total = 0;
+    for (size_t i = 0; i < ref.size(); ++i) {
+      mx = std::max(mx, std::abs(static_cast<double>(tex[i]) - ref[i]));
+      total += ref[i];
+    }
+    std::printf("%s: window at (%lld, %lld), mean foam %.4f, max |state - reference| %.2e\n", gl::to_string(path),
+                sim.foam_window().i0, sim.foam_window().j0, total / static_cast<double>(ref.size()), mx);
+    EXPECT_GT(total, 0.01 * static_cast<double>(ref.size())) << "the test sea should make foam";
+    EXPECT_LT(mx, 2e-3) << gl::to_string(path);
+  }
+  MAREA_VERIFY_NO_GL_ERROR();
+}
+
 }  // namespace
 }  // namespace marea::test

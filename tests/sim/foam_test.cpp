@@ -6,9 +6,11 @@
 // tests/gl/ocean_simulation_gl_test.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "marea/foam.hpp"
@@ -62,6 +64,74 @@ TEST(Foam, BuildsTowardRateTimesTauAndNeverPassesOne) {
   const FoamDesc strong{.rate_per_s = 50.0};
   for (int k = 0; k < 20; ++k) marea::integrate_foam(foam, breaking, strong, marea::foam_step(strong, 0.25));
   EXPECT_EQ(foam[0], 1.0f);
+}
+
+// The window (marea::FoamWindow): state texel i holds world texel
+// i0 + ((i - i0) mod n); J_sum there samples every other cascade at that
+// world point (recomputed here in double), its own cascade at the texel.
+TEST(Foam, WindowSamplesTheTrueWorldPointsAroundTheEye) {
+  EXPECT_EQ(marea::foam_window_index(0, 5, 32), 5);
+  EXPECT_EQ(marea::foam_window_index(-16, 5, 32), 5);
+  EXPECT_EQ(marea::foam_window_index(-16, 20, 32), -12);
+  EXPECT_EQ(marea::foam_window_index(100, 3, 32), 131);   // 100 + (3 - 100) mod 32 = 100 + 31
+  const marea::FoamWindow w = marea::foam_window_around(1000.2, -50.0, 2.0, 32);
+  EXPECT_EQ(w.i0, 500 - 16);
+  EXPECT_EQ(w.j0, -25 - 16);
+  marea::Logger quiet;
+  auto ocean = marea::Ocean::create({.spectrum = {.wind_speed_mps = 14},
+                                     .resolution = 32,
+                                     .cascade_count = 3,
+                                     .patch_sizes_m = {250.0, 61.0, 17.0},
+                                     .seed = 5},
+                                    quiet);
+  ASSERT_TRUE(ocean.ok()) << ocean.error().message;
+  ocean->update(3.0);
+  const int c = 1;
+  const double L = ocean->band(c).patch_size_m, h = L / 32;
+  const marea::FoamWindow far = marea::foam_window_around(123456.7, -98765.4, h, 32);
+  std::vector<float> sum;
+  marea::summed_jacobian(*ocean, c, sum, far);
+  for (auto [i, j] : {std::pair{7, 19}, std::pair{0, 0}, std::pair{31, 2}}) {
+    const long long I = marea::foam_window_index(far.i0, i, 32), J = marea::foam_window_index(far.j0, j, 32);
+    double ref = 1;
+    for (int c2 = 0; c2 < 3; ++c2) {
+      const auto& Jc = ocean->fields(c2).jacobian;
+      auto at = [&](long long px, long long py) {
+        return double(Jc[size_t(((py % 32) + 32) % 32) * 32 + size_t(((px % 32) + 32) % 32)]);
+      };
+      if (c2 == c) {
+        ref += at(i, j) - 1;
+        continue;
+      }
+      const double L2 = ocean->band(c2).patch_size_m;
+      const double x = double(I) * h / L2 * 32, y = double(J) * h / L2 * 32;
+      const double fx = x - std::floor(x), fy = y - std::floor(y);
+      const auto x0 = static_cast<long long>(std::floor(x)), y0 = static_cast<long long>(std::floor(y));
+      ref += (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) +
+             (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy - 1;
+    }
+    EXPECT_NEAR(sum[size_t(j) * 32 + size_t(i)], ref, 2e-4) << "texel " << i << ", " << j;
+  }
+  // Far away the window sees another part of the longer cascade than the tile at the origin.
+  std::vector<float> origin;
+  marea::summed_jacobian(*ocean, c, origin);
+  double diff = 0;
+  for (size_t k = 0; k < sum.size(); ++k) diff = std::max(diff, double(std::abs(sum[k] - origin[k])));
+  EXPECT_GT(diff, 1e-3);
+}
+
+TEST(Foam, ScrollClearsOnlyTheTexelsThatNowHoldAnotherPlace) {
+  const int n = 8;
+  std::vector<float> foam(n * n, 1.0f);
+  marea::scroll_foam(foam, n, {0, 0}, {0, 0});
+  for (float f : foam) EXPECT_EQ(f, 1.0f);
+  // Two texels east: state columns 0 and 1 now hold world columns 8 and 9.
+  marea::scroll_foam(foam, n, {0, 0}, {2, 0});
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) EXPECT_EQ(foam[size_t(y * n + x)], x < 2 ? 0.0f : 1.0f) << x << ", " << y;
+  // A jump past the window: everything restarts.
+  marea::scroll_foam(foam, n, {2, 0}, {2, 100});
+  for (float f : foam) EXPECT_EQ(f, 0.0f);
 }
 
 TEST(Foam, SummedJacobianAddsEveryCascadesDeviationFromOne) {

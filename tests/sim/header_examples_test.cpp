@@ -80,13 +80,20 @@ TEST(HeaderExamples, ImageEquirectCameraAndFoamUsageCompileAndRun) {
   ocean->update(1.0);
   const size_t n = 16;
   const double dt_s = 1.0 / 60;
-  marea::FoamDesc fd = marea::validated_foam({.decay_s = 3.0}, log);
+  marea::FoamDesc fd = marea::validated_foam({}, log);  // the rule's constants
+  const std::vector<double> patch_sizes_m = {ocean->band(0).patch_size_m, ocean->band(1).patch_size_m};
+  const int c = marea::foam_state_cascade(patch_sizes_m, static_cast<int>(n));
   std::vector<float> foam(n * n, 0.0f), j_sum;
-  for (int c = 0; c < ocean->cascade_count(); ++c) {
-    marea::summed_jacobian(*ocean, c, j_sum);
-    marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
-  }
-  EXPECT_EQ(fd.decay_s, 3.0);
+  const marea::FoamWindow previous_window{};
+  const double eye_x = 30, eye_z = -5;
+  const marea::FoamWindow window =
+      marea::foam_window_around(eye_x, eye_z, patch_sizes_m[static_cast<size_t>(c)] / n, static_cast<int>(n));
+  marea::scroll_foam(foam, static_cast<int>(n), previous_window, window);
+  marea::summed_jacobian(*ocean, c, j_sum, window);
+  marea::integrate_foam(std::span(foam), j_sum, fd, marea::foam_step(fd, dt_s));
+  double w = marea::whitecap_coverage(foam);  // against Monahan's W(U10)
+  EXPECT_GE(w, 0.0);
+  EXPECT_EQ(fd.decay_s, marea::kWhitecapDecaySaltS);
 }
 
 TEST(HeaderExamples, GustsUsageCompilesAndRuns) {

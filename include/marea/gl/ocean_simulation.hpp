@@ -34,18 +34,23 @@
 //   slope_foam()    RGBA16F (RGBA32F with slope_foam_float32 = true):
 //                   r = dh/dx0, g = dh/dz0 (slopes in rest coordinates),
 //                   b = Jacobian J of x0 -> x0 + lambda D (< 1 where crests
-//                   crowd, < 0 where they fold), a = accumulated foam [0, 1].
+//                   crowd, < 0 where they fold), a = the foam state [0, 1]
+//                   (the covered share of the texel) in the foam cascade's
+//                   layer, 0 in the others.
 //   Texel (i, j) holds the field at rest position (i, j) * L_c / n, so a
 //   world rest position (x, z) samples at uv = (x, z) / L_c + 0.5 / n.
 //   Layers beyond what a renderer uses may simply be ignored.
 //
 // Foam (per texel, in rest coordinates): marea/foam.hpp has the model, its
 // parameters (marea::FoamDesc) and the CPU integration the cpu_upload path
-// runs; shaders/ocean_sim/foam.comp is its GPU twin. Driven by the Jacobian
-// of the SUMMED displacement of all cascades, J_sum = 1 + sum_c (J_c - 1),
-// every layer's foam is the foam of the same sea at that layer's texel
-// positions (b keeps the cascade's own J_c); it persists on breaking
-// crests, decays where they stop, and does not depend on the frame rate.
+// runs; shaders/ocean_sim/foam.comp is its GPU twin. ONE foam state per sea,
+// in the alpha of layer cascades().foam_cascade (marea::foam_state_cascade;
+// the other layers' alpha is 0), its texels a toroidal window around the
+// point set_foam_center() was given (marea::FoamWindow). Driven by the
+// Jacobian of the SUMMED displacement of all cascades,
+// J_sum = 1 + sum_c (J_c - 1) (b keeps the cascade's own J_c); it persists
+// on breaking crests, decays where they stop, and its mean does not depend
+// on the frame rate.
 //
 // Time: update() takes seconds in double. On the GPU path each bin's phase
 // is 2 pi fract(phi_ref + f (t - t_ref)), with phi_ref = fract(f t_ref)
@@ -169,6 +174,16 @@ class OceanSimulation final : public SurfaceInputs {
   // @thread_safety GL thread only.
   void spin_up(double time_s);
   double foam_memory_s() const;  // 4 tau
+
+  // The foam state is a toroidal window of n x n texels of the foam
+  // cascade (marea::FoamWindow) centred on the rest point (x, z): give it
+  // the camera's position each frame. Texels the window leaves behind and
+  // takes on at its far side start without foam at the next update(). The
+  // textures' layout is unchanged (uv = x / L_c still finds each point).
+  // Default: the tile at the origin (window {0, 0}). Non-finite: ignored.
+  // @thread_safety GL thread only.
+  void set_foam_center(double x_m, double z_m);
+  FoamWindow foam_window() const;
 
   OceanSimPath path() const;
   const std::string& path_reason() const;  // why this path, for the viewer

@@ -33,32 +33,34 @@ float foam_streak_noise(vec2 p, float along, float across) {
   return fbm3(q * vec2(along, across));
 }
 
-// The patterns' mix (mean 0.499) at p in the tile; fade_s and fade_b fade
-// the streaks and the bubbles to their mean.
-float foam_pattern(vec2 p, float fade_s, float fade_b) {
+// The patterns' mix (mean 0.499) at p in the tile, and the bubbles alone;
+// fade_s and fade_b fade the streaks and the bubbles to their mean.
+vec2 foam_pattern(vec2 p, float fade_s, float fade_b) {
   float streak = mix(foam_streak_noise(p, 0.1, 0.8), 0.5, fade_s);
   float bubble = mix(fbm3(p * 18.0 + 100.0), 0.5, fade_b);
-  return 0.6 * streak + 0.4 * bubble;
+  return vec2(0.6 * streak + 0.4 * bubble, bubble);
 }
 
 // The same, continuous across the tile's edges: within 4 m of the far edge
 // of each axis it is blended into the pattern continued from the near edge
 // (p - L), the deviation from the mean rescaled by 1 / |(1 - a, a)| so that
-// the blend of two independent values keeps the pattern's spread.
-float foam_pattern_tiled(vec3 tp, float fade_s, float fade_b) {
+// the blend of two independent values keeps the pattern's spread. y: the
+// bubbles at p (unblended; the opacity's texture).
+vec2 foam_pattern_tiled(vec3 tp, float fade_s, float fade_b) {
   const float band = 4.0;
   vec2 p = tp.xy;
   float L = tp.z;
   vec2 a = smoothstep(vec2(L - band), vec2(L), p);
-  float v = foam_pattern(p, fade_s, fade_b);
-  if (a.x > 0.0) v = mix(v, foam_pattern(p - vec2(L, 0.0), fade_s, fade_b), a.x);
+  vec2 here = foam_pattern(p, fade_s, fade_b);
+  float v = here.x;
+  if (a.x > 0.0) v = mix(v, foam_pattern(p - vec2(L, 0.0), fade_s, fade_b).x, a.x);
   if (a.y > 0.0) {
-    float v2 = foam_pattern(p - vec2(0.0, L), fade_s, fade_b);
-    if (a.x > 0.0) v2 = mix(v2, foam_pattern(p - vec2(L), fade_s, fade_b), a.x);
+    float v2 = foam_pattern(p - vec2(0.0, L), fade_s, fade_b).x;
+    if (a.x > 0.0) v2 = mix(v2, foam_pattern(p - vec2(L), fade_s, fade_b).x, a.x);
     v = mix(v, v2, a.y);
   }
   float spread = length(vec2(1.0 - a.x, a.x)) * length(vec2(1.0 - a.y, a.y));
-  return 0.499 + (v - 0.499) / spread;
+  return vec2(0.499 + (v - 0.499) / spread, here.y);
 }
 
 // A normal CDF, Phi(z) (the tanh form of Page 1977, |error| < 2e-4).
@@ -70,6 +72,9 @@ float foam_phi(float z) { return 0.5 * (1.0 + tanh(0.7978846 * (z + 0.044715 * z
 // footprint: the pixel's size on the rest plane (m).
 // Returns (covered fraction, opacity), both 0..1.
 vec2 foam_look(float state, float fresh, vec3 tp, float footprint) {
+  // No foam: nothing to draw, and most of the sea's pixels skip the
+  // patterns (no derivatives are taken below, so the branch is legal).
+  if (state <= 1e-6) return vec2(0.0, 1.0);
   // Each pattern fades to its mean 0.5 as the pixel grows past it: the
   // bubbles by a 15 cm footprint, the streaks by 3 m.
   float fade_b = clamp(footprint / 0.15, 0.0, 1.0);
@@ -80,17 +85,21 @@ vec2 foam_look(float state, float fresh, vec3 tp, float footprint) {
   // covered share of the area is the state within 0.01 (0.1 -> 0.103,
   // 0.3 -> 0.305, 0.6 -> 0.598, measured the same way).
   float sigma = 0.132 * length(vec2(0.6 * (1.0 - fade_s), 0.4 * (1.0 - fade_b)));
-  float g = foam_phi((foam_pattern_tiled(tp, fade_s, fade_b) - 0.499) / max(sigma, 0.01));
-  // A soft edge (foam thins out over a few cm), never narrower than a pixel.
+  vec2 pattern = foam_pattern_tiled(tp, fade_s, fade_b);
+  float g = foam_phi((pattern.x - 0.499) / max(sigma, 0.01));
+  // A soft edge (foam thins out over a few cm), never narrower than a pixel:
+  // g changes by about 9 per metre of footprint while the bubbles show
+  // (slope of the CDF 4.2 x their weight 0.4 x fbm3's gradient ~5.4 /m at
+  // 18 /m), so half of that per pixel.
   // Where the state is within w of 0 or 1 the edge narrows, so that no
   // foam is drawn where there is none and the covered share stays the state.
   // (Never 0: smoothstep with equal edges is undefined.)
-  float w = clamp(min(state, 1.0 - state), 1e-4, max(0.5 * fwidth(g), 0.05));
-  float cover = mix(smoothstep(g - w, g + w, state), state, fade_s) * step(1e-6, state);
+  float w = clamp(min(state, 1.0 - state), 1e-4, max(4.5 * footprint * (1.0 - fade_b), 0.05));
+  float cover = mix(smoothstep(g - w, g + w, state), state, fade_s);
   // Fresh whitewater is dense; aging foam thins and lets the sea through,
   // unevenly (the bubble pattern; its mean where the pixel covers it).
   float young = max(fresh, clamp((state - 0.6) / 0.4, 0.0, 1.0));
-  float bubble = mix(fbm3(tp.xy * 18.0 + 100.0), 0.5, max(fade_b, smoothstep(tp.z - 4.0, tp.z, max(tp.x, tp.y))));
+  float bubble = mix(pattern.y, 0.5, smoothstep(tp.z - 4.0, tp.z, max(tp.x, tp.y)));
   // Aged foam at 0.4 of the fresh opacity: with the fresh albedo 0.55
   // (Whitlock et al. 1982) a reflectance of 0.22, Koepke's (1984)
   // effective whitecap reflectance.

@@ -59,6 +59,8 @@ class OceanView final : public ViewScene {
   void render(const Camera& fly_camera, double time_s, int width, int height) override {
     if (dirty_) rebuild();
     const Camera camera = waves_.chase_camera(fly_camera).value_or(fly_camera);
+    // The foam state's window follows the eye (marea::FoamWindow).
+    sim_.set_foam_center(static_cast<double>(camera.position.x), static_cast<double>(camera.position.z));
     sim_.update(time_s);
     // The bodies ride the sea that is drawn (the CPU core at the simulation's time).
     waves_.update(camera, time_s, sim_.ocean());
@@ -123,8 +125,7 @@ class OceanView final : public ViewScene {
   void apply_sea_preset(const SeaPreset& p) {
     desc_.ocean = p.ocean_desc(desc_.ocean.resolution > 0 ? desc_.ocean.resolution : 256,
                                desc_.ocean.cascade_count > 0 ? desc_.ocean.cascade_count : 4, desc_.ocean.seed);
-    desc_.foam.jacobian_threshold = p.foam_jacobian_threshold;
-    desc_.foam.decay_s = p.foam_decay_s;
+    desc_.foam = p.foam_desc();
   }
 
   void apply_time_of_day(const TimeOfDayPreset& p) {

@@ -128,16 +128,20 @@ struct OceanRenderSettings {
   float bed_depth_m = 0.0f;   // 0..30 m (the CLI: --depth when <= 30)
   float bed_albedo = 0.35f;   // 0..1, the sand's Lambertian albedo (tinted 1, 0.92, 0.75)
   bool caustics = true;       // the bed's caustics (with a bed)
-  // Foam: crests breaking now plus the simulation's accumulated foam
-  // channel (which builds and decays per its FoamDesc).
+  // Foam: the simulation's one foam state (marea/foam.hpp; it builds and
+  // decays per its FoamDesc), drawn by shaders/ocean/foam_look.glsl.
   float foam_intensity = 1.0f;  // 0..4, multiplies the foam coverage
-  float foam_albedo = 0.75f;    // 0..1, Lambertian albedo of whitewater
-  // Crests break where the Jacobian of the summed displacement (to first
-  // order 1 + sum over cascades of (J_c - 1)) falls below the threshold;
-  // coverage ramps to 1 over `softness` below it. 0.62 puts the covered
-  // fraction near Monahan's whitecap law for Beaufort 4-8 (docs).
-  float foam_jacobian_threshold = 0.62f;  // -1..1
-  float foam_softness = 0.25f;            // 0.01..2
+  // Lambertian albedo of fresh, dense whitewater: 0.55, the visible
+  // reflectance of fresh sea foam (Whitlock, Bartlett & Gurganus 1982);
+  // aging foam is drawn at 0.4 of it (foam_look.glsl), 0.22, Koepke's (1984)
+  // effective reflectance of whitecaps over their life.
+  float foam_albedo = 0.55f;    // 0..1
+  // Where the Jacobian of the summed displacement (to first order 1 + sum
+  // over cascades of (J_c - 1)) falls below the threshold (ramping over
+  // `softness`) the whitecap is fresh: drawn dense and opaque. It adds no
+  // coverage (the foam state has it); defaults: the foam rule's constants.
+  float foam_jacobian_threshold = static_cast<float>(kWhitecapJacobianThreshold);  // -1..1
+  float foam_softness = 0.3f;                                                       // 0.01..2
   // Toggles (all on = the full model; each one off shows its contribution).
   bool draw_sky = true;
   bool sun_specular = true;  // the sun's lobe (glitter)

@@ -13,6 +13,7 @@ option(MAREA_BUILD_TESTS "Build the tests" ${MAREA_TOP_LEVEL})
 option(MAREA_BUILD_BENCH "Build the benchmarks" ${MAREA_TOP_LEVEL})
 option(MAREA_INSTALL "Generate install and export rules" ${MAREA_TOP_LEVEL})
 option(MAREA_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MAREA_PRECOMPILED_HEADERS "Precompile the headers every test (gtest, the standard library) and the CLI (CLI11) parse: about half of each such file's compile time" ON)
 option(MAREA_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

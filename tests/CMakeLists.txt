@@ -13,13 +13,44 @@ set(MAREA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(MAREA_TEST_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${MAREA_TEST_OUTPUT_DIR})
 
-function(marea_test_defaults target)
+function(marea_test_flags target)
   target_link_libraries(${target} PRIVATE marea_warnings GTest::gtest GTest::gmock)
+  # Through a precompiled header, libstdc++'s inlined code no longer counts as
+  # a system header's, so GCC 12's middle-end false positives on std::string
+  # (PR105329, PR105651: -Warray-bounds, -Wrestrict, -Wstringop-overflow,
+  # naming no line of ours) would reach every test; the libraries keep them.
+  if(MAREA_PRECOMPILED_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-restrict -Wno-stringop-overflow)
+  endif()
   target_compile_definitions(${target} PRIVATE
     MAREA_TEST_DATA_DIR="${MAREA_TEST_DATA_DIR}"
     MAREA_TEST_OUTPUT_DIR="${MAREA_TEST_OUTPUT_DIR}"
     MAREA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  # The tests' own code (assertions, image statistics) gains little from -O3
+  # and its compile costs a third more than at -O1; the code under test, the
+  # libraries, keeps the build type's optimisation.
+  if(NOT MSVC)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endif()
+endfunction()
+
+# Every test file parses gtest and much of the standard library: about half
+# of its compile time. One precompiled header, built once by this object
+# library with the tests' own flags, is reused by every test target (CI
+# builds the tests three times: GCC, clang with sanitizers, mingw-w64).
+if(MAREA_PRECOMPILED_HEADERS)
+  add_library(marea_test_pch OBJECT support/test_pch.cpp)
+  marea_test_flags(marea_test_pch)
+  target_link_libraries(marea_test_pch PRIVATE marea_sim)  # its include directories (glm on mingw-w64)
+  target_precompile_headers(marea_test_pch PRIVATE support/test_pch.hpp)
+endif()
+
+function(marea_test_defaults target)
+  marea_test_flags(${target})
+  if(MAREA_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} REUSE_FROM marea_test_pch)
+  endif()
 endfunction()
 
 file(GLOB MAREA_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)

@@ -10,3 +10,8 @@ target_include_directories(marea PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(marea PRIVATE MAREA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(marea PRIVATE marea_sim marea_gl marea_platform marea_imgui_backends marea_warnings
   PkgConfig::MAREA_DEP_STB)
+if(MAREA_PRECOMPILED_HEADERS)
+  # CLI11 is header-only and costs most of each subcommand file's compile.
+  target_precompile_headers(marea PRIVATE <CLI/CLI.hpp> <algorithm> <cmath> <cstdio> <memory> <optional> <string>
+    <vector>)
+endif()

@@ -105,9 +105,10 @@ class AtmosphereSky final : public SkyModel {
   glm::dvec3 ground_radiance() const override { return ground_; }
   // 0.2666 deg (the sun's mean semi-diameter, 959.6 arcsec) with the
   // power law I(mu) / I(1) = mu^alpha, alpha = 0.397, 0.503, 0.652 at 680,
-  // 550, 440 nm (fitted to Neckel & Labs 1994's limb darkening, as in
+  // 550, 440 nm: the power law of Hestroffer & Magnan 1998 ("Wavelength
+  // dependency of the Solar limb darkening", A&A 333) with u = 1, as used in
   // Hillaire 2016 "Physically Based Sky, Atmosphere and Cloud Rendering in
-  // Frostbite", Sec. 3.2); the disc carries sun_irradiance().
+  // Frostbite"; the disc carries sun_irradiance().
   SunDisc sun_disc() const override;
   // 3.912 / (the sea-level extinction at 550 nm): Rayleigh + Mie + ozone.
   double visibility_m() const override;

@@ -16,11 +16,17 @@
 //                         bodies' own field, the flow); measured in the same
 //                         loop as the window alone (a 256^2 WaveField's two
 //                         steps of that tick): `ratio` = tick / window
+//                         (wall), `cpu_ratio` the same of the process's
+//                         CPU time (all its threads) with `tick_cpu_ms`
+//                         and `window_cpu_ms`: on a shared machine the
+//                         wall time of a preempted run is inflated, its CPU
+//                         time much less
 // Items per second count hull triangles (forces_*).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,6 +50,12 @@ const marea::Ocean& ocean() {
     return std::move(*r);
   }();
   return o;
+}
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 marea::TriangleMesh hull() {
@@ -129,24 +141,32 @@ void BM_tick32(benchmark::State& state) {
   }
   (void)window->add_impulse({.x_m = 1, .z_m = 1, .radius_m = 0.5, .strength_m = 0.05});
   (void)run->advance_to(1.0);  // the bodies settled, their fields running
-  double t = 1.0, t_tick = 0, t_window = 0;
+  double t = 1.0, t_tick = 0, t_window = 0, c_tick = 0, c_window = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : state) {
     const auto t0 = clock::now();
+    const double c0 = process_cpu_s();
     t += 1.0 / 60.0;
     (void)run->advance_to(t);
     const auto t1 = clock::now();
+    const double c1 = process_cpu_s();
     window->step();
     window->step();
     const auto t2 = clock::now();
+    const double c2 = process_cpu_s();
     t_tick += std::chrono::duration<double>(t1 - t0).count();
     t_window += std::chrono::duration<double>(t2 - t1).count();
+    c_tick += c1 - c0;
+    c_window += c2 - c1;
   }
   const double it = static_cast<double>(state.iterations());
   state.counters["triangles_per_hull"] = static_cast<double>(triangles);
   state.counters["tick_ms"] = 1e3 * t_tick / it;
   state.counters["window_ms"] = 1e3 * t_window / it;
   state.counters["ratio"] = t_window > 0 ? t_tick / t_window : 0;
+  state.counters["tick_cpu_ms"] = 1e3 * c_tick / it;
+  state.counters["window_cpu_ms"] = 1e3 * c_window / it;
+  state.counters["cpu_ratio"] = c_window > 0 ? c_tick / c_window : 0;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "gaussian_rows.hpp"
 #include "logged_error.hpp"
 #include "surface_flow_impl.hpp"
 
@@ -64,12 +65,15 @@ void for_gaussian(const detail::SurfaceFlowState& m, double x_m, double z_m, dou
   const int j0 = std::max(0, static_cast<int>(std::ceil((z_m - reach - w.origin_z_m) / m.texel)));
   const int j1 = std::min(m.n - 1, static_cast<int>(std::floor((z_m + reach - w.origin_z_m) / m.texel)));
   const double inv_r2 = 1.0 / (r * r);
+  // Separable (gaussian_rows.hpp): exp(-16) = 1.1e-7 of the peak at the
+  // 4 R cut. Scratch per thread, rebuilt for every source.
+  thread_local std::vector<double> fx, fz;
+  const double* gx = detail::gaussian_factors(fx, w.origin_x_m, m.texel, x_m, inv_r2, i0, i1);
+  const double* gz = detail::gaussian_factors(fz, w.origin_z_m, m.texel, z_m, inv_r2, j0, j1);
   for (int j = j0; j <= j1; ++j) {
-    const double dz = w.origin_z_m + j * m.texel - z_m;
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = w.origin_x_m + i * m.texel - x_m;
-      fn(static_cast<size_t>(j) * static_cast<size_t>(m.n) + static_cast<size_t>(i), std::exp(-(dx * dx + dz * dz) * inv_r2));
-    }
+    const double g = gz[j - j0];
+    for (int i = i0; i <= i1; ++i)
+      fn(static_cast<size_t>(j) * static_cast<size_t>(m.n) + static_cast<size_t>(i), g * gx[i - i0]);
   }
 }
 

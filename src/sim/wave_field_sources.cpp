@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "gaussian_rows.hpp"
 #include "logged_error.hpp"
 #include "wave_field_impl.hpp"
 
@@ -64,13 +65,16 @@ double detail::WaveFieldState::splat_gaussian(std::vector<float>& field, double 
   const int j1 = std::min(n - 1, static_cast<int>(std::floor((z_m + reach - w.origin_z_m) / texel)));
   if (i0 > i1 || j0 > j1) return 0;
   const double inv_r2 = 1.0 / (radius_m * radius_m);
+  // Separable (gaussian_rows.hpp); truncated at 4 R, where the weight is
+  // exp(-16) = 1.1e-7 of the peak. Scratch per thread: the splats run on
+  // the caller's thread, the factors are rebuilt for every source.
+  thread_local std::vector<double> fx, fz;
+  const double* gx = detail::gaussian_factors(fx, w.origin_x_m, texel, x_m, inv_r2, i0, i1);
+  const double* gz = detail::gaussian_factors(fz, w.origin_z_m, texel, z_m, inv_r2, j0, j1);
   double sum = 0;
   for (int j = j0; j <= j1; ++j) {
-    const double dz = w.origin_z_m + j * texel - z_m;
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = w.origin_x_m + i * texel - x_m;
-      sum += std::exp(-(dx * dx + dz * dz) * inv_r2);
-    }
+    const double g = gz[j - j0];
+    for (int i = i0; i <= i1; ++i) sum += g * gx[i - i0];
   }
   double scale = amp;
   if (normalise_volume) {
@@ -86,11 +90,9 @@ double detail::WaveFieldState::splat_gaussian(std::vector<float>& field, double 
     scale = amp / (sum * texel * texel);
   }
   for (int j = j0; j <= j1; ++j) {
-    const double dz = w.origin_z_m + j * texel - z_m;
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = w.origin_x_m + i * texel - x_m;
-      field[static_cast<size_t>(j) * n + i] += static_cast<float>(scale * std::exp(-(dx * dx + dz * dz) * inv_r2));
-    }
+    const double g = scale * gz[j - j0];
+    float* row = field.data() + static_cast<size_t>(j) * n;
+    for (int i = i0; i <= i1; ++i) row[i] += static_cast<float>(g * gx[i - i0]);
   }
   return sum;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hull_clip.hpp"
+#include "wave_height_at.hpp"
 #include "marea/bodies.hpp"
 
 namespace marea {
@@ -107,13 +108,14 @@ double gaussian_mean_height(const WaveField& field, const WavePointSource& q) {
     return w;
   }();
   double sum = 0, weight = 0;
+  const WaveWindow w = field.window();
   for (int j = -3; j <= 3; ++j)
     for (int i = -3; i <= 3; ++i) {
       const double dx = i * (2.0 / 3.0) * q.radius_m, dz = j * (2.0 / 3.0) * q.radius_m;
       const double g = kWeight[static_cast<size_t>((j + 3) * 7 + i + 3)];
-      const WaveSample s = field.sample(q.x_m + dx, q.z_m + dz);
-      if (!s.inside) continue;
-      sum += g * s.height_m;
+      double h = 0;  // the height alone, as sample()'s (wave_height_at.hpp)
+      if (!detail::wave_height_at(field, w, q.x_m + dx, q.z_m + dz, h)) continue;
+      sum += g * h;
       weight += g;
     }
   return weight > 0 ? sum / weight : 0.0;

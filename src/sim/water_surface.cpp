@@ -11,6 +11,7 @@
 #include "ocean_impl.hpp"
 #include "ocean_sampler.hpp"
 #include "surface_inversion.hpp"
+#include "wave_height_at.hpp"
 
 namespace marea {
 
@@ -55,9 +56,26 @@ struct WaveSampler {
     return w;
   }
 
+  // The height alone (wave_height_at.hpp: bit-identical to sample()'s).
+  bool height(double x, double z, double& h) const {
+    if (!detail::wave_height_at(*field, window, x, z, h)) return false;
+    double e = 0.0;
+    if (excluded != nullptr && detail::wave_height_at(*excluded, excluded->window(), x, z, e)) h -= e;
+    return true;
+  }
+
   void operator()(double x0, double z0, int set, detail::SurfaceSum& s) const {
     const double f = fade(x0, z0);
     if (!(f > 0.0)) return;
+    // Without chop, slopes or velocity only the height counts (a height
+    // query's offset pass then adds nothing): one bilinear, not six.
+    const bool full = (choppy && (set & (detail::kOffset | detail::kGradient))) ||
+                      (set & (detail::kSlope | detail::kVelocity));
+    if (!full) {
+      double h = 0.0;
+      if ((set & detail::kHeight) && height(x0, z0, h)) s.h += f * h;
+      return;
+    }
     const WaveSample w = sample(x0, z0);
     if (!w.inside) return;
     const double h = window.texel_m;

@@ -15,7 +15,8 @@
 //                         (2 wave steps, 4 body steps, the coupling, the
 //                         bodies' own field, the flow); measured in the same
 //                         loop as the window alone (a 256^2 WaveField's two
-//                         steps of that tick): `ratio` = tick / window
+//                         steps of that tick, on as many threads: the
+//                         argument `threads`): `ratio` = tick / window
 //                         (wall), `cpu_ratio` the same of the process's
 //                         CPU time (all its threads) with `tick_cpu_ms`
 //                         and `window_cpu_ms`: on a shared machine the
@@ -133,8 +134,9 @@ void BM_tick32(benchmark::State& state) {
     state.SkipWithError(sc.error().message.c_str());
     return;
   }
-  auto run = marea::ScenarioRunner::create(*sc);
-  auto window = marea::WaveField::create({.size_m = 64, .resolution = 256});
+  const auto threads = static_cast<unsigned>(state.range(0));
+  auto run = marea::ScenarioRunner::create(*sc, {}, threads);
+  auto window = marea::WaveField::create({.size_m = 64, .resolution = 256, .threads = threads});
   if (!run || !window) {
     state.SkipWithError("scenario or field");
     return;
@@ -174,4 +176,10 @@ void BM_tick32(benchmark::State& state) {
 BENCHMARK(BM_forces_still)->Name("bodies/forces_still")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_forces_ocean)->Name("bodies/forces_ocean")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_world32)->Name("bodies/world32")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_tick32)->Name("bodies/tick32x500")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_tick32)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Name("bodies/tick32x500")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

@@ -68,7 +68,8 @@
 // (advance dropped time). Nothing throws or prints.
 // Thread safety: a BodyWorld is not safe to modify from two threads; const
 // calls may run concurrently after a modifying call returns. Results do
-// not depend on the number of threads (there is one).
+// not depend on the number of threads (BodyWorldDesc::threads: each body's
+// step reads only the water and writes only that body).
 #pragma once
 
 #include <array>
@@ -217,6 +218,10 @@ struct BodyWorldDesc {
   double time_step_s = 1.0 / 240.0;         // fixed internal step, (0, 0.1]
   int max_steps_per_advance = 960;          // >= 1; older time is dropped ("body.behind")
   double floor_y_m = -std::numeric_limits<double>::infinity();  // a body whose centre sinks below rests there (stones)
+  // Threads a step splits the bodies over (the caller's counted; 0 = all
+  // cores). On one thread when the water has an Ocean with its own pool
+  // (its queries run on that pool, which one thread at a time may use).
+  unsigned threads = 1;
 };
 
 namespace detail {

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "body_controls.hpp"
 #include "body_math.hpp"
 #include "logged_error.hpp"
+#include "marea/ocean.hpp"
+#include "marea/worker_pool.hpp"
 
 namespace marea {
 
@@ -103,6 +106,7 @@ struct BodyWorldState {
   int64_t steps = 0;
   double caller_time_s = 0;
   Vec3d wind_mps{0, 0, 0};
+  std::unique_ptr<WorkerPool> pool;  // desc.threads != 1
 
   Body* find(BodyId id) {
     for (Body& b : bodies)
@@ -114,17 +118,30 @@ struct BodyWorldState {
     return logged_error(log, "body.bad_id", "no body with id " + std::to_string(id));
   }
   void step(const WaterSurface& water);
+  void step_body(Body& b, const WaterSurface& water) const;
 };
 
-// One internal step: forces at the start, then semi-implicit Euler.
+// One internal step: forces at the start, then semi-implicit Euler. The
+// bodies do not see each other within a step, so they are split over the
+// pool in contiguous chunks (the same result for any thread count); an
+// Ocean with a pool of its own splits each hull's queries instead.
 void BodyWorldState::step(const WaterSurface& water) {
+  const Ocean* ocean = water.desc().ocean;
+  WorkerPool* p = ocean != nullptr && ocean->desc().threads != 1 ? nullptr : pool.get();
+  parallel_for(p, bodies.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) step_body(bodies[i], water);
+  });
+  ++steps;
+}
+
+void BodyWorldState::step_body(Body& b, const WaterSurface& water) const {
   const double dt = desc.time_step_s, rho = desc.water_density_kgm3;
-  for (Body& b : bodies) {
+  {
     BodyState& s = b.state;
     b.forces = water_forces(b.mesh, s, water, rho, b.length_m, b.hydro, wind_mps);
     if (b.motion == BodyMotion::prescribed) {
       s.position_m = add(s.position_m, scale(s.velocity_mps, dt));
-      continue;
+      return;
     }
     if (b.controls.thrust_N != 0 || b.rudder.area_m2 > 0) {
       const Vec3d& u = b.forces.water_velocity_mps;  // the query water_forces made
@@ -166,7 +183,6 @@ void BodyWorldState::step(const WaterSurface& water) {
       s.angular_velocity_radps = {0, 0, 0};
     }
   }
-  ++steps;
 }
 
 std::optional<std::string> bad_controls(const BodyControls& c) {
@@ -190,6 +206,7 @@ Result<BodyWorld> BodyWorld::create(const BodyWorldDesc& d, const Logger& log) {
   auto s = std::make_unique<detail::BodyWorldState>();
   s->desc = d;
   s->log = log;
+  if (d.threads != 1) s->pool = std::make_unique<WorkerPool>(d.threads);
   return BodyWorld(std::move(s));
 }
 

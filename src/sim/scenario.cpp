@@ -173,7 +173,7 @@ Result<ScenarioRunner> ScenarioRunner::create(const Scenario& s, const Logger& l
   if (auto ok = field->set_current(flow->mean_velocity_mps()[0], flow->mean_velocity_mps()[1]); !ok) return ok.error();
   ScenarioRunner runner(s, std::move(*field), std::move(*flow), log);
   runner.gusts_ = std::move(gusts);
-  auto bodies = detail::scenario_body_world(s, log);
+  auto bodies = detail::scenario_body_world(s, log, threads);
   if (!bodies) return bodies.error();
   runner.bodies_ = std::move(*bodies);
   if (runner.bodies_) {

@@ -9,10 +9,10 @@
 
 namespace marea::detail {
 
-Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Logger& log) {
+Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Logger& log, unsigned threads) {
   if (s.bodies.empty()) return std::optional<BodyWorld>{};
-  auto world = BodyWorld::create({.water_density_kgm3 = s.water.density_kgm3, .time_step_s = s.waves.time_step_s / 2},
-                                 log);
+  auto world = BodyWorld::create(
+      {.water_density_kgm3 = s.water.density_kgm3, .time_step_s = s.waves.time_step_s / 2, .threads = threads}, log);
   if (!world) return logged_error(log, "scenario.invalid", s.source + ": bodies: " + world.error().message);
   for (size_t i = 0; i < s.bodies.size(); ++i) {
     const ScenarioBody& b = s.bodies[i];

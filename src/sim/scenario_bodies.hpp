@@ -14,9 +14,10 @@ namespace marea::detail {
 
 // The world of the scenario's bodies (none: nullopt), at internal steps of
 // half the waves' step, in the scenario's water density. OBJ meshes are
-// read relative to the scenario file's directory.
+// read relative to the scenario file's directory. Its steps split the
+// bodies over `threads` (BodyWorldDesc::threads; results do not depend on it).
 // @errors "scenario.invalid" naming bodies[i] and the reason.
-Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Logger& log);
+Result<std::optional<BodyWorld>> scenario_body_world(const Scenario& s, const Logger& log, unsigned threads = 1);
 
 // bodies.csv: the header, then one row per body at time t_s.
 inline constexpr const char* kBodiesCsvHeader =

@@ -65,15 +65,17 @@ struct WaveSampler {
   }
 
   void operator()(double x0, double z0, int set, detail::SurfaceSum& s) const {
-    const double f = fade(x0, z0);
-    if (!(f > 0.0)) return;
     // Without chop, slopes or velocity only the height counts (a height
-    // query's offset pass then adds nothing): one bilinear, not six.
+    // query's offset pass then adds nothing): one bilinear, not six, and
+    // no fade for a pass that adds nothing.
     const bool full = (choppy && (set & (detail::kOffset | detail::kGradient))) ||
                       (set & (detail::kSlope | detail::kVelocity));
+    if (!full && !(set & detail::kHeight)) return;
+    const double f = fade(x0, z0);
+    if (!(f > 0.0)) return;
     if (!full) {
       double h = 0.0;
-      if ((set & detail::kHeight) && height(x0, z0, h)) s.h += f * h;
+      if (height(x0, z0, h)) s.h += f * h;
       return;
     }
     const WaveSample w = sample(x0, z0);

@@ -224,6 +224,8 @@ struct BodyWorldDesc {
   unsigned threads = 1;
 };
 
+class WorkerPool;  // marea/worker_pool.hpp
+
 namespace detail {
 struct BodyWorldState;  // src/sim/bodies.cpp
 }  // namespace detail
@@ -273,6 +275,10 @@ class BodyWorld {
   // faster than 100 m/s).
   Result<void> set_wind(const Vec3d& velocity_mps);
   Vec3d wind() const;
+  // The pool of BodyWorldDesc::threads (nullptr on one thread), for work
+  // across the bodies outside a step (BodyWaveCoupling::update); one
+  // thread at a time may use it, never during advance.
+  WorkerPool* pool() const;
 
  private:
   explicit BodyWorld(std::unique_ptr<detail::BodyWorldState> impl);

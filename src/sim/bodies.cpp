@@ -386,6 +386,7 @@ Result<void> BodyWorld::set_wind(const Vec3d& v) {
   return {};
 }
 Vec3d BodyWorld::wind() const { return impl_->wind_mps; }
+WorkerPool* BodyWorld::pool() const { return impl_->pool.get(); }
 
 Result<BodyControls> BodyWorld::controls(BodyId id) const {
   if (const Body* b = impl_->find(id)) return b->controls;

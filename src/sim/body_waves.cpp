@@ -14,6 +14,8 @@
 #include "hull_clip.hpp"
 #include "wave_height_at.hpp"
 #include "marea/bodies.hpp"
+#include "marea/ocean.hpp"
+#include "marea/worker_pool.hpp"
 
 namespace marea {
 namespace {
@@ -130,13 +132,29 @@ Result<void> BodyWaveCoupling::update(BodyWorld& world, WaveField& field, const 
   const auto inside = [&](double x, double z) {
     return x >= w.origin_x_m && z >= w.origin_z_m && x < w.origin_x_m + w.size_m && z < w.origin_z_m + w.size_m;
   };
-  std::vector<Record> now;
-  std::vector<WavePointSource> sources;
-  for (BodyId id : world.bodies()) {
-    const Result<BodyState> s = world.state(id);
-    const Result<const TriangleMesh*> mesh = world.mesh(id);
-    const Result<MassProperties> mp = world.mass(id);
-    if (!s || !mesh || !mp) continue;
+  // Each body's record and sources depend only on it, the water and the
+  // last update: computed across the world's pool (BodyWorld::pool; on one
+  // thread where an Ocean with its own pool answers the queries), then
+  // merged in the bodies' order, so the field receives the same sources in
+  // the same order on any number of threads.
+  struct Work {
+    bool ok = false;
+    Record r = {};
+    std::vector<WavePointSource> sources = {};
+    bool damping = false;
+    double damping_kgps = 0;
+  };
+  const std::vector<BodyId> ids = world.bodies();
+  std::vector<Work> work(ids.size());
+  const BodyWorld& cworld = world;
+  const auto one = [&](size_t index) {
+    const BodyId id = ids[index];
+    Work& out = work[index];
+    const Result<BodyState> s = cworld.state(id);
+    const Result<const TriangleMesh*> mesh = cworld.mesh(id);
+    const Result<MassProperties> mp = cworld.mass(id);
+    if (!s || !mesh || !mp) return;
+    std::vector<WavePointSource>& sources = out.sources;
     // Cells of at least three texels (a Gaussian of R = 0.7 cell is then
     // two texels wide: its spectrum at the Nyquist is 2e-5 of its peak, no
     // aliasing), about a quarter of the hull's size, at most what a
@@ -155,7 +173,6 @@ Result<void> BodyWaveCoupling::update(BodyWorld& world, WaveField& field, const 
     if (wsum > 0) r.centre_m = {wx / wsum, wz / wsum};
     const auto before = std::find_if(last_.begin(), last_.end(), [&](const Record& q) { return q.id == id; });
     const bool known = before != last_.end() && before->cell_m == cell;
-    const size_t first_source = sources.size();
     if (known) {
       r.power_W = before->power_W;
       r.heave2 = before->heave2;
@@ -193,18 +210,31 @@ Result<void> BodyWaveCoupling::update(BodyWorld& world, WaveField& field, const 
     // put into the radiated field and the heave speed, 2 s averages.
     if (radiated != nullptr && dt_s > 0) {
       double power = 0;
-      for (size_t k = first_source; k < sources.size(); ++k)
-        power += sources[k].value * gaussian_mean_height(*radiated, sources[k]);
-      power *= world.desc().water_density_kgm3 * 9.81;
+      for (const WavePointSource& q : sources) power += q.value * gaussian_mean_height(*radiated, q);
+      power *= cworld.desc().water_density_kgm3 * 9.81;
       const double w_water = water.query(s->position_m[0], s->position_m[2]).velocity_mps[1];
       const double v = s->velocity_mps[1] - (std::isfinite(w_water) ? w_water : 0.0);
       const double a = std::min(1.0, dt_s / 2.0);
       r.power_W += a * (power - r.power_W);
       r.heave2 += a * (v * v - r.heave2);
-      const double b = r.power_W > 0 && r.heave2 > 1e-8 ? std::min(r.power_W / r.heave2, 1e9) : 0.0;
-      (void)world.set_radiation_damping(id, b);
+      out.damping = true;
+      out.damping_kgps = r.power_W > 0 && r.heave2 > 1e-8 ? std::min(r.power_W / r.heave2, 1e9) : 0.0;
     }
-    now.push_back(std::move(r));
+    out.r = std::move(r);
+    out.ok = true;
+  };
+  const Ocean* ocean = water.desc().ocean;
+  WorkerPool* pool = ocean != nullptr && ocean->desc().threads != 1 ? nullptr : world.pool();
+  parallel_for(pool, ids.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) one(i);
+  });
+  std::vector<Record> now;
+  std::vector<WavePointSource> sources;
+  for (Work& k : work) {
+    if (!k.ok) continue;
+    sources.insert(sources.end(), k.sources.begin(), k.sources.end());
+    if (k.damping) (void)world.set_radiation_damping(k.r.id, k.damping_kgps);
+    now.push_back(std::move(k.r));
   }
   last_ = std::move(now);
   sources_ = sources;

@@ -1,8 +1,10 @@
 // body_threads_test.cpp -- a BodyWorld's step split over its bodies
 // (BodyWorldDesc::threads) gives the same bits on any number of threads,
-// and so does a scenario's runner with its bodies.
+// and so does a scenario's runner with its bodies and the waves they make
+// (BodyWaveCoupling::update also splits the bodies over the world's pool).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -76,6 +78,7 @@ TEST(BodyThreads, ScenarioRunnerSameBitsOnTwoThreads) {
   auto sc = marea::parse_scenario(json, "threads.json");
   ASSERT_TRUE(bool(sc)) << sc.error().message;
   std::vector<std::vector<marea::BodyState>> states;
+  std::vector<std::vector<float>> heights;  // the waves the bodies made (the coupling runs across the pool too)
   for (unsigned threads : {1u, 2u}) {
     auto run = marea::ScenarioRunner::create(*sc, {}, threads);
     ASSERT_TRUE(bool(run)) << run.error().message;
@@ -85,8 +88,13 @@ TEST(BodyThreads, ScenarioRunnerSameBitsOnTwoThreads) {
     std::vector<marea::BodyState> s;
     for (marea::BodyId id : world->bodies()) s.push_back(*world->state(id));
     states.push_back(s);
+    heights.push_back(run->field().fields().height);
   }
   expect_same(states[0], states[1]);
+  double peak = 0;
+  for (float h : heights[0]) peak = std::max(peak, static_cast<double>(std::abs(h)));
+  EXPECT_GT(peak, 1e-5) << "the bodies made no waves";
+  EXPECT_TRUE(heights[0] == heights[1]) << "the waves differ on 2 threads";
 }
 
 }  // namespace

@@ -17,18 +17,20 @@ namespace {
 
 constexpr int kW = 160, kH = 90;
 
-// Mean R - B and the luma's std / mean over rows [y0, y1).
+// Mean R - B, the mean red share R / (R + G + B) (a chromaticity: how warm,
+// whatever the brightness), and the luma's std / mean over rows [y0, y1).
 struct Region {
-  double red_minus_blue = 0, green_minus_blue = 0, luma = 0, contrast = 0;
+  double red_minus_blue = 0, green_minus_blue = 0, red_share = 0, luma = 0, contrast = 0;
 };
 Region region(const Rgba8Image& img, int y0, int y1) {
-  double rb = 0, gb = 0, l = 0, l2 = 0;
+  double rb = 0, gb = 0, rs = 0, l = 0, l2 = 0;
   int n = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < img.width; ++x, ++n) {
       const uint8_t* p = &img.pixels[(static_cast<size_t>(y) * static_cast<size_t>(img.width) + static_cast<size_t>(x)) * 4];
       rb += static_cast<double>(p[0]) - static_cast<double>(p[2]);
       gb += static_cast<double>(p[1]) - static_cast<double>(p[2]);
+      rs += static_cast<double>(p[0]) / std::max(1.0, static_cast<double>(p[0]) + p[1] + p[2]);
       const double v = luma(img, x, y);
       l += v;
       l2 += v * v;
@@ -36,6 +38,7 @@ Region region(const Rgba8Image& img, int y0, int y1) {
   Region r;
   r.red_minus_blue = rb / n;
   r.green_minus_blue = gb / n;
+  r.red_share = rs / n;
   r.luma = l / n;
   r.contrast = std::sqrt(std::max(l2 / n - r.luma * r.luma, 0.0)) / std::max(r.luma, 1e-9);
   return r;
@@ -103,10 +106,13 @@ TEST_F(OceanBedGLTest, TheBedIsDrawnUnderTheSeaWithItsCaustics) {
   s.caustics = true;
   const Rgba8Image lit = render_ocean_image(renderer, cam, s, sim, 20.0, kW, kH, logger(), &lit_stats);
   const Region n = region(none, 0, kH), f = region(flat, 0, kH), l = region(lit, 0, kH);
-  std::printf("under: no bed luma %.1f R-B %.1f; bed without caustics luma %.1f R-B %.1f contrast %.3f; with "
-              "caustics luma %.1f contrast %.3f; bed pass %.1f ms\n",
-              n.luma, n.red_minus_blue, f.luma, f.red_minus_blue, f.contrast, l.luma, l.contrast, lit_stats.bed_ms);
-  EXPECT_GT(f.red_minus_blue, n.red_minus_blue + 5.0) << "the sand, not the water's body";
+  std::printf("under: no bed luma %.1f red share %.3f; bed without caustics luma %.1f red share %.3f contrast %.3f; "
+              "with caustics luma %.1f contrast %.3f; bed pass %.1f ms\n",
+              n.luma, n.red_share, f.luma, f.red_share, f.contrast, l.luma, l.contrast, lit_stats.bed_ms);
+  // Warmer by chromaticity, not by R - B: the lit sand is ten times brighter
+  // than the water's body, so any difference of channels grows with it.
+  EXPECT_GT(f.red_share, n.red_share + 0.02) << "the sand, not the water's body";
+  EXPECT_GT(f.luma, 3.0 * n.luma) << "the sunlit sand is brighter than the water's body";
   write_png(std::string(MAREA_TEST_OUTPUT_DIR) + "/ocean_bed_under.png", lit);
   EXPECT_FALSE(flat_stats.caustics);
   EXPECT_TRUE(lit_stats.caustics);

@@ -34,8 +34,8 @@ function(water_ratios a b prefix)
   endforeach()
 endfunction()
 
-render(b4 --preset beaufort4)
-render(b4_w12 --preset beaufort4 --wind 12)
+render(b4 --preset beaufort4 --aov normal)
+render(b4_w12 --preset beaufort4 --wind 12 --aov normal)
 if(NOT out MATCHES "beaufort4 with --wind 12")
   message(FATAL_ERROR "the summary does not say which flags changed the preset:\n${out}")
 endif()
@@ -48,14 +48,41 @@ if(NOT h_b4 STREQUAL h_same)
                       "flags not given did not keep the preset's values")
 endif()
 
-# Rougher at 12 m/s: brighter water (whitecaps; measured x1.26) with more
-# fine structure (high-frequency energy of the luminance, measured x1.34).
-# At 128^2 and t = 6 s the fine structure read only x1.07 with the vertex
-# stage's bilinear cascades and x1.012 with its Catmull-Rom near the eye
-# (the facets of the bilinear near field were part of it): 256^2 at t = 0
-# resolves the wind's short waves.
+# Rougher at 12 m/s: brighter water (whitecaps; measured x1.15) and steeper
+# facets. The facets are read from the normal AOV (world-space normals, the
+# water rows): the variance of the normal's horizontal components, to first
+# order the resolved mean-square slope, measured x1.80, against Cox & Munk's
+# clean-surface 0.003 + 5.12e-3 U: x1.73 from 6.7 to 12 m/s. (The luminance's
+# high-frequency energy, used before, is no measure of it: the foam's
+# patches and the physical sky's light moved it from x1.34 to x0.86.)
+function(slope_variance exr var)
+  execute_process(COMMAND ${IMAGE_STATS} ${exr} 0.45 1.0 RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "image_stats ${exr}: ${err}")
+  endif()
+  string(JSON sx GET "${json}" channels R std)
+  string(JSON sz GET "${json}" channels B std)
+  # CMake's math() is integer only: each std (printed 0.dddddd) in units of
+  # 1e-6, the variance in units of 1e-6 too.
+  set(v 0)
+  foreach(s ${sx} ${sz})
+    if(NOT s MATCHES "^0\\.([0-9]+)$")
+      message(FATAL_ERROR "${exr}: a normal component's std ${s} is not of the form 0.ddd")
+    endif()
+    string(SUBSTRING "${CMAKE_MATCH_1}000000" 0 6 digits)  # leading zeros: math() reads decimal
+    math(EXPR v "${v} + (${digits} * ${digits}) / 1000000")
+  endforeach()
+  set(${var} ${v} PARENT_SCOPE)
+endfunction()
+slope_variance(${OUT}/b4.normal.exr b4_var)
+slope_variance(${OUT}/b4_w12.normal.exr w12_var)
+math(EXPR ratio_milli "(${w12_var} * 1000) / ${b4_var}")
+message(STATUS "normal variance (1e-6): Beaufort 4 ${b4_var}, + --wind 12 ${w12_var}: ratio ${ratio_milli}/1000")
+if(ratio_milli LESS 1300 OR ratio_milli GREATER 2500)
+  message(FATAL_ERROR "slope variance, Beaufort 4 + --wind 12 / Beaufort 4 = ${ratio_milli}/1000, expected in "
+                      "[1.3, 2.5] (Cox & Munk: 1.73)")
+endif()
 water_ratios(${OUT}/b4_w12.png ${OUT}/b4.png w12)
-expect_between("high-frequency energy, Beaufort 4 + --wind 12 / Beaufort 4" ${w12_hf_energy} 1.03 4.0)
 expect_between("mean luminance, Beaufort 4 + --wind 12 / Beaufort 4" ${w12_luma_mean} 1.08 3.0)
 # Only the wind changed: a longer fetch alone (same wind) changes the sea too.
 render(b4_fetch --preset beaufort4 --fetch 400)

@@ -12,12 +12,11 @@
 //
 // What it does NOT do: it never updates the simulation (call
 // OceanSimulation::update(t) first), never creates a window or context,
-// never reads input, never prints, never clears unless asked. No underwater
-// view (the Camera convenience keeps the eye above the surface's mean
-// level; a caller's FrameView is drawn as given), no objects of its own (a
-// caller's scene appears in the reflection through set_scene_hook), no
-// refraction of the caller's scene, no shore (a shallow sea's flat bed:
-// OceanRenderSettings::bed_depth_m). It owns GL
+// never reads input, never prints, never clears unless asked. No objects
+// of its own: a caller's scene (set_scene_hook and the frame's colour and
+// depth) appears in the reflection, through the water and, for an eye below
+// the surface, in the mirror of total internal reflection. No shore: a
+// shallow sea has only a flat bed (OceanRenderSettings::bed_depth_m). It owns GL
 // objects: construct and destroy it with the context current.
 //
 // Distance handling (docs/ocean_rendering.md):

@@ -3,6 +3,7 @@
 // observer at (0, R_bottom, 0), +Y up; the sky-view LUT is built in a
 // frame where the sun's horizontal direction is +X.
 #include "marea/atmosphere_sky.hpp"
+#include "sky_irradiance.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -317,18 +318,7 @@ AtmosphereSky::AtmosphereSky(const SkyModelDesc& desc, const AtmosphereSky* same
 
   // The direct sun: the transmittance from sea level toward its centre.
   sun_irradiance_ = luts_->k.solar_irradiance_klux * luts_->T(luts_->k.bottom_radius_m, sun_.y);
-  // Sky irradiance on the horizontal: midpoint rule over (theta, phi) of the LUT.
-  constexpr int kTheta = 16, kPhi = 64;
-  glm::dvec3 e(0);
-  for (int i = 0; i < kTheta; ++i) {
-    const double th = (i + 0.5) * (kPi / 2) / kTheta;
-    for (int j = 0; j < kPhi; ++j) {
-      const double ph = (j + 0.5) * 2 * kPi / kPhi;
-      const glm::dvec3 d(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      e += sky_radiance(d) * std::cos(th) * std::sin(th) * ((kPi / 2) / kTheta) * (2 * kPi / kPhi);
-    }
-  }
-  sky_irradiance_ = e;
+  sky_irradiance_ = detail::horizontal_sky_irradiance([this](const glm::dvec3& d) { return sky_radiance(d); });
   ground_ = desc_.ground_albedo / kPi * (sun_irradiance_ * std::max(sun_.y, 0.0) + sky_irradiance_);
 }
 

@@ -3,6 +3,7 @@
 #include "marea/sky_model.hpp"
 
 #include "marea/atmosphere_sky.hpp"
+#include "sky_irradiance.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -117,18 +118,7 @@ PreethamSky::PreethamSky(const SkyModelDesc& desc) : desc_(desc) {
     sun_irradiance_[c] = kSunExtraterrestrial_klux * std::exp(-m * (tau_r + tau_a)) * k_.dim;
   }
 
-  // Sky irradiance on the horizontal: midpoint rule over (theta, phi).
-  constexpr int kTheta = 16, kPhi = 64;
-  glm::dvec3 e(0);
-  for (int i = 0; i < kTheta; ++i) {
-    const double th = (i + 0.5) * (kPi / 2) / kTheta;
-    for (int j = 0; j < kPhi; ++j) {
-      const double ph = (j + 0.5) * 2 * kPi / kPhi;
-      const glm::dvec3 d(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      e += sky_radiance(d) * std::cos(th) * std::sin(th) * ((kPi / 2) / kTheta) * (2 * kPi / kPhi);
-    }
-  }
-  sky_irradiance_ = e;
+  sky_irradiance_ = detail::horizontal_sky_irradiance([this](const glm::dvec3& d) { return sky_radiance(d); });
   // Lambertian ground: L = albedo / pi * (E_sun cos z + E_sky).
   ground_ = desc_.ground_albedo / kPi * (sun_irradiance_ * std::max(sun_.y, 0.0) + sky_irradiance_);
 }
